@@ -1,0 +1,7 @@
+# The manobra executable: one small file per subcommand; no logic of its own.
+add_executable(manobra
+  main.cpp
+)
+target_link_libraries(manobra PRIVATE manobra_warnings manobra_mission CLI11::CLI11 fmt::fmt
+                                      nlohmann_json::nlohmann_json)
+install(TARGETS manobra RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

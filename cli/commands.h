@@ -1,0 +1,15 @@
+// Each subcommand adds itself to the application; main() only dispatches.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace manobra::cli {
+
+/// A subcommand's run function returns the process exit code.
+using Runner = std::function<int()>;
+
+/// Adds the subcommand's options to `app` and returns what runs when it is chosen.
+/// Exit codes: 0 success, 1 the input has errors (or the run failed), 2 usage errors.
+
+}  // namespace manobra::cli

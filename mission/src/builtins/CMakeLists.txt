@@ -1,0 +1,1 @@
+target_sources(manobra_mission PRIVATE builtins.cpp)

@@ -1,0 +1,224 @@
+// mission/'s built-in actions and transitions: schema and behaviour.
+//   <MAC="wait" DURATION="2"></MAC>          <MAC="set" VAR="x" VAL="3"></MAC>
+//   <MAC="sub" INIT="1"> <MMAN="a">…</MMAN> <MMAN="b">…</MMAN> </MAC>
+//   <TTRANS="done" JPM="next">   <TTRANS="elapsed" SECONDS="5" JPM="next">
+//   <TTRANS="var" VAR="x" OP=">=" VALUE="3" JPM="next">
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "manobra/mission/registry.h"
+
+namespace manobra::mission {
+namespace {
+
+Micros seconds_to_micros(double s) { return static_cast<Micros>(std::llround(s * 1e6)); }
+
+class SubAction final : public Action {
+ public:
+  void start(Context&) override {}
+  ActionStatus step(Context& ctx) override {
+    return ctx.sub_maneuvers_ended() ? ActionStatus::Succeeded : ActionStatus::Running;
+  }
+  void halt(Context&) override {}
+};
+
+class WaitAction final : public Action {
+ public:
+  void start(Context& ctx) override {
+    started_ = ctx.now();
+    duration_ = seconds_to_micros(ctx.param_number("DURATION").value_or(0.0));
+  }
+  ActionStatus step(Context& ctx) override {
+    return ctx.now() - started_ >= duration_ ? ActionStatus::Succeeded : ActionStatus::Running;
+  }
+  void halt(Context&) override {}
+
+ private:
+  Micros started_ = 0;
+  Micros duration_ = 0;
+};
+
+/// Reads a value text as an integer when it is one, else as a real.
+std::optional<Scalar> scalar_from_text(const std::string& text) {
+  if (auto i = parse_value(VarType::LongDouble, text); !i.value) return std::nullopt;
+  if (auto i = parse_value(VarType::UnsignedLongInt, text); i.value) return i.value;
+  if (auto i = parse_value(VarType::SignedLongInt, text); i.value) return i.value;
+  return parse_value(VarType::LongDouble, text).value;
+}
+
+class SetAction final : public Action {
+ public:
+  void start(Context& ctx) override {
+    const auto var = ctx.param_text("VAR").value_or("");
+    const auto text = ctx.param_text("VAL").value_or("");
+    const auto value = scalar_from_text(text);
+    if (!value) {
+      ctx.note("error", "set: VAL \"" + text + "\" is not a number");
+      status_ = ActionStatus::Failed;
+      return;
+    }
+    switch (ctx.set_variable(var, *value)) {
+      case SetStatus::Ok:
+        status_ = ActionStatus::Succeeded;
+        break;
+      case SetStatus::UnknownVariable:
+        ctx.note("error", "set: unknown variable \"" + var + "\"");
+        status_ = ActionStatus::Failed;
+        break;
+      case SetStatus::OutOfRange:
+        // The engine reports the refused write as <AV>; the action fails, the run goes on.
+        status_ = ActionStatus::Failed;
+        break;
+    }
+  }
+  ActionStatus step(Context&) override { return status_; }
+  void halt(Context&) override {}
+
+ private:
+  ActionStatus status_ = ActionStatus::Failed;
+};
+
+template <class F>
+class LambdaCondition final : public Condition {
+ public:
+  explicit LambdaCondition(F f) : f_(std::move(f)) {}
+  bool test(Context& ctx) override { return f_(ctx); }
+
+ private:
+  F f_;
+};
+
+template <class F>
+ConditionFactory condition(F f) {
+  return [f] { return std::make_unique<LambdaCondition<F>>(f); };
+}
+
+bool action_done(Context& ctx) {
+  const auto name = ctx.param_text("ACTION");
+  if (!name || name->empty()) return ctx.all_actions_finished();
+  const auto st = ctx.action_status(*name);
+  return st && *st != ActionStatus::Running;
+}
+
+bool action_failed(Context& ctx) {
+  const auto name = ctx.param_text("ACTION");
+  if (!name || name->empty()) return ctx.any_action_failed();
+  const auto st = ctx.action_status(*name);
+  return st && *st == ActionStatus::Failed;
+}
+
+bool compare_var(Context& ctx) {
+  const auto var = ctx.variable(ctx.param_text("VAR").value_or(""));
+  const auto rhs_text = ctx.param_text("VALUE").value_or("");
+  const auto rhs = scalar_from_text(rhs_text);
+  if (!var || !rhs) return false;
+  const std::string op = ctx.param_text("OP").value_or("==");
+  const auto cmp = [&](auto a, auto b) {
+    if (op == "==") return a == b;
+    if (op == "!=") return a != b;
+    if (op == "<") return a < b;
+    if (op == "<=") return a <= b;
+    if (op == ">") return a > b;
+    return a >= b;
+  };
+  if (std::holds_alternative<std::int64_t>(*var) && std::holds_alternative<std::int64_t>(*rhs))
+    return cmp(std::get<std::int64_t>(*var), std::get<std::int64_t>(*rhs));
+  const auto as_ld = [](const Scalar& s) {
+    return std::visit([](auto v) { return static_cast<long double>(v); }, s);
+  };
+  return cmp(as_ld(*var), as_ld(*rhs));
+}
+
+ParamSpec param(std::string name, ParamType type, std::string unit, bool required,
+                std::string description) {
+  ParamSpec p;
+  p.name = std::move(name);
+  p.type = type;
+  p.unit = std::move(unit);
+  p.required = required;
+  p.description = std::move(description);
+  return p;
+}
+
+}  // namespace
+
+void register_builtins(Registry& registry) {
+  {
+    ActionEntry e;
+    e.name = "sub";
+    e.description = "holds sub-maneuvers only; succeeds when its maneuver list reaches END";
+    e.holds_sub_maneuvers = true;
+    e.factory = [] { return std::make_unique<SubAction>(); };
+    registry.add_action(std::move(e));
+  }
+  {
+    ActionEntry e;
+    e.name = "wait";
+    e.description = "succeeds DURATION seconds after it started";
+    auto d = param("DURATION", ParamType::Number, "s", true, "how long to wait");
+    d.min = 0.0;
+    e.params = {d};
+    e.factory = [] { return std::make_unique<WaitAction>(); };
+    registry.add_action(std::move(e));
+  }
+  {
+    ActionEntry e;
+    e.name = "set";
+    e.description = "writes VAL into the mission variable VAR (refused out of the type's range)";
+    e.params = {param("VAR", ParamType::VarName, "", true, "variable to write"),
+                param("VAL", ParamType::Text, "", true, "value (a number or $var)")};
+    e.factory = [] { return std::make_unique<SetAction>(); };
+    registry.add_action(std::move(e));
+  }
+  const auto action_param =
+      param("ACTION", ParamType::Text, "", false, "one action of this maneuver (default: all)");
+  {
+    TransitionEntry e;
+    e.name = "done";
+    e.description = "every action of the maneuver has finished (or the one named by ACTION)";
+    e.params = {action_param};
+    e.factory = condition(action_done);
+    registry.add_transition(std::move(e));
+  }
+  {
+    TransitionEntry e;
+    e.name = "failed";
+    e.description = "an action of the maneuver has failed (or the one named by ACTION)";
+    e.params = {action_param};
+    e.factory = condition(action_failed);
+    registry.add_transition(std::move(e));
+  }
+  {
+    TransitionEntry e;
+    e.name = "always";
+    e.description = "always true";
+    e.factory = condition([](Context&) { return true; });
+    registry.add_transition(std::move(e));
+  }
+  {
+    TransitionEntry e;
+    e.name = "elapsed";
+    e.description = "the time in this maneuver is at least SECONDS";
+    auto s = param("SECONDS", ParamType::Number, "s", true, "time in the maneuver");
+    s.min = 0.0;
+    e.params = {s};
+    e.factory = condition([](Context& ctx) {
+      return ctx.time_in_maneuver() >= seconds_to_micros(ctx.param_number("SECONDS").value_or(0));
+    });
+    registry.add_transition(std::move(e));
+  }
+  {
+    TransitionEntry e;
+    e.name = "var";
+    e.description = "compares the mission variable VAR with VALUE by OP";
+    auto op = param("OP", ParamType::Choice, "", true, "comparison");
+    op.choices = {"==", "!=", "<", "<=", ">", ">="};
+    e.params = {param("VAR", ParamType::VarName, "", true, "variable to compare"), op,
+                param("VALUE", ParamType::Text, "", true, "a number or $var")};
+    e.factory = condition(compare_var);
+    registry.add_transition(std::move(e));
+  }
+}
+
+}  // namespace manobra::mission

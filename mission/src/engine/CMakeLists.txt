@@ -1,0 +1,1 @@
+# The engine: mission runs, clocks, worker pool, trace.

@@ -1,0 +1,1 @@
+# The mission language: lexer, parser, builder, loader, diagnostics, values, registry.

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs everything manobra needs to build, test and benchmark on Debian 12.
+# Idempotent: packages already present are left as they are. Run as root.
+set -euo pipefail
+
+packages=(
+  # toolchain
+  build-essential cmake ninja-build pkg-config git
+  # planning: OMPL, plus the Boost libraries Debian's libompl-dev links but does not pull in
+  libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
+  libboost-program-options-dev
+  # world: OctoMap, its distance transform, FCL, Eigen
+  liboctomap-dev libdynamicedt3d-dev libfcl-dev libeigen3-dev libccd-dev
+  # libraries: CLI, JSON, formatting, YAML specs, SQLite (bench database)
+  libcli11-dev nlohmann-json3-dev libfmt-dev libyaml-cpp-dev libsqlite3-dev libexpected-dev
+  # tests and benchmarks
+  libgtest-dev libgmock-dev libbenchmark-dev
+  # pictures: SVG rendering of mission graphs
+  graphviz
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if ((${#missing[@]})); then
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y --no-install-recommends "${missing[@]}"
+fi
