@@ -1,1 +1,2 @@
-# tests for mission
+add_subdirectory(lang)
+add_subdirectory(engine)
