@@ -1,1 +1,11 @@
-# The engine: mission runs, clocks, worker pool, trace.
+# The engine: mission runs, clocks, worker pool, trace, plugins.
+target_sources(manobra_mission PRIVATE
+  check.cpp
+  clock.cpp
+  context.cpp
+  plugin.cpp
+  run.cpp
+  trace.cpp
+  workers.cpp
+)
+target_link_libraries(manobra_mission PUBLIC ${CMAKE_DL_LIBS})

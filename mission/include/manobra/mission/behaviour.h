@@ -9,8 +9,11 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <stop_token>
 #include <string>
 #include <string_view>
+#include <variant>
+#include <vector>
 
 #include "manobra/mission/value.h"
 
@@ -25,13 +28,28 @@ enum class ActionStatus { Running, Succeeded, Failed };
 /// Outcome of a variable write.
 enum class SetStatus { Ok, UnknownVariable, OutOfRange };
 
-/// Handle to work running on the engine's worker pool.
+/// An extra key of a trace event (e.g. a planner's path length). Written as a JSON scalar.
+struct EventField {
+  std::string key;
+  std::variant<std::int64_t, double, bool, std::string> value;
+};
+
+enum class JobState { Pending, Done, Failed };
+
+/// Handle to work running on the engine's worker pool. Read it on the engine thread only.
 class Job {
  public:
   virtual ~Job() = default;
   /// True once the work has finished and its effects may be read on the engine thread.
-  /// In simulated time this is decided by the virtual clock, so runs are deterministic.
+  /// In simulated time this is decided by the virtual clock, so runs are deterministic: the
+  /// result becomes visible at the first engine step at or after submit time + cost hint.
   virtual bool ready() const = 0;
+  /// Pending until ready(); then Done, or Failed when the work threw.
+  virtual JobState state() const = 0;
+  /// The exception's message when Failed; empty otherwise.
+  virtual std::string error() const = 0;
+  /// Asks stoppable work to finish early (its std::stop_token reports it). Never blocks.
+  virtual void request_stop() = 0;
 };
 
 /// What the engine offers to the actions and transitions of one mission run.
@@ -39,10 +57,10 @@ class Context {
  public:
   virtual ~Context() = default;
 
-  virtual Micros now() const = 0;                ///< mission time
-  virtual Micros time_in_maneuver() const = 0;   ///< since the current maneuver was entered
-  virtual Micros step_period() const = 0;        ///< the engine's step
-  virtual std::uint64_t seed() const = 0;        ///< the run's seed (for deterministic RNGs)
+  virtual Micros now() const = 0;                      ///< mission time
+  virtual Micros time_in_maneuver() const = 0;         ///< since the current maneuver was entered
+  virtual Micros step_period() const = 0;              ///< the engine's step
+  virtual std::uint64_t seed() const = 0;              ///< the run's seed (for deterministic RNGs)
   virtual std::string_view maneuver_path() const = 0;  ///< e.g. "survey/leg1"
 
   // Parameters of the calling action/transition, resolved now ($var reads the current value).
@@ -62,12 +80,19 @@ class Context {
   /// For an action holding sub-maneuvers: the list has reached END.
   virtual bool sub_maneuvers_ended() const = 0;
 
-  /// Adds an event with a message to the trace.
+  /// Adds an event with a message to the trace (sequence, maneuver, action/transition filled in).
   virtual void note(std::string_view event, std::string_view message) = 0;
+  /// Same, with extra keys written after the standard ones.
+  virtual void emit(std::string_view event, std::string_view message,
+                    std::vector<EventField> fields) = 0;
 
   /// Runs heavy work on the worker pool; the engine keeps stepping and checking transitions.
-  /// `cost_hint` is the virtual duration the job takes in simulated time.
+  /// `cost_hint` is the virtual duration the job takes in simulated time. The work must touch
+  /// only what it captured (own it through shared_ptr): it may outlive the action that submitted
+  /// it, and is asked to stop (stoppable form) when its action is halted or the run ends.
   virtual std::shared_ptr<Job> submit(std::function<void()> work, Micros cost_hint) = 0;
+  virtual std::shared_ptr<Job> submit_stoppable(std::function<void(std::stop_token)> work,
+                                                Micros cost_hint) = 0;
 
   /// Run-scoped services set up by whoever binds the mission (e.g. planning's world binding).
   /// Returns nullptr when the service was not provided.

@@ -1,0 +1,63 @@
+// Clocks: how mission time relates to wall time. The engine asks the clock to wait until the next
+// instant it has work for; semantics are identical for both clocks.
+//
+// Thread-safety contract: wait_until and elapsed_wall are called from the engine thread;
+// interrupt() may be called from any thread.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+
+#include "manobra/mission/behaviour.h"
+
+namespace manobra::mission {
+
+class Clock {
+ public:
+  virtual ~Clock() = default;
+  /// True for virtual time: asynchronous work is joined at fixed virtual times (deterministic).
+  virtual bool simulated() const = 0;
+  /// Mission time 0 is now.
+  virtual void start() = 0;
+  /// Returns once mission time `t` has come, or early when interrupted (returns false then).
+  virtual bool wait_until(Micros t) = 0;
+  /// Wakes a pending wait_until; later waits return false at once.
+  virtual void interrupt() = 0;
+  /// Wall time since start(), in microseconds.
+  Micros elapsed_wall() const;
+
+ protected:
+  std::chrono::steady_clock::time_point wall_start_ = std::chrono::steady_clock::now();
+};
+
+/// Virtual time advancing as fast as the CPU allows.
+class SimulatedClock final : public Clock {
+ public:
+  bool simulated() const override { return true; }
+  void start() override { wall_start_ = std::chrono::steady_clock::now(); }
+  bool wait_until(Micros) override { return !interrupted_.load(std::memory_order_relaxed); }
+  void interrupt() override { interrupted_.store(true, std::memory_order_relaxed); }
+
+ private:
+  std::atomic<bool> interrupted_{false};
+};
+
+/// Wall time: the engine sleeps until the next due step or check. If it falls behind it runs the
+/// missed instants back to back (none is skipped), so the trace is the same as in simulated time
+/// for missions whose actions do not depend on wall time.
+class RealTimeClock final : public Clock {
+ public:
+  bool simulated() const override { return false; }
+  void start() override { wall_start_ = std::chrono::steady_clock::now(); }
+  bool wait_until(Micros t) override;
+  void interrupt() override;
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  bool interrupted_ = false;
+};
+
+}  // namespace manobra::mission

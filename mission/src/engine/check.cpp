@@ -1,0 +1,170 @@
+// MissionRun: checking transitions, Execute functions, firing jumps; the public MissionRun API.
+#include <exception>
+#include <string>
+
+#include "run_impl.h"
+
+namespace manobra::mission {
+
+namespace {
+
+std::string exception_message() {
+  try {
+    throw;
+  } catch (const std::exception& e) {
+    return e.what();
+  } catch (...) {
+    return "unknown exception";
+  }
+}
+
+}  // namespace
+
+bool detail::Engine::test(Index ti) {
+  auto& ts = tr_[ti];
+  ++result.transition_checks;
+  if (!ts.obj) return false;
+  try {
+    return ts.obj->test(ctx_);
+  } catch (...) {
+    error(ctx_.maneuver(), "transition " + m_.transitions[ti].name +
+                               " threw (counts as false): " + exception_message());
+    return false;
+  }
+}
+
+void detail::Engine::execute(Index ti, bool test_result) {
+  const auto& tn = m_.transitions[ti];
+  const bool run = (tn.exec == ExecMode::WhenTrue && test_result) ||
+                   (tn.exec == ExecMode::WhenFalse && !test_result);
+  if (!run || !tn.execute) return;
+  if (!sinks.empty()) {
+    auto e = event("exec", tn.maneuver);
+    e.transition = tn.name;
+    e.status = test_result ? "true" : "false";
+    emit(std::move(e));
+  }
+  try {
+    tn.execute(ctx_);
+  } catch (...) {
+    ctx_.at_transition(tn.maneuver, ti);
+    error(tn.maneuver, "execute function of " + tn.name + " threw: " + exception_message());
+  }
+}
+
+Index detail::Engine::check_maneuver(Index mi, bool is_step) {
+  const auto& mm = m_.maneuvers[mi];
+  for (Index ti : mm.transitions) {
+    const auto& tn = m_.transitions[ti];
+    bool due = is_step;
+    if (tn.period) {
+      auto& next_due = tr_[ti].next_due;
+      due = next_due <= now_;
+      if (due)
+        while (next_due <= now_) next_due += *tn.period;
+      if (next_due < min_due_) min_due_ = next_due;
+    }
+    if (!due) continue;
+    ctx_.at_transition(mi, ti);
+    const bool ok = test(ti);
+    if (tn.exec != ExecMode::Never) execute(ti, ok);
+    if (ok && tn.jump.kind != Jump::Kind::None) return fire(ti);
+  }
+  for (Index ai : mm.actions) {
+    const Index sub = act_[ai].active_sub;
+    if (sub == kNone) continue;
+    const Index changed = check_maneuver(sub, is_step);
+    if (changed == kNone || changed == ai) continue;
+    return changed;
+  }
+  return kNone;
+}
+
+Index detail::Engine::fire(Index ti) {
+  const auto& tn = m_.transitions[ti];
+  const Index from = tn.maneuver;
+  const auto& fm = m_.maneuvers[from];
+  if (!sinks.empty()) {
+    auto e = event("transition", from);
+    e.transition = tn.name;
+    switch (tn.jump.kind) {
+      case Jump::Kind::Maneuver:
+        e.target = m_.maneuvers[tn.jump.maneuver].path;
+        break;
+      case Jump::Kind::End:
+        e.target = "END";
+        break;
+      default:
+        e.target = "ABORT";
+        break;
+    }
+    emit(std::move(e));
+  }
+  if (tn.jump.kind == Jump::Kind::Abort) {
+    finish(RunOutcome::Aborted, "ABORT by " + tn.name + " in " + fm.path);
+    return detail::kAbortAll;
+  }
+  // The list the jump acts on: the target's (same or enclosing list), or this one for END.
+  const Index list = tn.jump.kind == Jump::Kind::Maneuver
+                         ? m_.maneuvers[tn.jump.maneuver].parent_action
+                         : fm.parent_action;
+  const Index seq = fm.sequence;
+  Index& active = list == kNone ? seq_active_[seq] : act_[list].active_sub;
+  const Index left = active;
+  active = kNone;
+  if (left != kNone) leave(left);
+  if (tn.jump.kind == Jump::Kind::Maneuver) {
+    active = tn.jump.maneuver;
+    enter(active);
+  } else if (list != kNone) {
+    act_[list].sub_ended = true;
+    end_action(list, ActionStatus::Succeeded);
+  }
+  return list == kNone ? detail::kTopList : list;
+}
+
+MissionRun::MissionRun(const MissionModel& model, RunOptions options)
+    : impl_(std::make_unique<detail::Engine>(model, std::move(options))) {}
+
+MissionRun::~MissionRun() = default;
+
+void MissionRun::add_sink(EventSink& sink) {
+  impl_->sinks.push_back(&sink);
+}
+
+RunResult MissionRun::run() {
+  start();
+  while (step_once() == StepStatus::Running) {
+  }
+  return result();
+}
+
+void MissionRun::start() {
+  impl_->start();
+}
+StepStatus MissionRun::step_once() {
+  return impl_->step_once();
+}
+bool MissionRun::finished() const {
+  return impl_->finished;
+}
+Micros MissionRun::now() const {
+  return impl_->now();
+}
+
+void MissionRun::request_stop() {
+  impl_->stop_requested.store(true);
+  if (impl_->options().clock) impl_->options().clock->interrupt();
+}
+
+RunResult MissionRun::result() const {
+  return impl_->result;
+}
+
+std::optional<Scalar> MissionRun::variable(std::string_view name) const {
+  const auto i = impl_->find_variable(name);
+  if (!i) return std::nullopt;
+  return impl_->value(*i);
+}
+
+}  // namespace manobra::mission

@@ -1,0 +1,419 @@
+// MissionRun: lifecycle, entering and leaving maneuvers, stepping actions, events.
+#include <algorithm>
+#include <exception>
+#include <limits>
+#include <utility>
+
+#include "run_impl.h"
+
+namespace manobra::mission {
+
+using detail::ActState;
+
+std::string_view outcome_name(RunOutcome r) {
+  switch (r) {
+    case RunOutcome::Completed:
+      return "completed";
+    case RunOutcome::Aborted:
+      return "aborted";
+    case RunOutcome::Timeout:
+      return "timeout";
+    case RunOutcome::Failed:
+      return "failed";
+  }
+  return "failed";
+}
+
+namespace {
+
+constexpr Micros kNever = std::numeric_limits<Micros>::max();
+
+std::string_view status_name(ActionStatus s) {
+  switch (s) {
+    case ActionStatus::Running:
+      return "running";
+    case ActionStatus::Succeeded:
+      return "succeeded";
+    case ActionStatus::Failed:
+      return "failed";
+  }
+  return "failed";
+}
+
+std::string current_exception_message() {
+  try {
+    throw;
+  } catch (const std::exception& e) {
+    return e.what();
+  } catch (...) {
+    return "unknown exception";
+  }
+}
+
+}  // namespace
+
+detail::Engine::Engine(const MissionModel& model, RunOptions options)
+    : m_(model),
+      opt_(std::move(options)),
+      clock_(opt_.clock ? opt_.clock : &own_clock_),
+      ctx_(*this),
+      man_(model.maneuvers.size()),
+      act_(model.actions.size()),
+      tr_(model.transitions.size()),
+      seq_active_(model.sequences.size(), kNone) {
+  if (opt_.step <= 0) opt_.step = 10'000;
+  vars_.reserve(model.variables.size());
+  for (const auto& v : model.variables) vars_.push_back(v.initial);
+}
+
+detail::Engine::~Engine() {
+  for (auto& job : pending_) job->request_stop();
+  // own_pool_ joins its threads when destroyed; jobs hold only what they captured.
+}
+
+std::optional<Index> detail::Engine::find_variable(std::string_view name) const {
+  for (Index i = 0; i < m_.variables.size(); ++i)
+    if (m_.variables[i].name == name) return i;
+  return std::nullopt;
+}
+
+Event detail::Engine::event(std::string_view kind, Index maneuver) const {
+  Event e;
+  e.t = now_;
+  e.event = std::string(kind);
+  if (maneuver != kNone) {
+    const auto& mm = m_.maneuvers[maneuver];
+    if (mm.sequence < m_.sequences.size()) e.sequence = m_.sequences[mm.sequence].name;
+    e.maneuver = mm.path;
+  }
+  return e;
+}
+
+void detail::Engine::emit(Event&& e) {
+  if (e.event == "error") ++result.errors;
+  for (auto* sink : sinks) sink->on_event(e);
+}
+
+void detail::Engine::error(Index maneuver, std::string message) {
+  ++result.errors;
+  if (sinks.empty()) return;
+  auto e = event("error", maneuver);
+  if (ctx_.action() != kNone) e.action = m_.actions[ctx_.action()].name;
+  if (ctx_.transition() != kNone) e.transition = m_.transitions[ctx_.transition()].name;
+  e.message = std::move(message);
+  for (auto* sink : sinks) sink->on_event(e);
+}
+
+void detail::Engine::note(std::string_view kind, std::string_view message,
+                          std::vector<EventField> fields) {
+  if (kind == "error") ++result.errors;
+  if (sinks.empty()) return;
+  auto e = event(kind, ctx_.maneuver());
+  if (ctx_.action() != kNone) e.action = m_.actions[ctx_.action()].name;
+  if (ctx_.transition() != kNone) e.transition = m_.transitions[ctx_.transition()].name;
+  e.message = std::string(message);
+  e.fields = std::move(fields);
+  for (auto* sink : sinks) sink->on_event(e);
+}
+
+SetStatus detail::Engine::set_variable(std::string_view name, const Scalar& value) {
+  const auto index = find_variable(name);
+  if (!index) return SetStatus::UnknownVariable;
+  const auto& var = m_.variables[*index];
+  const auto fitted = fit_to_type(var.type, value);
+  if (!fitted) {
+    ++result.errors;
+    if (!sinks.empty()) {
+      auto e = event("error", ctx_.maneuver());
+      if (ctx_.action() != kNone) e.action = m_.actions[ctx_.action()].name;
+      if (ctx_.transition() != kNone) e.transition = m_.transitions[ctx_.transition()].name;
+      e.var = var.name;
+      e.value = scalar_to_string(value);
+      e.message = "<AV> " + scalar_to_string(value) + " is out of the range of " + var.name + " (" +
+                  std::string(var_type_name(var.type)) + "); the variable keeps " +
+                  scalar_to_string(vars_[*index]);
+      for (auto* sink : sinks) sink->on_event(e);
+    }
+    return SetStatus::OutOfRange;
+  }
+  vars_[*index] = *fitted;
+  if (!sinks.empty()) {
+    auto e = event("var_set", ctx_.maneuver());
+    if (ctx_.action() != kNone) e.action = m_.actions[ctx_.action()].name;
+    if (ctx_.transition() != kNone) e.transition = m_.transitions[ctx_.transition()].name;
+    e.var = var.name;
+    e.value = scalar_to_string(*fitted);
+    for (auto* sink : sinks) sink->on_event(e);
+  }
+  return SetStatus::Ok;
+}
+
+std::shared_ptr<Job> detail::Engine::submit(std::function<void(std::stop_token)> work,
+                                            Micros cost_hint) {
+  const Micros step = opt_.step;
+  const Micros ready_at = now_ + std::max<Micros>(cost_hint, 1);
+  const Micros visible_at = (ready_at + step - 1) / step * step;
+  auto job = std::make_shared<detail::JobImpl>(visible_at);
+  WorkerPool* pool = opt_.workers;
+  if (!pool) {
+    if (!own_pool_) own_pool_ = std::make_unique<WorkerPool>(std::max(1u, opt_.worker_threads));
+    pool = own_pool_.get();
+  }
+  WorkerPool::Task task;
+  task.run = [job, work = std::move(work)] {
+    try {
+      work(job->token());
+      job->finish(false, {});
+    } catch (...) {
+      job->finish(true, current_exception_message());
+    }
+  };
+  task.on_drop = [job] { job->finish(true, "the worker pool shut down before the job ran"); };
+  pool->post(std::move(task));
+  pending_.push_back(job);
+  if (ctx_.action() != kNone) act_[ctx_.action()].jobs.push_back(job);
+  return job;
+}
+
+void detail::Engine::publish_jobs() {
+  if (pending_.empty()) return;
+  const bool simulated = clock_->simulated();
+  std::erase_if(pending_, [&](const std::shared_ptr<detail::JobImpl>& job) {
+    if (simulated) return job->visible_at() <= now_ && job->publish(true);
+    return job->publish(false);
+  });
+}
+
+void detail::Engine::stop_jobs(ActState& a) {
+  for (auto& job : a.jobs) job->request_stop();
+  a.jobs.clear();
+}
+
+void detail::Engine::start() {
+  if (started) return;
+  started = true;
+  clock_->start();
+  now_ = 0;
+  min_due_ = kNever;
+  if (!sinks.empty()) {
+    auto e = event("mission_start", kNone);
+    e.message = m_.source;
+    e.fields.push_back({"step", static_cast<double>(opt_.step) / kMicrosPerSecond});
+    e.fields.push_back({"seed", static_cast<std::int64_t>(opt_.seed)});
+    e.fields.push_back({"sequences", static_cast<std::int64_t>(m_.sequences.size())});
+    emit(std::move(e));
+  }
+  for (Index s = 0; s < m_.sequences.size(); ++s) {
+    const Index init = m_.sequences[s].init;
+    if (init >= m_.maneuvers.size()) continue;
+    seq_active_[s] = init;
+    enter(init);
+  }
+  if (std::all_of(seq_active_.begin(), seq_active_.end(), [](Index i) { return i == kNone; }))
+    finish(RunOutcome::Completed, "every sequence reached END");
+}
+
+void detail::Engine::enter(Index mi) {
+  const auto& mm = m_.maneuvers[mi];
+  auto& ms = man_[mi];
+  ms.active = true;
+  ms.entered_at = now_;
+  if (!ms.visited) {
+    ms.visited = true;
+    result.visited.push_back(mm.path);
+  }
+  if (!sinks.empty()) emit(event("maneuver_enter", mi));
+  for (Index ti : mm.transitions) {
+    const auto& tn = m_.transitions[ti];
+    auto& ts = tr_[ti];
+    ctx_.at_transition(mi, ti);
+    try {
+      ts.obj = tn.factory ? tn.factory() : nullptr;
+      if (!ts.obj)
+        error(mi, "transition " + tn.name + ": its factory made no test; it counts as false");
+    } catch (...) {
+      ts.obj.reset();
+      error(mi, "transition " + tn.name + " could not be created: " + current_exception_message());
+    }
+    if (tn.period) {
+      ts.next_due = now_ + *tn.period;
+      min_due_ = std::min(min_due_, ts.next_due);
+    }
+  }
+  active_transitions_ += static_cast<std::int64_t>(mm.transitions.size());
+  for (Index ai : mm.actions) start_action(mi, ai);
+}
+
+void detail::Engine::start_action(Index mi, Index ai) {
+  const auto& an = m_.actions[ai];
+  auto& as = act_[ai];
+  as.status = ActionStatus::Running;
+  as.running = true;
+  as.sub_ended = false;
+  as.active_sub = kNone;
+  ++running_actions_;
+  if (!sinks.empty()) {
+    auto e = event("action_start", mi);
+    e.action = an.name;
+    emit(std::move(e));
+  }
+  ctx_.at_action(mi, ai);
+  try {
+    as.obj = an.factory ? an.factory() : nullptr;
+    if (!as.obj) throw std::runtime_error("its factory made no action");
+    as.obj->start(ctx_);
+  } catch (...) {
+    ctx_.at_action(mi, ai);
+    error(mi, "action " + an.name + " failed to start: " + current_exception_message());
+    end_action(ai, ActionStatus::Failed);
+    return;
+  }
+  if (an.sub_maneuvers.empty()) {
+    as.sub_ended = true;  // no list: nothing to wait for
+    return;
+  }
+  const Index pos = an.init < an.sub_maneuvers.size() ? an.init : 0;
+  as.active_sub = an.sub_maneuvers[pos];
+  enter(as.active_sub);
+}
+
+void detail::Engine::end_action(Index ai, ActionStatus status) {
+  auto& as = act_[ai];
+  if (!as.running) return;
+  if (as.active_sub != kNone) {
+    const Index sub = as.active_sub;
+    as.active_sub = kNone;
+    leave(sub);
+  }
+  as.running = false;
+  as.status = status;
+  --running_actions_;
+  stop_jobs(as);
+  if (!sinks.empty()) {
+    auto e = event("action_end", m_.actions[ai].maneuver);
+    e.action = m_.actions[ai].name;
+    e.status = std::string(status_name(status));
+    emit(std::move(e));
+  }
+}
+
+void detail::Engine::halt_action(Index ai) {
+  auto& as = act_[ai];
+  const Index mi = m_.actions[ai].maneuver;
+  ctx_.at_action(mi, ai);
+  try {
+    if (as.obj) as.obj->halt(ctx_);
+  } catch (...) {
+    error(mi,
+          "action " + m_.actions[ai].name + " threw while halted: " + current_exception_message());
+  }
+  as.running = false;
+  --running_actions_;
+  stop_jobs(as);
+  if (!sinks.empty()) {
+    auto e = event("action_halt", mi);
+    e.action = m_.actions[ai].name;
+    emit(std::move(e));
+  }
+}
+
+void detail::Engine::leave(Index mi) {
+  const auto& mm = m_.maneuvers[mi];
+  for (Index ai : mm.actions) {
+    auto& as = act_[ai];
+    if (as.active_sub != kNone) {
+      const Index sub = as.active_sub;
+      as.active_sub = kNone;
+      leave(sub);
+    }
+  }
+  for (Index ai : mm.actions)
+    if (act_[ai].running) halt_action(ai);
+  if (!sinks.empty()) emit(event("maneuver_exit", mi));
+  man_[mi].active = false;
+  active_transitions_ -= static_cast<std::int64_t>(mm.transitions.size());
+  for (Index ai : mm.actions) act_[ai].obj.reset();
+  for (Index ti : mm.transitions) tr_[ti].obj.reset();
+}
+
+void detail::Engine::step_maneuver(Index mi) {
+  for (Index ai : m_.maneuvers[mi].actions) {
+    auto& as = act_[ai];
+    if (as.running) {
+      ctx_.at_action(mi, ai);
+      ActionStatus st;
+      ++result.action_steps;
+      try {
+        st = as.obj->step(ctx_);
+      } catch (...) {
+        error(mi, "action " + m_.actions[ai].name + " threw: " + current_exception_message());
+        st = ActionStatus::Failed;
+      }
+      if (st != ActionStatus::Running) end_action(ai, st);
+    }
+    if (as.active_sub != kNone) step_maneuver(as.active_sub);
+  }
+}
+
+Micros detail::Engine::next_instant() const {
+  const Micros grid = (now_ / opt_.step + 1) * opt_.step;
+  return std::min(grid, min_due_);
+}
+
+StepStatus detail::Engine::step_once() {
+  if (!started) start();
+  if (finished) return StepStatus::Finished;
+  const Micros next = next_instant();
+  if (opt_.until && next > *opt_.until) {
+    if (clock_->wait_until(*opt_.until)) {
+      now_ = std::max(now_, *opt_.until);
+      finish(RunOutcome::Timeout, "the time limit came first");
+      return StepStatus::Finished;
+    }
+  }
+  if (!clock_->wait_until(next) || stop_requested.load()) {
+    finish(RunOutcome::Aborted, "stop requested");
+    return StepStatus::Finished;
+  }
+  now_ = next;
+  ++result.instants;
+  publish_jobs();
+  const bool is_step = now_ % opt_.step == 0;
+  if (is_step)
+    for (Index s = 0; s < seq_active_.size(); ++s)
+      if (seq_active_[s] != kNone) step_maneuver(seq_active_[s]);
+  min_due_ = kNever;
+  for (Index s = 0; s < seq_active_.size() && !finished; ++s)
+    if (seq_active_[s] != kNone) check_maneuver(seq_active_[s], is_step);
+  if (finished) return StepStatus::Finished;
+  if (std::all_of(seq_active_.begin(), seq_active_.end(), [](Index i) { return i == kNone; })) {
+    finish(RunOutcome::Completed, "every sequence reached END");
+  } else if (running_actions_ == 0 && active_transitions_ == 0) {
+    finish(RunOutcome::Failed, "no action is running and no transition can leave the maneuvers");
+  }
+  return finished ? StepStatus::Finished : StepStatus::Running;
+}
+
+void detail::Engine::finish(RunOutcome outcome, std::string message) {
+  if (finished) return;
+  for (Index s = 0; s < seq_active_.size(); ++s) {
+    if (seq_active_[s] == kNone) continue;
+    const Index top = seq_active_[s];
+    seq_active_[s] = kNone;
+    leave(top);
+  }
+  for (auto& job : pending_) job->request_stop();
+  finished = true;
+  result.outcome = outcome;
+  result.mission_time = now_;
+  result.wall_time = clock_->elapsed_wall();
+  result.message = message;
+  if (!sinks.empty()) {
+    auto e = event("mission_end", kNone);
+    e.result = std::string(outcome_name(outcome));
+    e.message = std::move(message);
+    emit(std::move(e));
+  }
+}
+
+}  // namespace manobra::mission

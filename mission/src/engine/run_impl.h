@@ -1,0 +1,160 @@
+// MissionRun's implementation: runtime state indexed like the model (each maneuver, action and
+// transition of the model is active at most once at a time, so its state lives in a flat array).
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "jobs.h"
+#include "manobra/mission/engine.h"
+
+namespace manobra::mission {
+
+namespace detail {
+
+class Engine;
+
+constexpr Index kTopList = kNone - 1;   ///< check result: a top-level list changed
+constexpr Index kAbortAll = kNone - 2;  ///< check result: the mission aborted
+
+/// The one Context of a run; the engine points it at the caller before each call.
+class RunContext final : public Context {
+ public:
+  explicit RunContext(Engine& run) : run_(run) {}
+  void at_action(Index maneuver, Index action) {
+    maneuver_ = maneuver;
+    action_ = action;
+    transition_ = kNone;
+  }
+  void at_transition(Index maneuver, Index transition) {
+    maneuver_ = maneuver;
+    action_ = kNone;
+    transition_ = transition;
+  }
+  Index maneuver() const { return maneuver_; }
+  Index action() const { return action_; }
+  Index transition() const { return transition_; }
+
+  Micros now() const override;
+  Micros time_in_maneuver() const override;
+  Micros step_period() const override;
+  std::uint64_t seed() const override;
+  std::string_view maneuver_path() const override;
+  bool has_param(std::string_view name) const override;
+  std::optional<std::string> param_text(std::string_view name) const override;
+  std::optional<double> param_number(std::string_view name) const override;
+  std::optional<Scalar> variable(std::string_view name) const override;
+  SetStatus set_variable(std::string_view name, const Scalar& value) override;
+  std::optional<ActionStatus> action_status(std::string_view action) const override;
+  bool all_actions_finished() const override;
+  bool any_action_failed() const override;
+  bool sub_maneuvers_ended() const override;
+  void note(std::string_view event, std::string_view message) override;
+  void emit(std::string_view event, std::string_view message,
+            std::vector<EventField> fields) override;
+  std::shared_ptr<Job> submit(std::function<void()> work, Micros cost_hint) override;
+  std::shared_ptr<Job> submit_stoppable(std::function<void(std::stop_token)> work,
+                                        Micros cost_hint) override;
+
+ protected:
+  void* service_by_name(std::string_view name) const override;
+
+ private:
+  const ParamBinding* binding(std::string_view name) const;
+  Engine& run_;
+  Index maneuver_ = kNone;
+  Index action_ = kNone;
+  Index transition_ = kNone;
+};
+
+struct ManState {
+  Micros entered_at = 0;
+  bool active = false;
+  bool visited = false;
+};
+
+struct ActState {
+  std::unique_ptr<Action> obj;
+  ActionStatus status = ActionStatus::Running;
+  bool running = false;
+  bool sub_ended = false;
+  Index active_sub = kNone;  ///< the active maneuver of its sub-maneuver list
+  std::vector<std::shared_ptr<JobImpl>> jobs;
+};
+
+struct TrState {
+  std::unique_ptr<Condition> obj;
+  Micros next_due = 0;
+};
+
+class Engine {
+ public:
+  Engine(const MissionModel& model, RunOptions options);
+  ~Engine();
+
+  void start();
+  StepStatus step_once();
+  void finish(RunOutcome outcome, std::string message);
+
+  // Used by RunContext.
+  const MissionModel& model() const { return m_; }
+  const RunOptions& options() const { return opt_; }
+  Micros now() const { return now_; }
+  Micros entered_at(Index maneuver) const { return man_[maneuver].entered_at; }
+  const ActState& action_state(Index a) const { return act_[a]; }
+  const Scalar& value(Index variable) const { return vars_[variable]; }
+  std::optional<Index> find_variable(std::string_view name) const;
+  SetStatus set_variable(std::string_view name, const Scalar& value);
+  void note(std::string_view event, std::string_view message, std::vector<EventField> fields);
+  std::shared_ptr<Job> submit(std::function<void(std::stop_token)> work, Micros cost_hint);
+
+  std::vector<EventSink*> sinks;
+  std::atomic<bool> stop_requested{false};
+  RunResult result;
+  bool started = false;
+  bool finished = false;
+
+ private:
+  Event event(std::string_view kind, Index maneuver) const;
+  void emit(Event&& e);
+  void error(Index maneuver, std::string message);
+
+  void enter(Index maneuver);
+  void leave(Index maneuver);
+  void start_action(Index maneuver, Index action);
+  void end_action(Index action, ActionStatus status);
+  void halt_action(Index action);
+  void step_maneuver(Index maneuver);
+  Index check_maneuver(Index maneuver, bool is_step);
+  bool test(Index transition);
+  void execute(Index transition, bool test_result);
+  Index fire(Index transition);
+  void publish_jobs();
+  void stop_jobs(ActState& a);
+  Micros next_instant() const;
+
+  const MissionModel& m_;
+  RunOptions opt_;
+  SimulatedClock own_clock_;
+  Clock* clock_ = nullptr;
+  std::unique_ptr<WorkerPool> own_pool_;
+  RunContext ctx_;
+
+  std::vector<ManState> man_;
+  std::vector<ActState> act_;
+  std::vector<TrState> tr_;
+  std::vector<Index> seq_active_;  ///< active top-level maneuver per sequence, kNone once ended
+  std::vector<Scalar> vars_;
+  std::vector<std::shared_ptr<JobImpl>> pending_;
+
+  Micros now_ = 0;
+  Micros min_due_ = 0;  ///< earliest due time of a timed transition (may be stale-early)
+  std::int64_t running_actions_ = 0;
+  std::int64_t active_transitions_ = 0;
+};
+
+}  // namespace detail
+}  // namespace manobra::mission

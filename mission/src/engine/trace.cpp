@@ -1,0 +1,141 @@
+// Trace formatting: JSON Lines and the terminal timeline.
+#include "manobra/mission/trace.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace manobra::mission {
+
+namespace {
+
+void append_json_string(std::string& out, std::string_view s) {
+  out.push_back('"');
+  for (const char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    switch (c) {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      default:
+        if (u < 0x20 || u == 0x7f)
+          out += fmt::format("\\u{:04x}", u);
+        else
+          out.push_back(c);
+    }
+  }
+  out.push_back('"');
+}
+
+void append_key(std::string& out, std::string_view key) {
+  out.push_back(',');
+  append_json_string(out, key);
+  out.push_back(':');
+}
+
+void append_field(std::string& out, std::string_view key, const std::string& value) {
+  if (value.empty()) return;
+  append_key(out, key);
+  append_json_string(out, value);
+}
+
+}  // namespace
+
+std::string format_seconds(Micros t) {
+  const bool negative = t < 0;
+  const auto magnitude =
+      negative ? -static_cast<unsigned long long>(t) : static_cast<unsigned long long>(t);
+  const auto whole = magnitude / 1'000'000ULL;
+  auto frac = magnitude % 1'000'000ULL;
+  std::string out = fmt::format("{}{}", negative ? "-" : "", whole);
+  if (frac == 0) return out;
+  std::string digits = fmt::format("{:06}", frac);
+  while (!digits.empty() && digits.back() == '0') digits.pop_back();
+  return out + "." + digits;
+}
+
+std::string to_json_line(const Event& e) {
+  std::string out = "{\"t\":";
+  out += format_seconds(e.t);
+  append_key(out, "event");
+  append_json_string(out, e.event);
+  append_field(out, "sequence", e.sequence);
+  append_field(out, "maneuver", e.maneuver);
+  append_field(out, "action", e.action);
+  append_field(out, "transition", e.transition);
+  append_field(out, "target", e.target);
+  append_field(out, "status", e.status);
+  append_field(out, "var", e.var);
+  append_field(out, "value", e.value);
+  append_field(out, "result", e.result);
+  append_field(out, "message", e.message);
+  for (const auto& f : e.fields) {
+    append_key(out, f.key);
+    std::visit(
+        [&](const auto& v) {
+          using T = std::decay_t<decltype(v)>;
+          if constexpr (std::is_same_v<T, std::string>) {
+            append_json_string(out, v);
+          } else if constexpr (std::is_same_v<T, bool>) {
+            out += v ? "true" : "false";
+          } else if constexpr (std::is_same_v<T, double>) {
+            out += std::isfinite(v) ? fmt::format("{}", v) : "null";
+          } else {
+            out += fmt::format("{}", v);
+          }
+        },
+        f.value);
+  }
+  out.push_back('}');
+  return out;
+}
+
+void JsonlSink::on_event(const Event& e) {
+  out_ << to_json_line(e) << '\n';
+  if (e.event == "mission_end") out_.flush();
+}
+
+void TimelineSink::on_event(const Event& e) {
+  const auto& k = e.event;
+  const std::string t = fmt::format("{:>10}", format_seconds(e.t));
+  const std::string seq = e.sequence.empty() ? std::string() : "[" + e.sequence + "] ";
+  std::string line;
+  if (k == "mission_start") {
+    line = fmt::format("{}  start {}", t, e.message);
+  } else if (k == "maneuver_enter") {
+    line = fmt::format("{}  {}enter {}", t, seq, e.maneuver);
+  } else if (k == "transition") {
+    line = fmt::format("{}  {}{} --{}--> {}", t, seq, e.maneuver, e.transition, e.target);
+  } else if (k == "exec") {
+    line = fmt::format("{}  {}{} exec {} (test {})", t, seq, e.maneuver, e.transition, e.status);
+  } else if (k == "error") {
+    line = fmt::format("{}  {}error in {}: {}", t, seq, e.maneuver, e.message);
+  } else if (k == "mission_end") {
+    line = fmt::format("{}  end: {} ({})", t, e.result, e.message);
+  } else if (verbose_) {
+    line = fmt::format(
+        "{}  {}{} {}{}{}{}{}", t, seq, k, e.maneuver, e.action.empty() ? "" : " " + e.action,
+        e.status.empty() ? "" : " " + e.status, e.var.empty() ? "" : " " + e.var + "=" + e.value,
+        e.message.empty() ? "" : ": " + e.message);
+  } else if (k == "var_set") {
+    line = fmt::format("{}  {}{} = {}", t, seq, e.var, e.value);
+  } else {
+    return;
+  }
+  out_ << line << '\n';
+  if (k == "mission_end") out_.flush();
+}
+
+}  // namespace manobra::mission
