@@ -1,1 +1,10 @@
 # world sources
+target_sources(manobra_world PRIVATE
+  collision.cpp
+  field.cpp
+  generators.cpp
+  map.cpp
+  octree_reader.cpp
+  vehicle.cpp
+  world.cpp)
+target_include_directories(manobra_world PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,143 @@
+// Collision checking of a vehicle against a map and dynamic obstacles.
+//
+// Ground truth is FCL's exact shape-vs-octree test. The fast path is a compact, truncated
+// Euclidean distance field over the map's voxels: clearly free and clearly occupied poses are
+// answered from it, only poses in the thin band between go to FCL. A pose the fast path calls
+// free is never one FCL calls in collision (tests/world/exactness_test.cpp).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <tl/expected.hpp>
+#include <vector>
+
+#include "manobra/world/map.h"
+#include "manobra/world/types.h"
+#include "manobra/world/vehicle.h"
+
+namespace manobra::world {
+
+enum class Validity { free, collision };
+
+/// Counts of what a check did; owned by the caller (one per thread), never shared.
+struct CheckCounters {
+  std::uint64_t checks = 0;         ///< poses checked
+  std::uint64_t fastFree = 0;       ///< answered free by the distance field
+  std::uint64_t fastCollision = 0;  ///< answered in collision by the distance field
+  std::uint64_t exact = 0;          ///< sent to FCL
+};
+
+struct SegmentResult {
+  Validity validity = Validity::free;
+  double lastFree = 1.0;  ///< fraction of the segment known free before the first collision
+  std::uint64_t poses = 0;
+};
+
+/// A dynamic obstacle: an axis-aligned box (centre, full size) or a sphere (centre, radius).
+struct Obstacle {
+  enum class Kind { box, sphere };
+  Kind kind = Kind::box;
+  Point center = Point::Zero();
+  Eigen::Vector3d size = Eigen::Vector3d::Ones();
+  double radius = 0.5;
+
+  static Obstacle box(const Point& c, const Eigen::Vector3d& s) { return {Kind::box, c, s, 0.0}; }
+  static Obstacle sphere(const Point& c, double r) {
+    return {Kind::sphere, c, Eigen::Vector3d::Zero(), r};
+  }
+};
+using ObstacleId = std::uint64_t;
+
+/// Memory and build figures of the distance field behind a checker.
+struct FieldStats {
+  Eigen::Vector3i cells = Eigen::Vector3i::Zero();
+  std::uint64_t blocks = 0;        ///< 8x8x8 blocks in the grid
+  std::uint64_t uniqueBlocks = 0;  ///< blocks with their own storage (uniform ones are shared)
+  std::uint64_t fieldBytes = 0;    ///< bytes of distance storage
+  std::uint64_t treeBytes = 0;     ///< bytes of the FCL-side octree (OctoMap's estimate)
+  double maxDistance = 0.0;        ///< distances beyond this read as this
+  double buildSeconds = 0.0;
+};
+
+/// An immutable view of the world for one vehicle. Cheap to copy (one shared pointer).
+/// Thread-safety: every member is const and may be called from any number of threads at once.
+class CollisionChecker {
+ public:
+  struct Snapshot;
+  CollisionChecker(std::shared_ptr<const Snapshot> snapshot, const Vehicle& vehicle);
+
+  /// Is the vehicle free at `pose`? Distance field first, FCL in the band.
+  Validity check(const Pose& pose, CheckCounters* counters = nullptr) const;
+  /// FCL only (the ground truth the fast path is measured against).
+  Validity checkExact(const Pose& pose, CheckCounters* counters = nullptr) const;
+  /// Is the straight motion from `a` to `b` free (position linear, orientation slerp)? Advances
+  /// by the field's clearance where it can; in the band it checks exactly every bandStep().
+  SegmentResult checkSegment(const Pose& a, const Pose& b, CheckCounters* counters = nullptr) const;
+  /// The same with FCL at every bandStep() along the whole motion (for comparison).
+  SegmentResult checkSegmentExact(const Pose& a, const Pose& b,
+                                  CheckCounters* counters = nullptr) const;
+
+  /// Lower bound of the distance from `p` to the nearest obstacle (unknown space counts as an
+  /// obstacle when the policy says so), at most fieldStats().maxDistance; 0 inside an obstacle.
+  double distance(const Point& p) const;
+  /// distance(pose.position) minus the collision shape's bounding radius (may be negative).
+  double clearance(const Pose& pose) const;
+  /// First voxel along the ray that is occupied for this checker (map, policy and obstacles).
+  RayHit castRay(const Point& origin, const Eigen::Vector3d& direction, double maxRange) const;
+  /// Occupancy with the policy and the dynamic obstacles applied (never `unknown`).
+  Occupancy occupancy(const Point& p) const;
+
+  const Vehicle& vehicle() const { return vehicle_; }
+  const Shape& shape() const { return shape_; }
+  UnknownSpace unknownSpace() const;
+  Aabb bounds() const;  ///< the grid the field covers (the map's bounds, voxel aligned)
+  double resolution() const;
+  double bandStep() const { return bandStep_; }
+  FieldStats fieldStats() const;
+  std::size_t obstacleCount() const;
+
+ private:
+  bool fastLookup(const Point& p, int& value) const;
+  Validity exactAt(const Pose& pose) const;
+
+  std::shared_ptr<const Snapshot> snap_;
+  Vehicle vehicle_;
+  Shape shape_;
+  double radius_ = 0.0;  ///< bounding radius of shape_
+  int freeAbove_ = 0;    ///< field values above this are clearly free
+  double bandStep_ = 0.0;
+  std::shared_ptr<const void> fclShape_;  ///< fcl::CollisionGeometry, kept opaque
+};
+
+struct WorldOptions {
+  double maxDistance = 0.0;  ///< field truncation in m; 0 chooses max(2 m, 3 x bounding radius)
+};
+
+/// The owner of a map's collision state for one vehicle and its dynamic obstacles.
+/// Consistency: each update builds a new immutable snapshot that shares every unchanged part
+/// (copy-on-write 8x8x8 blocks) and publishes it with one pointer swap. checker() returns the
+/// current snapshot; a planner holding it sees one consistent world for as long as it keeps it.
+/// Thread-safety: all members may be called from any thread; updates are serialised.
+class World {
+ public:
+  static tl::expected<World, std::string> create(std::shared_ptr<const Map> map,
+                                                 const Vehicle& vehicle, WorldOptions options = {});
+  ~World();
+  World(World&&) noexcept;
+  World& operator=(World&&) noexcept;
+
+  CollisionChecker checker() const;
+  /// Adds an obstacle (it must lie inside the map's bounds); the field is updated around it.
+  tl::expected<ObstacleId, std::string> addObstacle(const Obstacle& obstacle);
+  tl::expected<void, std::string> removeObstacle(ObstacleId id);
+
+  struct State;
+
+ private:
+  explicit World(std::unique_ptr<State> state);
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace manobra::world

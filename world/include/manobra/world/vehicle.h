@@ -1,0 +1,67 @@
+// The vehicle as collision checking and planning see it: a shape, limits and a safety margin.
+#pragma once
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <tl/expected.hpp>
+
+#include "manobra/world/types.h"
+
+namespace manobra::world {
+
+enum class VehicleKind { multirotor, auv, fixed_wing, ground };
+enum class ShapeType { sphere, box, cylinder, capsule };
+
+/// A collision shape in the body frame, centred on the vehicle's position. Cylinders and
+/// capsules lie along the body x axis (forward) unless `vertical` is set (body z).
+struct Shape {
+  ShapeType type = ShapeType::sphere;
+  double radius = 0.5;                                    ///< sphere, cylinder, capsule
+  double length = 0.0;                                    ///< cylinder, capsule (segment part)
+  Eigen::Vector3d size = Eigen::Vector3d::Constant(1.0);  ///< box: full extents x, y, z
+  bool vertical = false;
+
+  /// Radius of the smallest ball about the centre that holds the shape at any orientation.
+  double boundingRadius() const;
+  /// The shape grown by `margin` on every side (a superset of the Minkowski sum with a ball).
+  Shape inflated(double margin) const;
+};
+
+struct Vehicle {
+  std::string name;
+  VehicleKind kind = VehicleKind::multirotor;
+  Shape shape;
+  double maxSpeed = 2.0;       ///< m/s
+  double climbRate = 1.0;      ///< m/s upwards
+  double diveRate = 1.0;       ///< m/s downwards
+  double minTurnRadius = 0.0;  ///< m; 0 turns on the spot
+  double safetyMargin = 0.1;   ///< m added around the shape for every check
+  UnknownSpace unknown = UnknownSpace::occupied;
+
+  /// The shape collision checks use: `shape` inflated by `safetyMargin`.
+  Shape collisionShape() const { return shape.inflated(safetyMargin); }
+  /// Documented defaults per kind (docs/world.md).
+  static Vehicle defaults(VehicleKind kind);
+};
+
+std::string_view toString(VehicleKind kind);
+std::string_view toString(ShapeType type);
+std::optional<VehicleKind> parseVehicleKind(std::string_view text);
+
+/// A vehicle file problem at file:line:col (1-based; 0 when the position is unknown).
+struct VehicleError {
+  std::string file;
+  int line = 0;
+  int column = 0;
+  std::string message;
+  std::string text() const;
+};
+
+/// Reads a vehicle file (YAML; format in docs/world.md). Keys not given keep the kind's defaults.
+tl::expected<Vehicle, VehicleError> loadVehicle(const std::filesystem::path& file);
+tl::expected<Vehicle, VehicleError> parseVehicle(std::string_view text, const std::string& name);
+
+}  // namespace manobra::world

@@ -1,0 +1,303 @@
+// CollisionChecker: the distance-field fast path, the FCL band and segment marching.
+#include "manobra/world/collision.h"
+
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/collision.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "detail/snapshot.h"
+
+namespace manobra::world {
+namespace {
+
+using detail::kSqrt3;
+using detail::kUnitsPerCell;
+
+struct FclShape {
+  std::shared_ptr<fcl::CollisionGeometryd> geometry;
+  Eigen::Quaterniond local = Eigen::Quaterniond::Identity();  // shape axis in the body frame
+};
+
+FclShape makeShape(const Shape& s) {
+  FclShape f;
+  switch (s.type) {
+    case ShapeType::sphere:
+      f.geometry = std::make_shared<fcl::Sphered>(s.radius);
+      break;
+    case ShapeType::box:
+      f.geometry = std::make_shared<fcl::Boxd>(s.size.x(), s.size.y(), s.size.z());
+      break;
+    case ShapeType::cylinder:
+      f.geometry = std::make_shared<fcl::Cylinderd>(s.radius, s.length);
+      break;
+    case ShapeType::capsule:
+      f.geometry = std::make_shared<fcl::Capsuled>(s.radius, s.length);
+      break;
+  }
+  if ((s.type == ShapeType::cylinder || s.type == ShapeType::capsule) && !s.vertical)
+    f.local = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2.0, Eigen::Vector3d::UnitY()));
+  return f;
+}
+
+// Exact axis-aligned bounds of the shape at `pose` (always inside its bounding ball).
+Aabb shapeAabb(const Shape& s, const Eigen::Matrix3d& rot, const Point& c) {
+  Eigen::Vector3d e;
+  if (s.type == ShapeType::sphere) {
+    e.setConstant(s.radius);
+  } else if (s.type == ShapeType::box) {
+    e = rot.cwiseAbs() * (s.size / 2.0);
+  } else {
+    const Eigen::Vector3d u = rot.col(2);
+    const double h = s.length / 2.0;
+    for (int i = 0; i < 3; ++i) {
+      const double across =
+          s.type == ShapeType::capsule ? 1.0 : std::sqrt(std::max(0.0, 1.0 - u[i] * u[i]));
+      e[i] = std::abs(u[i]) * h + s.radius * across;
+    }
+  }
+  return Aabb{c - e, c + e};
+}
+
+Pose interpolate(const Pose& a, const Pose& b, double t) {
+  return Pose{a.position + (b.position - a.position) * t, a.orientation.slerp(t, b.orientation)};
+}
+
+}  // namespace
+
+CollisionChecker::CollisionChecker(std::shared_ptr<const Snapshot> snapshot, const Vehicle& vehicle)
+    : snap_(std::move(snapshot)), vehicle_(vehicle), shape_(vehicle.collisionShape()) {
+  const detail::Base& base = *snap_->base;
+  radius_ = shape_.boundingRadius();
+  freeAbove_ =
+      static_cast<int>(std::floor((radius_ * base.grid.inv + kSqrt3) * kUnitsPerCell + 1e-6));
+  bandStep_ = base.grid.res / 4.0;
+  fclShape_ = std::make_shared<FclShape>(makeShape(shape_));
+}
+
+UnknownSpace CollisionChecker::unknownSpace() const {
+  return snap_->base->policy;
+}
+Aabb CollisionChecker::bounds() const {
+  return snap_->base->grid.inner;
+}
+double CollisionChecker::resolution() const {
+  return snap_->base->grid.res;
+}
+FieldStats CollisionChecker::fieldStats() const {
+  return snap_->base->stats;
+}
+std::size_t CollisionChecker::obstacleCount() const {
+  return snap_->obstacles.size();
+}
+
+bool CollisionChecker::fastLookup(const Point& p, int& value) const {
+  const detail::Grid& g = snap_->base->grid;
+  const double fx = (p.x() - g.origin.x()) * g.inv;
+  const double fy = (p.y() - g.origin.y()) * g.inv;
+  const double fz = (p.z() - g.origin.z()) * g.inv;
+  if (!(fx >= 0.0 && fy >= 0.0 && fz >= 0.0 && fx < g.n.x() && fy < g.n.y() && fz < g.n.z()))
+    return false;
+  value = snap_->field->at(g, static_cast<int>(fx), static_cast<int>(fy), static_cast<int>(fz));
+  return true;
+}
+
+Validity CollisionChecker::exactAt(const Pose& pose) const {
+  const auto& s = *static_cast<const FclShape*>(fclShape_.get());
+  const detail::Base& base = *snap_->base;
+  const Eigen::Matrix3d rot = (pose.orientation * s.local).normalized().toRotationMatrix();
+  if (base.policy == UnknownSpace::occupied &&
+      !base.grid.inner.contains(shapeAabb(shape_, rot, pose.position)))
+    return Validity::collision;  // unknown space beyond the map's bounds
+  fcl::Transform3d tf = fcl::Transform3d::Identity();
+  tf.linear() = rot;
+  tf.translation() = pose.position;
+  fcl::CollisionObjectd object(s.geometry, tf);
+  object.computeAABB();
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd result;
+  fcl::collide(&object, base.treeObject.get(), request, result);
+  if (result.isCollision()) return Validity::collision;
+  for (const auto& e : snap_->obstacles) {
+    result.clear();
+    fcl::collide(&object, e.object.get(), request, result);
+    if (result.isCollision()) return Validity::collision;
+  }
+  return Validity::free;
+}
+
+Validity CollisionChecker::check(const Pose& pose, CheckCounters* c) const {
+  if (c != nullptr) ++c->checks;
+  int v = 0;
+  if (!fastLookup(pose.position, v)) {
+    if (snap_->base->policy == UnknownSpace::occupied || !pose.position.allFinite()) {
+      if (c != nullptr) ++c->fastCollision;
+      return Validity::collision;
+    }
+  } else if (v > freeAbove_) {
+    if (c != nullptr) ++c->fastFree;
+    return Validity::free;
+  } else if (v == 0) {
+    if (c != nullptr) ++c->fastCollision;
+    return Validity::collision;
+  }
+  if (c != nullptr) ++c->exact;
+  return exactAt(pose);
+}
+
+Validity CollisionChecker::checkExact(const Pose& pose, CheckCounters* c) const {
+  if (c != nullptr) ++c->checks, ++c->exact;
+  if (!pose.position.allFinite()) return Validity::collision;
+  return exactAt(pose);
+}
+
+SegmentResult CollisionChecker::checkSegment(const Pose& a, const Pose& b, CheckCounters* c) const {
+  SegmentResult r;
+  const double length = (b.position - a.position).norm();
+  const double turn = a.orientation.angularDistance(b.orientation);
+  const double sweep = length + turn * radius_;  // farthest any point of the shape moves
+  const double unit = resolution() / kUnitsPerCell;
+  double t = 0.0;
+  double lastFree = 0.0;
+  while (true) {
+    const Pose p = interpolate(a, b, t);
+    ++r.poses;
+    if (c != nullptr) ++c->checks;
+    int v = 0;
+    double advance = bandStep_;
+    bool exact = false;
+    if (!fastLookup(p.position, v)) {
+      if (snap_->base->policy == UnknownSpace::occupied || !p.position.allFinite()) {
+        if (c != nullptr) ++c->fastCollision;
+        return SegmentResult{Validity::collision, lastFree, r.poses};
+      }
+      exact = true;
+    } else if (v == 0) {
+      if (c != nullptr) ++c->fastCollision;
+      return SegmentResult{Validity::collision, lastFree, r.poses};
+    } else {
+      // Slack: how far every point of the shape may move and stay clear of obstacles.
+      const double slack = v * unit - kSqrt3 * resolution() - radius_;
+      if (v > freeAbove_ && slack >= bandStep_) {
+        advance = slack;
+        if (c != nullptr) ++c->fastFree;
+      } else {
+        exact = true;
+      }
+    }
+    if (exact) {
+      if (c != nullptr) ++c->exact;
+      if (exactAt(p) == Validity::collision)
+        return SegmentResult{Validity::collision, lastFree, r.poses};
+    }
+    lastFree = t;
+    if (t >= 1.0 || sweep <= 0.0) break;
+    t = std::min(1.0, t + advance / sweep);
+  }
+  r.lastFree = 1.0;
+  return r;
+}
+
+SegmentResult CollisionChecker::checkSegmentExact(const Pose& a, const Pose& b,
+                                                  CheckCounters* c) const {
+  SegmentResult r;
+  const double sweep =
+      (b.position - a.position).norm() + a.orientation.angularDistance(b.orientation) * radius_;
+  const auto steps = static_cast<std::uint64_t>(std::ceil(sweep / bandStep_));
+  double lastFree = 0.0;
+  for (std::uint64_t i = 0; i <= steps; ++i) {
+    const double t = steps == 0 ? 1.0 : static_cast<double>(i) / static_cast<double>(steps);
+    ++r.poses;
+    if (checkExact(interpolate(a, b, t), c) == Validity::collision)
+      return SegmentResult{Validity::collision, lastFree, r.poses};
+    lastFree = t;
+  }
+  r.lastFree = 1.0;
+  return r;
+}
+
+double CollisionChecker::distance(const Point& p) const {
+  const detail::Base& base = *snap_->base;
+  int v = 0;
+  if (!fastLookup(p, v))
+    return base.policy == UnknownSpace::occupied ? 0.0 : base.stats.maxDistance;
+  if (v >= base.clampUnits) return base.stats.maxDistance;
+  return std::max(0.0, v * resolution() / kUnitsPerCell - kSqrt3 * resolution());
+}
+
+double CollisionChecker::clearance(const Pose& pose) const {
+  return distance(pose.position) - radius_;
+}
+
+Occupancy CollisionChecker::occupancy(const Point& p) const {
+  int v = 0;
+  if (!fastLookup(p, v))
+    return snap_->base->policy == UnknownSpace::occupied ? Occupancy::occupied : Occupancy::free;
+  return v == 0 ? Occupancy::occupied : Occupancy::free;
+}
+
+RayHit CollisionChecker::castRay(const Point& origin, const Eigen::Vector3d& direction,
+                                 double maxRange) const {
+  RayHit hit;
+  const detail::Grid& g = snap_->base->grid;
+  const bool outsideBlocks = snap_->base->policy == UnknownSpace::occupied;
+  const double norm = direction.norm();
+  if (!(norm > 0.0) || !origin.allFinite() || !direction.allFinite()) return hit;
+  const Eigen::Vector3d d = direction / norm;
+  const Eigen::Vector3d hi = g.origin + g.n.cast<double>() * g.res;
+  double range = maxRange > 0.0 ? maxRange : (hi - g.origin).norm() + (origin - g.origin).norm();
+  // Clip the ray to the grid.
+  double t0 = 0.0, t1 = range;
+  for (int i = 0; i < 3; ++i) {
+    if (std::abs(d[i]) < 1e-15) {
+      if (origin[i] < g.origin[i] || origin[i] >= hi[i]) t1 = -1.0;
+      continue;
+    }
+    double ta = (g.origin[i] - origin[i]) / d[i], tb = (hi[i] - origin[i]) / d[i];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+  }
+  if (t0 > 0.0 && outsideBlocks) return RayHit{true, origin, 0.0};
+  if (t1 < t0) {
+    hit.point = origin + d * range;
+    hit.distance = range;
+    return hit;
+  }
+  // Amanatides-Woo voxel walk from the entry point.
+  const Point start = origin + d * (t0 + 1e-9);
+  Eigen::Vector3i cell = ((start - g.origin) * g.inv).array().floor().cast<int>();
+  cell = cell.cwiseMax(0).cwiseMin(g.n - Eigen::Vector3i::Ones());
+  Eigen::Vector3i step;
+  Eigen::Vector3d tNext, tDelta;
+  for (int i = 0; i < 3; ++i) {
+    step[i] = d[i] > 0 ? 1 : -1;
+    tDelta[i] = std::abs(d[i]) < 1e-15 ? INFINITY : g.res / std::abs(d[i]);
+    const double boundary = g.origin[i] + (cell[i] + (d[i] > 0 ? 1 : 0)) * g.res;
+    tNext[i] = std::abs(d[i]) < 1e-15 ? INFINITY : (boundary - origin[i]) / d[i];
+  }
+  double t = t0;
+  while (t <= t1) {
+    if (snap_->field->at(g, cell.x(), cell.y(), cell.z()) == 0) {
+      hit.hit = true;
+      hit.point = g.center(cell.x(), cell.y(), cell.z());
+      hit.distance = t;
+      return hit;
+    }
+    int axis = 0;
+    tNext.minCoeff(&axis);
+    t = tNext[axis];
+    tNext[axis] += tDelta[axis];
+    cell[axis] += step[axis];
+    if (cell[axis] < 0 || cell[axis] >= g.n[axis]) break;
+  }
+  hit.point = origin + d * range;
+  hit.distance = range;
+  return hit;
+}
+
+}  // namespace manobra::world

@@ -1,0 +1,52 @@
+// Map's private state: the OctoMap tree. Only world/src includes this.
+#pragma once
+
+#include <octomap/OcTree.h>
+
+#include <memory>
+#include <string>
+#include <string_view>
+#include <tl/expected.hpp>
+#include <vector>
+
+#include "manobra/world/map.h"
+
+namespace manobra::world {
+
+struct Map::Impl {
+  std::unique_ptr<octomap::OcTree> tree;
+};
+
+namespace detail {
+
+/// An OcTree filled node by node (OctoMap keeps the root protected).
+struct BuildTree : octomap::OcTree {
+  using octomap::OcTree::OcTree;
+  octomap::OcTreeNode* makeRoot() {
+    if (root == nullptr) root = new octomap::OcTreeNode();
+    return root;
+  }
+  void finish() {
+    tree_size = calcNumNodes();
+    size_changed = true;
+  }
+};
+
+/// Validates an OctoMap file held in memory and builds its tree; never lets OctoMap read
+/// unchecked bytes. Errors name `name`.
+tl::expected<std::unique_ptr<octomap::OcTree>, MapError> readOcTree(std::string_view bytes,
+                                                                    const std::string& name);
+
+/// Inclusive key range of the finest voxels a tree's leaves cover; false for an empty tree.
+bool leafKeyBounds(const octomap::OcTree& tree, octomap::OcTreeKey& lo, octomap::OcTreeKey& hi);
+
+}  // namespace detail
+}  // namespace manobra::world
+
+namespace manobra::world::detail {
+
+/// Builds a Map from a dense grid of voxel classes (0 unknown, 1 free, 2 occupied), x fastest,
+/// whose voxel (0,0,0) has its corner at the map's origin. Pruned as it is built.
+Map mapFromGrid(double resolution, const Eigen::Vector3i& n, const std::vector<std::uint8_t>& cls);
+
+}  // namespace manobra::world::detail

@@ -1,0 +1,112 @@
+// The immutable state behind a CollisionChecker: grid geometry, the effective octree FCL checks
+// against, the distance field (copy-on-write blocks) and the dynamic obstacles.
+#pragma once
+
+#include <fcl/geometry/octree/octree.h>
+#include <fcl/narrowphase/collision_object.h>
+#include <octomap/OcTree.h>
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "manobra/world/collision.h"
+
+namespace manobra::world::detail {
+
+constexpr int kBlockBits = 3;
+constexpr int kBlockSide = 1 << kBlockBits;  // 8 cells
+constexpr int kBlockCells = kBlockSide * kBlockSide * kBlockSide;
+constexpr int kUnitsPerCell = 8;  // field values are distances in 1/8 of a voxel
+constexpr double kSqrt3 = 1.7320508075688772;
+
+using Block = std::array<std::uint8_t, kBlockCells>;
+
+/// Cells of the field: the map's voxel-aligned bounds plus one cell of padding on every side.
+struct Grid {
+  Eigen::Vector3i n = Eigen::Vector3i::Zero();       // cells
+  Eigen::Vector3i nb = Eigen::Vector3i::Zero();      // blocks
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();  // corner of cell (0,0,0)
+  double res = 1.0, inv = 1.0;
+  std::array<int, 3> key0{};  // OctoMap key of cell (0,0,0)
+  Aabb inner;                 // the map's bounds (grid without its padding), metres
+
+  std::int64_t cells() const { return std::int64_t{n.x()} * n.y() * n.z(); }
+  std::int64_t blockIndex(int bx, int by, int bz) const {
+    return bx + std::int64_t{nb.x()} * (by + std::int64_t{nb.y()} * bz);
+  }
+  static int cellInBlock(int x, int y, int z) {
+    return (x & (kBlockSide - 1)) | ((y & (kBlockSide - 1)) << kBlockBits) |
+           ((z & (kBlockSide - 1)) << (2 * kBlockBits));
+  }
+  Point center(int x, int y, int z) const {
+    return origin + (Eigen::Vector3d(x, y, z).array() + 0.5).matrix() * res;
+  }
+};
+
+struct Field {
+  std::vector<std::shared_ptr<const Block>> blocks;
+  std::vector<const std::uint8_t*> data;  // blocks[i]->data(), for the hot path
+  std::uint8_t at(const Grid& g, int x, int y, int z) const {
+    return data[static_cast<std::size_t>(g.blockIndex(
+        x >> kBlockBits, y >> kBlockBits, z >> kBlockBits))][Grid::cellInBlock(x, y, z)];
+  }
+};
+
+/// Shared by every snapshot of one World.
+struct Base {
+  Grid grid;
+  UnknownSpace policy = UnknownSpace::occupied;
+  int clampUnits = 255;                         // field values saturate here
+  std::shared_ptr<const octomap::OcTree> tree;  // occupied leaves only, unknown filled per policy
+  std::shared_ptr<fcl::CollisionObjectd> treeObject;
+  std::shared_ptr<const Field> field;                 // the map alone
+  std::vector<std::shared_ptr<const Block>> uniform;  // one shared block per value
+  FieldStats stats;
+};
+
+struct ObstacleEntry {
+  ObstacleId id = 0;
+  Obstacle obstacle;
+  std::shared_ptr<fcl::CollisionObjectd> object;
+};
+
+}  // namespace manobra::world::detail
+
+namespace manobra::world {
+struct CollisionChecker::Snapshot {
+  std::shared_ptr<const detail::Base> base;
+  std::shared_ptr<const detail::Field> field;
+  std::vector<detail::ObstacleEntry> obstacles;
+};
+}  // namespace manobra::world
+
+namespace manobra::world::detail {
+
+/// Builds the field of the whole grid from an occupancy grid (1 = occupied), x fastest.
+std::shared_ptr<const Field> buildField(const Grid& g, const std::vector<std::uint8_t>& occupied,
+                                        int clampUnits,
+                                        const std::vector<std::shared_ptr<const Block>>& uniform);
+
+/// Recomputes `field` over the cell box [lo, hi] (inclusive) with `occupied(x, y, z)` as the
+/// occupancy; the returned field shares every block the box does not touch.
+template <class Occ>
+std::shared_ptr<const Field> updateField(const Grid& g, const Field& field, Eigen::Vector3i lo,
+                                         Eigen::Vector3i hi, int clampUnits, const Occ& occupied);
+
+/// Squared-distance transform (cells^2) of a box of cells, in place: input 0 for occupied and
+/// `inf` for free, x fastest.
+void distanceTransform(std::vector<std::int32_t>& d, const Eigen::Vector3i& n, std::int32_t inf);
+
+/// Field value of a squared distance in cells.
+std::uint8_t quantize(std::int32_t sq, int clampUnits);
+
+/// Cells whose voxel touches the obstacle, as an inclusive box (may be empty: lo > hi).
+void obstacleCells(const Grid& g, const Obstacle& o, Eigen::Vector3i& lo, Eigen::Vector3i& hi);
+bool obstacleTouches(const Grid& g, const Obstacle& o, int x, int y, int z);
+
+}  // namespace manobra::world::detail
+
+#include "detail/field_update.h"

@@ -1,0 +1,147 @@
+// The compact distance field: an exact Euclidean distance transform (Felzenszwalb-Huttenlocher,
+// separable, linear time) of the voxel occupancy, quantised to 1/8 voxel in one byte, truncated,
+// stored in 8x8x8 blocks; uniform blocks (deep in free space or rock) share one copy.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "detail/snapshot.h"
+
+namespace manobra::world::detail {
+namespace {
+
+// 1-D lower envelope of parabolas over `f` (sites with f < inf), written to `out`.
+void envelope(const std::int64_t* f, std::int64_t* out, int n, std::int64_t inf, int* v,
+              double* z) {
+  int k = -1;
+  for (int q = 0; q < n; ++q) {
+    if (f[q] >= inf) continue;
+    if (k < 0) {
+      k = 0;
+      v[0] = q;
+      z[0] = -std::numeric_limits<double>::infinity();
+      z[1] = std::numeric_limits<double>::infinity();
+      continue;
+    }
+    double s = 0.0;
+    while (true) {
+      const int p = v[k];
+      s = (static_cast<double>(f[q] + std::int64_t{q} * q) -
+           static_cast<double>(f[p] + std::int64_t{p} * p)) /
+          (2.0 * (q - p));
+      if (s > z[k]) break;
+      --k;
+    }
+    ++k;
+    v[k] = q;
+    z[k] = s;
+    z[k + 1] = std::numeric_limits<double>::infinity();
+  }
+  if (k < 0) {
+    std::fill(out, out + n, inf);
+    return;
+  }
+  int j = 0;
+  for (int q = 0; q < n; ++q) {
+    while (z[j + 1] < q) ++j;
+    const std::int64_t dq = q - v[j];
+    out[q] = std::min(inf, dq * dq + f[v[j]]);
+  }
+}
+
+}  // namespace
+
+void distanceTransform(std::vector<std::int32_t>& d, const Eigen::Vector3i& n, std::int32_t inf) {
+  const int longest = n.maxCoeff();
+  std::vector<std::int64_t> f(static_cast<std::size_t>(longest)), out(f.size());
+  std::vector<int> v(f.size());
+  std::vector<double> z(f.size() + 1);
+  const std::array<std::int64_t, 3> stride{1, n.x(), std::int64_t{n.x()} * n.y()};
+  for (int axis = 0; axis < 3; ++axis) {
+    const int len = n[axis];
+    const int a = (axis + 1) % 3, b = (axis + 2) % 3;
+    for (int j = 0; j < n[b]; ++j)
+      for (int i = 0; i < n[a]; ++i) {
+        const std::int64_t start =
+            i * stride[static_cast<std::size_t>(a)] + j * stride[static_cast<std::size_t>(b)];
+        const std::int64_t step = stride[static_cast<std::size_t>(axis)];
+        for (int q = 0; q < len; ++q)
+          f[static_cast<std::size_t>(q)] = d[static_cast<std::size_t>(start + q * step)];
+        envelope(f.data(), out.data(), len, inf, v.data(), z.data());
+        for (int q = 0; q < len; ++q)
+          d[static_cast<std::size_t>(start + q * step)] =
+              static_cast<std::int32_t>(out[static_cast<std::size_t>(q)]);
+      }
+  }
+}
+
+std::uint8_t quantize(std::int32_t sq, int clampUnits) {
+  if (sq >= (1 << 28)) return static_cast<std::uint8_t>(clampUnits);
+  const double units = std::floor(std::sqrt(static_cast<double>(sq)) * kUnitsPerCell);
+  return static_cast<std::uint8_t>(std::min<double>(units, clampUnits));
+}
+
+std::shared_ptr<const Field> buildField(const Grid& g, const std::vector<std::uint8_t>& occupied,
+                                        int clampUnits,
+                                        const std::vector<std::shared_ptr<const Block>>& uniform) {
+  constexpr std::int32_t inf = 1 << 28;
+  std::vector<std::int32_t> d(occupied.size());
+  for (std::size_t i = 0; i < d.size(); ++i) d[i] = occupied[i] ? 0 : inf;
+  distanceTransform(d, g.n, inf);
+  auto field = std::make_shared<Field>();
+  const auto blocks = static_cast<std::size_t>(g.nb.x()) * g.nb.y() * g.nb.z();
+  field->blocks.resize(blocks);
+  field->data.resize(blocks);
+  Block block;
+  for (int bz = 0; bz < g.nb.z(); ++bz)
+    for (int by = 0; by < g.nb.y(); ++by)
+      for (int bx = 0; bx < g.nb.x(); ++bx) {
+        // Cells past the grid's end (partial blocks) repeat the last cell's value.
+        for (int cz = 0; cz < kBlockSide; ++cz)
+          for (int cy = 0; cy < kBlockSide; ++cy)
+            for (int cx = 0; cx < kBlockSide; ++cx) {
+              const int x = std::min(bx * kBlockSide + cx, g.n.x() - 1);
+              const int y = std::min(by * kBlockSide + cy, g.n.y() - 1);
+              const int z = std::min(bz * kBlockSide + cz, g.n.z() - 1);
+              const std::size_t i =
+                  static_cast<std::size_t>(x) +
+                  static_cast<std::size_t>(g.n.x()) *
+                      (static_cast<std::size_t>(y) +
+                       static_cast<std::size_t>(g.n.y()) * static_cast<std::size_t>(z));
+              block[static_cast<std::size_t>(Grid::cellInBlock(cx, cy, cz))] =
+                  quantize(d[i], clampUnits);
+            }
+        const auto bi = static_cast<std::size_t>(g.blockIndex(bx, by, bz));
+        const bool same =
+            std::all_of(block.begin(), block.end(), [&](std::uint8_t x) { return x == block[0]; });
+        field->blocks[bi] = same ? uniform[block[0]] : std::make_shared<const Block>(block);
+        field->data[bi] = field->blocks[bi]->data();
+      }
+  return field;
+}
+
+void obstacleCells(const Grid& g, const Obstacle& o, Eigen::Vector3i& lo, Eigen::Vector3i& hi) {
+  const Eigen::Vector3d half = o.kind == Obstacle::Kind::box ? Eigen::Vector3d(o.size / 2.0)
+                                                             : Eigen::Vector3d::Constant(o.radius);
+  const Eigen::Vector3d a = ((o.center - half - g.origin) * g.inv).array() - 1.0;
+  const Eigen::Vector3d b = (o.center + half - g.origin) * g.inv;
+  for (int i = 0; i < 3; ++i) {
+    lo[i] = static_cast<int>(std::max(-1.0, std::ceil(a[i] - 1e-9)));
+    hi[i] = static_cast<int>(std::min<double>(g.n[i], std::floor(b[i] + 1e-9)));
+  }
+  lo = lo.cwiseMax(0);
+  hi = hi.cwiseMin(g.n - Eigen::Vector3i::Ones());
+}
+
+bool obstacleTouches(const Grid& g, const Obstacle& o, int x, int y, int z) {
+  const Point c = g.center(x, y, z);
+  const double h = g.res / 2.0;
+  if (o.kind == Obstacle::Kind::box) {
+    const Eigen::Vector3d gap = ((c - o.center).cwiseAbs() - o.size / 2.0).array() - h;
+    return (gap.array() <= 1e-9).all();
+  }
+  const Eigen::Vector3d gap = ((c - o.center).cwiseAbs().array() - h).max(0.0);
+  return gap.norm() <= o.radius + 1e-9;
+}
+
+}  // namespace manobra::world::detail

@@ -1,0 +1,260 @@
+// Map: loading, saving, statistics and queries over an octomap::OcTree.
+#include "manobra/world/map.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "detail/map_impl.h"
+
+namespace manobra::world {
+
+Map::Map(double resolution) : impl_(std::make_unique<Impl>()) {
+  impl_->tree = std::make_unique<octomap::OcTree>(resolution);
+}
+Map::Map(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Map::~Map() = default;
+Map::Map(Map&&) noexcept = default;
+Map& Map::operator=(Map&&) noexcept = default;
+
+tl::expected<Map, MapError> Map::fromBytes(std::string_view bytes, const std::string& name) {
+  auto tree = detail::readOcTree(bytes, name);
+  if (!tree) return tl::unexpected(tree.error());
+  auto impl = std::make_unique<Impl>();
+  impl->tree = std::move(*tree);
+  return Map(std::move(impl));
+}
+
+tl::expected<Map, MapError> Map::load(const std::filesystem::path& file) {
+  const std::string name = file.string();
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec))
+    return tl::unexpected(MapError{name, "is a directory, not a map file"});
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return tl::unexpected(MapError{name, "cannot open the file"});
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  if (in.bad()) return tl::unexpected(MapError{name, "read error"});
+  return fromBytes(bytes.str(), name);
+}
+
+std::string Map::toBytes(MapFormat format) const {
+  std::ostringstream out(std::ios::binary);
+  if (format == MapFormat::binary)
+    impl_->tree->writeBinaryConst(out);
+  else
+    impl_->tree->write(out);
+  return out.str();
+}
+
+tl::expected<void, MapError> Map::save(const std::filesystem::path& file) const {
+  const MapFormat format = file.extension() == ".ot" ? MapFormat::full : MapFormat::binary;
+  const std::string bytes = toBytes(format);
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  if (!out) return tl::unexpected(MapError{file.string(), "cannot open for writing"});
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  out.close();
+  if (!out) return tl::unexpected(MapError{file.string(), "write error"});
+  return {};
+}
+
+double Map::resolution() const {
+  return impl_->tree->getResolution();
+}
+
+Aabb Map::bounds() const {
+  octomap::OcTreeKey lo, hi;
+  if (!detail::leafKeyBounds(*impl_->tree, lo, hi)) return Aabb{};
+  const auto& t = *impl_->tree;
+  const double r = t.getResolution();
+  const Point a(t.keyToCoord(lo[0]), t.keyToCoord(lo[1]), t.keyToCoord(lo[2]));
+  const Point b(t.keyToCoord(hi[0]), t.keyToCoord(hi[1]), t.keyToCoord(hi[2]));
+  return Aabb{a.array() - r / 2, b.array() + r / 2};
+}
+
+MapStats Map::stats() const {
+  const auto& t = *impl_->tree;
+  MapStats s;
+  s.resolution = t.getResolution();
+  s.bounds = bounds();
+  s.depth = t.getTreeDepth();
+  s.nodes = t.size();
+  s.memoryBytes = t.memoryUsage();
+  std::uint64_t known = 0;
+  for (auto it = t.begin_leafs(), end = t.end_leafs(); it != end; ++it) {
+    (t.isNodeOccupied(*it) ? s.occupiedLeaves : s.freeLeaves) += 1;
+    const std::uint64_t span = 1ULL << (s.depth - it.getDepth());
+    known += span * span * span;
+  }
+  if (!s.bounds.empty()) {
+    const Eigen::Vector3d n = (s.bounds.size() / s.resolution).array().round();
+    s.totalVoxels = static_cast<std::uint64_t>(n.x()) * static_cast<std::uint64_t>(n.y()) *
+                    static_cast<std::uint64_t>(n.z());
+  }
+  s.unknownVoxels = s.totalVoxels > known ? s.totalVoxels - known : 0;
+  return s;
+}
+
+Occupancy Map::occupancy(const Point& p) const {
+  const auto& t = *impl_->tree;
+  octomap::OcTreeKey key;
+  if (!t.coordToKeyChecked(p.x(), p.y(), p.z(), key)) return Occupancy::unknown;
+  const octomap::OcTreeNode* node = t.search(key);
+  if (node == nullptr) return Occupancy::unknown;
+  return t.isNodeOccupied(node) ? Occupancy::occupied : Occupancy::free;
+}
+
+RayHit Map::castRay(const Point& origin, const Eigen::Vector3d& direction, double maxRange,
+                    UnknownSpace unknown) const {
+  RayHit hit;
+  const double norm = direction.norm();
+  if (!(norm > 0.0) || !origin.allFinite() || !direction.allFinite()) return hit;
+  const Eigen::Vector3d d = direction / norm;
+  const Aabb box = bounds();
+  double range = maxRange;
+  if (!(range > 0.0))
+    range = box.empty() ? 0.0 : box.size().norm() + (box.center() - origin).norm();
+  const auto& t = *impl_->tree;
+  octomap::KeyRay ray;
+  const Point end = origin + d * range;
+  if (!t.computeRayKeys(octomap::point3d(origin.x(), origin.y(), origin.z()),
+                        octomap::point3d(end.x(), end.y(), end.z()), ray)) {
+    hit.point = end;
+    hit.distance = range;
+    return hit;
+  }
+  ray.addKey(t.coordToKey(end.x(), end.y(), end.z()));
+  for (const auto& key : ray) {
+    const octomap::OcTreeNode* node = t.search(key);
+    const bool blocks =
+        node == nullptr ? unknown == UnknownSpace::occupied : t.isNodeOccupied(node);
+    if (blocks) {
+      const octomap::point3d c = t.keyToCoord(key);
+      hit.hit = true;
+      hit.point = Point(c.x(), c.y(), c.z());
+      hit.distance = std::max(0.0, (hit.point - origin).dot(d));
+      return hit;
+    }
+  }
+  hit.point = end;
+  hit.distance = range;
+  return hit;
+}
+
+void Map::setVoxel(const Point& p, Occupancy value) {
+  auto& t = *impl_->tree;
+  octomap::OcTreeKey key;
+  if (!t.coordToKeyChecked(p.x(), p.y(), p.z(), key)) return;
+  if (value == Occupancy::unknown) {
+    t.deleteNode(key);
+    return;
+  }
+  const float v =
+      value == Occupancy::occupied ? t.getClampingThresMaxLog() : t.getClampingThresMinLog();
+  t.setNodeValue(key, v, true);
+}
+
+void Map::setBox(const Aabb& box, Occupancy value) {
+  if (box.empty()) return;
+  const double r = resolution();
+  const auto first = [&](double lo) { return std::ceil(lo / r - 0.5); };
+  const auto last = [&](double hi) { return std::floor(hi / r - 0.5); };
+  for (double i = first(box.min.x()); i <= last(box.max.x()); ++i)
+    for (double j = first(box.min.y()); j <= last(box.max.y()); ++j)
+      for (double k = first(box.min.z()); k <= last(box.max.z()); ++k)
+        setVoxel(Point((i + 0.5) * r, (j + 0.5) * r, (k + 0.5) * r), value);
+}
+
+void Map::prune() {
+  impl_->tree->updateInnerOccupancy();
+  impl_->tree->prune();
+}
+
+}  // namespace manobra::world
+
+namespace manobra::world::detail {
+namespace {
+
+struct GridBuild {
+  const std::vector<std::uint8_t>& cls;
+  Eigen::Vector3i n;
+  float occ, free;
+  BuildTree& tree;
+
+  // Fills `node` (covering `span` keys from `corner`); returns 0 when nothing is known below it,
+  // 1/2 when it is a uniform free/occupied leaf, 3 when it keeps children.
+  int fill(octomap::OcTreeNode* node, unsigned span, const std::array<int, 3>& corner) {
+    if (span == 1) {
+      const std::size_t i =
+          static_cast<std::size_t>(corner[0]) +
+          static_cast<std::size_t>(n.x()) *
+              (static_cast<std::size_t>(corner[1]) +
+               static_cast<std::size_t>(n.y()) * static_cast<std::size_t>(corner[2]));
+      const int c = cls[i];
+      if (c != 0) node->setLogOdds(c == 2 ? occ : free);
+      return c;
+    }
+    const int half = static_cast<int>(span / 2);
+    int kinds[8];
+    bool uniform = true;
+    for (unsigned i = 0; i < 8; ++i) {
+      const std::array<int, 3> c{corner[0] + ((i & 1) ? half : 0), corner[1] + ((i & 2) ? half : 0),
+                                 corner[2] + ((i & 4) ? half : 0)};
+      if (c[0] >= n.x() || c[1] >= n.y() || c[2] >= n.z()) {
+        kinds[i] = 0;
+      } else {
+        octomap::OcTreeNode* child = tree.createNodeChild(node, i);
+        kinds[i] = fill(child, span / 2, c);
+        if (kinds[i] == 0) tree.deleteNodeChild(node, i);
+      }
+      uniform = uniform && kinds[i] == kinds[0] && kinds[i] != 3;
+    }
+    if (uniform && kinds[0] != 0) {
+      for (unsigned i = 0; i < 8; ++i) tree.deleteNodeChild(node, i);
+      node->setLogOdds(kinds[0] == 2 ? occ : free);
+      return kinds[0];
+    }
+    bool any = false;
+    for (int k : kinds) any = any || k != 0;
+    if (!any) return 0;
+    node->setLogOdds(node->getMaxChildLogOdds());
+    return 3;
+  }
+};
+
+}  // namespace
+
+Map mapFromGrid(double resolution, const Eigen::Vector3i& n, const std::vector<std::uint8_t>& cls) {
+  auto impl = std::make_unique<Map::Impl>();
+  auto tree = std::make_unique<BuildTree>(resolution);
+  const int longest = n.maxCoeff();
+  unsigned span = 1;
+  while (static_cast<int>(span) < longest) span *= 2;
+  // The grid's voxel (0,0,0) is key 32768: descend from the root to the cube of `span` there.
+  octomap::OcTreeNode* node = tree->makeRoot();
+  unsigned cube = 1U << 16;
+  std::vector<octomap::OcTreeNode*> path{node};
+  while (cube > span) {
+    // child 0 of a cube starting at key 32768 is the cube starting at 32768 again, except for
+    // the root, whose child 7 starts there.
+    const unsigned child = cube == (1U << 16) ? 7 : 0;
+    node = tree->createNodeChild(node, child);
+    path.push_back(node);
+    cube /= 2;
+  }
+  GridBuild build{cls, n, tree->getClampingThresMaxLog(), tree->getClampingThresMinLog(), *tree};
+  const int kind = build.fill(node, span, {0, 0, 0});
+  if (kind == 0) {
+    tree->clear();
+  } else {
+    for (auto it = path.rbegin() + 1; it != path.rend(); ++it)
+      (*it)->setLogOdds((*it)->getMaxChildLogOdds());
+  }
+  tree->finish();
+  impl->tree = std::move(tree);
+  return Map(std::move(impl));
+}
+
+}  // namespace manobra::world::detail

@@ -1,0 +1,292 @@
+// World: builds the shared base (effective octree, FCL object, distance field) and publishes
+// immutable snapshots as dynamic obstacles come and go.
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fmt/format.h>
+
+#include <chrono>
+#include <mutex>
+
+#include "detail/map_impl.h"
+#include "detail/snapshot.h"
+#include "manobra/world/collision.h"
+
+namespace manobra::world {
+namespace {
+
+using detail::Base;
+using detail::Grid;
+using octomap::OcTreeKey;
+using octomap::OcTreeNode;
+
+constexpr unsigned kDepth = 16;
+
+struct KeyBox {
+  std::array<unsigned, 3> lo{}, hi{};  // inclusive
+};
+
+// Copies occupied leaves of `src` below `sn`; fills unknown cubes inside `g` as occupied when
+// asked. Returns whether anything was created under `dn`. Recursion depth is at most 16.
+bool copyOccupied(const octomap::OcTree& src, const OcTreeNode* sn, detail::BuildTree& dst,
+                  OcTreeNode* dn, unsigned depth, std::array<unsigned, 3> corner, bool fill,
+                  const KeyBox& g, float occ) {
+  const unsigned half = 1U << (kDepth - depth - 1);
+  bool any = false;
+  for (unsigned i = 0; i < 8; ++i) {
+    const std::array<unsigned, 3> c{corner[0] + ((i & 1) ? half : 0),
+                                    corner[1] + ((i & 2) ? half : 0),
+                                    corner[2] + ((i & 4) ? half : 0)};
+    if (sn != nullptr && src.nodeChildExists(sn, i)) {
+      const OcTreeNode* sc = src.getNodeChild(sn, i);
+      if (!src.nodeHasChildren(sc)) {
+        if (src.isNodeOccupied(sc)) {
+          dst.createNodeChild(dn, i)->setLogOdds(occ);
+          any = true;
+        }
+        continue;
+      }
+      OcTreeNode* dc = dst.createNodeChild(dn, i);
+      dc->setLogOdds(occ);
+      if (copyOccupied(src, sc, dst, dc, depth + 1, c, fill, g, occ))
+        any = true;
+      else
+        dst.deleteNodeChild(dn, i);
+      continue;
+    }
+    if (!fill) continue;
+    bool inside = true, touches = true;
+    for (int a = 0; a < 3; ++a) {
+      const unsigned last = c[static_cast<std::size_t>(a)] + half - 1;
+      inside = inside && c[static_cast<std::size_t>(a)] >= g.lo[static_cast<std::size_t>(a)] &&
+               last <= g.hi[static_cast<std::size_t>(a)];
+      touches = touches && last >= g.lo[static_cast<std::size_t>(a)] &&
+                c[static_cast<std::size_t>(a)] <= g.hi[static_cast<std::size_t>(a)];
+    }
+    if (!touches) continue;
+    OcTreeNode* dc = dst.createNodeChild(dn, i);
+    dc->setLogOdds(occ);
+    any = true;
+    if (!inside) copyOccupied(src, nullptr, dst, dc, depth + 1, c, fill, g, occ);
+  }
+  return any;
+}
+
+struct ObstacleBuild {
+  std::shared_ptr<fcl::CollisionObjectd> object;
+};
+
+std::shared_ptr<fcl::CollisionObjectd> makeObstacleObject(const Obstacle& o) {
+  std::shared_ptr<fcl::CollisionGeometryd> geom;
+  if (o.kind == Obstacle::Kind::box)
+    geom = std::make_shared<fcl::Boxd>(o.size.x(), o.size.y(), o.size.z());
+  else
+    geom = std::make_shared<fcl::Sphered>(o.radius);
+  fcl::Transform3d tf = fcl::Transform3d::Identity();
+  tf.translation() = o.center;
+  auto obj = std::make_shared<fcl::CollisionObjectd>(geom, tf);
+  obj->computeAABB();
+  return obj;
+}
+
+}  // namespace
+
+struct World::State {
+  Vehicle vehicle;
+  std::mutex write;            // serialises updates
+  mutable std::mutex publish;  // guards `current` for the pointer copy only
+  std::shared_ptr<const CollisionChecker::Snapshot> current;
+  ObstacleId nextId = 1;
+};
+
+World::World(std::unique_ptr<State> state) : state_(std::move(state)) {}
+World::~World() = default;
+World::World(World&&) noexcept = default;
+World& World::operator=(World&&) noexcept = default;
+
+tl::expected<World, std::string> World::create(std::shared_ptr<const Map> map,
+                                               const Vehicle& vehicle, WorldOptions options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!map) return tl::unexpected(std::string("no map"));
+  const octomap::OcTree& src = *map->impl().tree;
+  OcTreeKey klo, khi;
+  if (!detail::leafKeyBounds(src, klo, khi)) return tl::unexpected(std::string("the map is empty"));
+  auto base = std::make_shared<Base>();
+  base->policy = vehicle.unknown;
+  Grid& g = base->grid;
+  g.res = src.getResolution();
+  g.inv = 1.0 / g.res;
+  for (int a = 0; a < 3; ++a) {
+    g.key0[static_cast<std::size_t>(a)] = int{klo[a]} - 1;
+    g.n[a] = int{khi[a]} - int{klo[a]} + 3;
+  }
+  const std::int64_t cells = g.cells();
+  if (cells > (std::int64_t{1} << 32))
+    return tl::unexpected(
+        fmt::format("the map's grid of {}x{}x{} cells is too large", g.n.x(), g.n.y(), g.n.z()));
+  g.nb = (g.n.array() + detail::kBlockSide - 1) / detail::kBlockSide;
+  g.origin = Eigen::Vector3d(g.key0[0] - 32768, g.key0[1] - 32768, g.key0[2] - 32768) * g.res;
+  g.inner = Aabb{g.origin.array() + g.res, (g.origin + g.n.cast<double>() * g.res).array() - g.res};
+
+  // Effective tree: occupied leaves, plus unknown space inside the bounds when it counts as
+  // occupied.
+  auto tree = std::make_shared<detail::BuildTree>(g.res);
+  tree->setOccupancyThres(src.getOccupancyThres());
+  const float occ = tree->getClampingThresMaxLog();
+  const KeyBox box{{klo[0], klo[1], klo[2]}, {khi[0], khi[1], khi[2]}};
+  if (src.getRoot() != nullptr || base->policy == UnknownSpace::occupied) {
+    OcTreeNode* root = tree->makeRoot();
+    root->setLogOdds(occ);
+    copyOccupied(src, src.getRoot(), *tree, root, 0, {0, 0, 0},
+                 base->policy == UnknownSpace::occupied, box, occ);
+  }
+  tree->finish();
+
+  // Occupancy grid of the field from the same effective tree.
+  std::vector<std::uint8_t> occupied(static_cast<std::size_t>(cells), 0);
+  const auto idx = [&](int x, int y, int z) {
+    return static_cast<std::size_t>(x) +
+           static_cast<std::size_t>(g.n.x()) *
+               (static_cast<std::size_t>(y) +
+                static_cast<std::size_t>(g.n.y()) * static_cast<std::size_t>(z));
+  };
+  if (base->policy == UnknownSpace::occupied)
+    for (int z = 0; z < g.n.z(); ++z)
+      for (int y = 0; y < g.n.y(); ++y)
+        for (int x = 0; x < g.n.x(); ++x)
+          if (x == 0 || y == 0 || z == 0 || x == g.n.x() - 1 || y == g.n.y() - 1 ||
+              z == g.n.z() - 1)
+            occupied[idx(x, y, z)] = 1;
+  for (auto it = tree->begin_leafs(), end = tree->end_leafs(); it != end; ++it) {
+    const OcTreeKey k = it.getIndexKey();
+    const int span = 1 << (kDepth - it.getDepth());
+    std::array<int, 3> lo{}, hi{};
+    for (int a = 0; a < 3; ++a) {
+      const auto s = static_cast<std::size_t>(a);
+      lo[s] = std::max(1, int{k[a]} - g.key0[s]);
+      hi[s] = std::min(g.n[a] - 2, int{k[a]} + span - 1 - g.key0[s]);
+    }
+    for (int z = lo[2]; z <= hi[2]; ++z)
+      for (int y = lo[1]; y <= hi[1]; ++y)
+        for (int x = lo[0]; x <= hi[0]; ++x) occupied[idx(x, y, z)] = 1;
+  }
+
+  const double bounding = vehicle.collisionShape().boundingRadius();
+  double maxDistance =
+      options.maxDistance > 0.0 ? options.maxDistance : std::max(2.0, 3.0 * bounding);
+  maxDistance = std::max(maxDistance, 2.0 * (bounding + detail::kSqrt3 * g.res));
+  base->clampUnits = static_cast<int>(
+      std::clamp(std::floor(maxDistance * g.inv * detail::kUnitsPerCell), 16.0, 255.0));
+  base->uniform.resize(256);
+  for (int v = 0; v < 256; ++v) {
+    auto b = std::make_shared<detail::Block>();
+    b->fill(static_cast<std::uint8_t>(v));
+    base->uniform[static_cast<std::size_t>(v)] = std::move(b);
+  }
+  base->field = detail::buildField(g, occupied, base->clampUnits, base->uniform);
+  occupied = {};
+
+  base->tree = tree;
+  auto fclTree = std::make_shared<fcl::OcTreed>(std::shared_ptr<const octomap::OcTree>(tree));
+  base->treeObject = std::make_shared<fcl::CollisionObjectd>(fclTree, fcl::Transform3d::Identity());
+  base->treeObject->computeAABB();
+
+  FieldStats& st = base->stats;
+  st.cells = g.n;
+  st.blocks = base->field->blocks.size();
+  std::vector<const detail::Block*> seen;
+  for (const auto& b : base->field->blocks) seen.push_back(b.get());
+  std::sort(seen.begin(), seen.end());
+  st.uniqueBlocks =
+      static_cast<std::uint64_t>(std::unique(seen.begin(), seen.end()) - seen.begin());
+  st.fieldBytes = st.uniqueBlocks * sizeof(detail::Block) + st.blocks * (sizeof(void*) * 3);
+  st.treeBytes = tree->memoryUsage();
+  st.maxDistance = base->clampUnits * g.res / detail::kUnitsPerCell;
+  st.buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  auto state = std::make_unique<State>();
+  state->vehicle = vehicle;
+  auto snap = std::make_shared<CollisionChecker::Snapshot>();
+  snap->base = base;
+  snap->field = base->field;
+  state->current = std::move(snap);
+  return World(std::move(state));
+}
+
+CollisionChecker World::checker() const {
+  std::shared_ptr<const CollisionChecker::Snapshot> snap;
+  {
+    std::lock_guard lock(state_->publish);
+    snap = state_->current;
+  }
+  return CollisionChecker(std::move(snap), state_->vehicle);
+}
+
+namespace {
+
+std::shared_ptr<CollisionChecker::Snapshot> rebuildAround(
+    const CollisionChecker::Snapshot& old, std::vector<detail::ObstacleEntry> obstacles,
+    const Obstacle& changed) {
+  const Base& base = *old.base;
+  const Grid& g = base.grid;
+  Eigen::Vector3i lo, hi;
+  detail::obstacleCells(g, changed, lo, hi);
+  const int reach = base.clampUnits / detail::kUnitsPerCell + 2;
+  lo = lo.array() - reach;
+  hi = hi.array() + reach;
+  const detail::Field& mapField = *base.field;
+  const auto occupied = [&](int x, int y, int z) {
+    if (mapField.at(g, x, y, z) == 0) return true;
+    for (const auto& e : obstacles)
+      if (detail::obstacleTouches(g, e.obstacle, x, y, z)) return true;
+    return false;
+  };
+  auto snap = std::make_shared<CollisionChecker::Snapshot>();
+  snap->base = old.base;
+  snap->field = detail::updateField(g, *old.field, lo, hi, base.clampUnits, occupied);
+  snap->obstacles = std::move(obstacles);
+  return snap;
+}
+
+}  // namespace
+
+tl::expected<ObstacleId, std::string> World::addObstacle(const Obstacle& o) {
+  const bool valid =
+      o.center.allFinite() &&
+      (o.kind == Obstacle::Kind::box ? (o.size.array() > 0.0).all() && o.size.allFinite()
+                                     : o.radius > 0.0 && std::isfinite(o.radius));
+  if (!valid)
+    return tl::unexpected(std::string("an obstacle needs a finite centre and a positive size"));
+  std::lock_guard write(state_->write);
+  const auto old = state_->current;
+  const Aabb inner = old->base->grid.inner;
+  const Eigen::Vector3d half = o.kind == Obstacle::Kind::box ? Eigen::Vector3d(o.size / 2.0)
+                                                             : Eigen::Vector3d::Constant(o.radius);
+  if (!inner.contains(Aabb{o.center - half, o.center + half}))
+    return tl::unexpected(
+        fmt::format("the obstacle at ({:.2f}, {:.2f}, {:.2f}) leaves the map's bounds",
+                    o.center.x(), o.center.y(), o.center.z()));
+  const ObstacleId id = state_->nextId++;
+  auto obstacles = old->obstacles;
+  obstacles.push_back(detail::ObstacleEntry{id, o, makeObstacleObject(o)});
+  auto snap = rebuildAround(*old, std::move(obstacles), o);
+  std::lock_guard publish(state_->publish);
+  state_->current = std::move(snap);
+  return id;
+}
+
+tl::expected<void, std::string> World::removeObstacle(ObstacleId id) {
+  std::lock_guard write(state_->write);
+  const auto old = state_->current;
+  auto obstacles = old->obstacles;
+  const auto it =
+      std::find_if(obstacles.begin(), obstacles.end(), [&](const auto& e) { return e.id == id; });
+  if (it == obstacles.end()) return tl::unexpected(fmt::format("no obstacle with id {}", id));
+  const Obstacle removed = it->obstacle;
+  obstacles.erase(it);
+  auto snap = rebuildAround(*old, std::move(obstacles), removed);
+  std::lock_guard publish(state_->publish);
+  state_->current = std::move(snap);
+  return {};
+}
+
+}  // namespace manobra::world
