@@ -1,6 +1,8 @@
 # The manobra executable: one small file per subcommand; no logic of its own.
 add_executable(manobra
   main.cpp
+  plugins.cpp
+  run.cpp
 )
 target_link_libraries(manobra PRIVATE manobra_warnings manobra_mission CLI11::CLI11 fmt::fmt
                                       nlohmann_json::nlohmann_json)

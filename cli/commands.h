@@ -12,4 +12,7 @@ using Runner = std::function<int()>;
 /// Adds the subcommand's options to `app` and returns what runs when it is chosen.
 /// Exit codes: 0 success, 1 the input has errors (or the run failed), 2 usage errors.
 
+/// `run`: exit 0 completed, 1 load errors or failed, 2 usage, 3 aborted, 4 timeout.
+Runner setup_run(CLI::App& sub);
+
 }  // namespace manobra::cli

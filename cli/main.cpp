@@ -13,6 +13,10 @@ int main(int argc, char** argv) {
   std::map<CLI::App*, manobra::cli::Runner> runners;
   const auto add = [&](CLI::App* sub, manobra::cli::Runner run) { runners[sub] = std::move(run); };
   (void)add;  // subcommands register here
+  {
+    auto* sub = app.add_subcommand("run", "run a mission (simulated time unless --realtime)");
+    add(sub, manobra::cli::setup_run(*sub));
+  }
 
   try {
     app.parse(argc, argv);

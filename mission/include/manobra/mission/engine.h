@@ -44,9 +44,9 @@ enum class RunOutcome {
 std::string_view outcome_name(RunOutcome r);  ///< "completed", "aborted", "timeout", "failed"
 
 struct RunOptions {
-  Micros step = 10'000;           ///< engine step (> 0)
-  std::optional<Micros> until;    ///< time limit; none: run until the mission ends
-  std::uint64_t seed = 0;         ///< handed to actions through Context::seed()
+  Micros step = 10'000;                        ///< engine step (> 0)
+  std::optional<Micros> until = std::nullopt;  ///< time limit; none: until the mission ends
+  std::uint64_t seed = 0;                      ///< handed to actions through Context::seed()
   Clock* clock = nullptr;         ///< not owned; nullptr: a SimulatedClock owned by the run
   WorkerPool* workers = nullptr;  ///< not owned; nullptr: the run makes its own when first needed
   unsigned worker_threads = 2;    ///< size of the run's own pool

@@ -1,0 +1,173 @@
+// manobra run MISSION: load, refuse on load errors (after writing the .log), run, summarise.
+#include <fmt/format.h>
+#include <pthread.h>
+#include <signal.h>
+
+#include <atomic>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include "commands.h"
+#include "manobra/mission/engine.h"
+#include "manobra/mission/loader.h"
+#include "plugins.h"
+
+namespace manobra::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace manobra::mission;
+
+struct RunArgs {
+  std::string mission;
+  bool realtime = false;
+  double until = 3600;
+  double step = 0.01;
+  std::uint64_t seed = 0;
+  std::string trace;
+  std::string log;
+  std::string root;
+  std::vector<std::string> plugins;
+  bool quiet = false;
+  bool verbose = false;
+};
+
+int exit_code(RunOutcome r) {
+  switch (r) {
+    case RunOutcome::Completed:
+      return 0;
+    case RunOutcome::Failed:
+      return 1;
+    case RunOutcome::Aborted:
+      return 3;
+    case RunOutcome::Timeout:
+      return 4;
+  }
+  return 1;
+}
+
+/// Turns SIGINT/SIGTERM into run.request_stop() (from a thread, so nothing unsafe runs in a
+/// signal handler): the trace is complete and the run ends "aborted".
+class StopOnSignal {
+ public:
+  explicit StopOnSignal(MissionRun& run) {
+    sigemptyset(&set_);
+    sigaddset(&set_, SIGINT);
+    sigaddset(&set_, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &set_, &old_);
+    thread_ = std::thread([this, &run] {
+      const timespec tick{0, 100'000'000};
+      while (!done_.load()) {
+        if (sigtimedwait(&set_, nullptr, &tick) > 0) run.request_stop();
+      }
+    });
+  }
+  ~StopOnSignal() {
+    done_.store(true);
+    thread_.join();
+    pthread_sigmask(SIG_SETMASK, &old_, nullptr);
+  }
+
+ private:
+  sigset_t set_{};
+  sigset_t old_{};
+  std::atomic<bool> done_{false};
+  std::thread thread_;
+};
+
+int run_mission(const RunArgs& a) {
+  Registry registry;
+  if (!make_registry(a.plugins, registry, std::cerr)) return 1;
+  const fs::path file = a.mission;
+  std::optional<fs::path> root;
+  if (!a.root.empty()) root = fs::path(a.root);
+  const auto loaded = load_mission_file(file, registry, root);
+  const fs::path log_path =
+      a.log.empty() ? fs::path(file).replace_extension(".log") : fs::path(a.log);
+  {
+    std::ofstream log(log_path, std::ios::binary | std::ios::trunc);
+    if (!log) {
+      std::cerr << "manobra: cannot write " << log_path.string() << '\n';
+      return 1;
+    }
+    for (const auto& d : loaded.diagnostics) log << format_diagnostic(d) << '\n';
+  }
+  if (loaded.status != LoadStatus::Ok || !loaded.mission) {
+    for (const auto& d : loaded.diagnostics) std::cerr << format_diagnostic(d) << '\n';
+    std::cerr << fmt::format("manobra: {} has {} error(s) (see {}); not running\n", a.mission,
+                             loaded.diagnostics.size(), log_path.string());
+    return 1;
+  }
+  const auto step = static_cast<Micros>(std::llround(a.step * 1e6));
+  if (step < 1) {
+    std::cerr << "manobra: --step must be at least 0.000001 s\n";
+    return 2;
+  }
+  RunOptions options;
+  options.step = step;
+  if (a.until > 0) options.until = static_cast<Micros>(std::llround(a.until * 1e6));
+  options.seed = a.seed;
+  RealTimeClock realtime;
+  if (a.realtime) options.clock = &realtime;
+
+  std::ofstream trace_file;
+  std::unique_ptr<JsonlSink> trace;
+  if (!a.trace.empty()) {
+    trace_file.open(a.trace, std::ios::binary | std::ios::trunc);
+    if (!trace_file) {
+      std::cerr << "manobra: cannot write " << a.trace << '\n';
+      return 1;
+    }
+    trace = std::make_unique<JsonlSink>(trace_file);
+  }
+  TimelineSink timeline(std::cout, a.verbose);
+  MissionRun run(*loaded.mission, options);
+  if (trace) run.add_sink(*trace);
+  if (!a.quiet) run.add_sink(timeline);
+  RunResult result;
+  {
+    StopOnSignal stop(run);
+    result = run.run();
+  }
+  std::cout << fmt::format("result: {}\nmission time: {} s\nwall time: {:.3f} s\n",
+                           outcome_name(result.outcome), format_seconds(result.mission_time),
+                           static_cast<double>(result.wall_time) / 1e6);
+  std::cout << fmt::format("maneuvers visited ({}):", result.visited.size());
+  for (const auto& m : result.visited) std::cout << ' ' << m;
+  std::cout << fmt::format("\nerrors: {}\n", result.errors);
+  if (!a.trace.empty()) std::cout << "trace: " << a.trace << '\n';
+  return exit_code(result.outcome);
+}
+
+}  // namespace
+
+Runner setup_run(CLI::App& app) {
+  auto args = std::make_shared<RunArgs>();
+  auto* sub = &app;
+  sub->add_option("MISSION", args->mission, "mission file")->required()->check(CLI::ExistingFile);
+  sub->add_flag("--realtime", args->realtime, "run in wall time instead of simulated time");
+  sub->add_option("--until", args->until, "time limit in seconds of mission time (0: none)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--step", args->step, "engine step in seconds")
+      ->capture_default_str()
+      ->check(CLI::Range(0.000001, 60.0));
+  sub->add_option("--seed", args->seed, "seed handed to actions (deterministic runs)")
+      ->capture_default_str();
+  sub->add_option("--trace", args->trace, "write the trace (JSON Lines) to PATH")
+      ->type_name("PATH");
+  sub->add_option("--log", args->log, "load errors go here (default: beside the mission)")
+      ->type_name("PATH");
+  sub->add_option("--root", args->root, "mission root for LFILE (default: the file's directory)")
+      ->type_name("DIR");
+  sub->add_flag("--quiet,-q", args->quiet, "no live timeline");
+  sub->add_flag("--verbose,-v", args->verbose, "every event on the live timeline");
+  add_plugin_option(sub, args->plugins);
+  return [args] { return run_mission(*args); };
+}
+
+}  // namespace manobra::cli
