@@ -9,8 +9,25 @@ target_include_directories(manobra_mission PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(manobra_mission
   PUBLIC Threads::Threads
-  PRIVATE manobra_warnings fmt::fmt nlohmann_json::nlohmann_json tl::expected)
+  PRIVATE $<BUILD_INTERFACE:manobra_warnings> fmt::fmt nlohmann_json::nlohmann_json tl::expected)
 
 add_subdirectory(src/builtins)
 add_subdirectory(src/lang)
 add_subdirectory(src/engine)
+
+# Installation: find_package(manobra) provides manobra::mission (see cmake/manobraConfig.cmake.in).
+include(CMakePackageConfigHelpers)
+install(TARGETS manobra_mission EXPORT manobraTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT mission
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT mission)
+install(DIRECTORY include/manobra DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT mission)
+install(EXPORT manobraTargets NAMESPACE manobra::
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/manobra COMPONENT mission)
+configure_package_config_file(${CMAKE_CURRENT_SOURCE_DIR}/../cmake/manobraConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/manobraConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/manobra)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/manobraConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/manobraConfig.cmake
+              ${PROJECT_BINARY_DIR}/manobraConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/manobra COMPONENT mission)

@@ -1,10 +1,33 @@
 # tests of the mission engine
 add_executable(manobra_engine_tests
   engine_util.cpp
+  plugin_test.cpp
   realtime_test.cpp
   runtime_test.cpp
   schedule_test.cpp
   structure_test.cpp
 )
 target_link_libraries(manobra_engine_tests PRIVATE manobra_warnings manobra_mission GTest::gtest_main)
+
+# The example plugin (examples/plugin, its own CMake project) and plugins that fail on purpose.
+add_subdirectory(${MANOBRA_SOURCE_DIR}/examples/plugin ${CMAKE_CURRENT_BINARY_DIR}/example_plugin)
+add_dependencies(manobra_engine_tests manobra_example_plugin)
+target_compile_definitions(manobra_engine_tests PRIVATE
+  EXAMPLE_PLUGIN="$<TARGET_FILE:manobra_example_plugin>")
+foreach(kind 1 2 3 4)
+  add_library(manobra_bad_plugin_${kind} MODULE bad_plugin.cpp)
+  target_compile_definitions(manobra_bad_plugin_${kind} PRIVATE BAD_KIND=${kind})
+  target_link_libraries(manobra_bad_plugin_${kind} PRIVATE manobra_mission)
+  add_dependencies(manobra_engine_tests manobra_bad_plugin_${kind})
+  target_compile_definitions(manobra_engine_tests PRIVATE
+    BAD_PLUGIN_${kind}="$<TARGET_FILE:manobra_bad_plugin_${kind}>")
+endforeach()
+
 gtest_discover_tests(manobra_engine_tests DISCOVERY_TIMEOUT 60)
+
+# find_package(manobra) from a project outside the tree, against a fresh install.
+add_test(NAME mission.engine.find_package
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${MANOBRA_SOURCE_DIR}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/export_work -P
+          ${CMAKE_CURRENT_SOURCE_DIR}/export/export_test.cmake)
+set_tests_properties(mission.engine.find_package PROPERTIES TIMEOUT 300)
