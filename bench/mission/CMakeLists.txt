@@ -1,1 +1,3 @@
 # mission benchmarks
+add_executable(manobra_engine_bench engine_bench.cpp)
+target_link_libraries(manobra_engine_bench PRIVATE manobra_warnings manobra_mission benchmark::benchmark)
