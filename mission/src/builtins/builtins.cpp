@@ -12,7 +12,9 @@
 namespace manobra::mission {
 namespace {
 
-Micros seconds_to_micros(double s) { return static_cast<Micros>(std::llround(s * 1e6)); }
+Micros seconds_to_micros(double s) {
+  return static_cast<Micros>(std::llround(s * 1e6));
+}
 
 class SubAction final : public Action {
  public:
@@ -167,7 +169,7 @@ void register_builtins(Registry& registry) {
     e.name = "set";
     e.description = "writes VAL into the mission variable VAR (refused out of the type's range)";
     e.params = {param("VAR", ParamType::VarName, "", true, "variable to write"),
-                param("VAL", ParamType::Text, "", true, "value (a number or $var)")};
+                param("VAL", ParamType::Number, "", true, "value (a number or $var)")};
     e.factory = [] { return std::make_unique<SetAction>(); };
     registry.add_action(std::move(e));
   }
@@ -215,7 +217,7 @@ void register_builtins(Registry& registry) {
     auto op = param("OP", ParamType::Choice, "", true, "comparison");
     op.choices = {"==", "!=", "<", "<=", ">", ">="};
     e.params = {param("VAR", ParamType::VarName, "", true, "variable to compare"), op,
-                param("VALUE", ParamType::Text, "", true, "a number or $var")};
+                param("VALUE", ParamType::Number, "", true, "a number or $var")};
     e.factory = condition(compare_var);
     registry.add_transition(std::move(e));
   }

@@ -1,1 +1,13 @@
 # The mission language: lexer, parser, builder, loader, diagnostics, values, registry.
+target_sources(manobra_mission PRIVATE
+  builder.cpp
+  diagnostics.cpp
+  graph.cpp
+  lexer.cpp
+  loader.cpp
+  params.cpp
+  parser.cpp
+  registry.cpp
+  resolve.cpp
+  value.cpp
+)

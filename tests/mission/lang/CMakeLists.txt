@@ -1,1 +1,20 @@
 # tests of the mission language
+add_executable(mission_lang_tests
+  builder_test.cpp
+  errors_test.cpp
+  golden_test.cpp
+  graph_test.cpp
+  lfile_test.cpp
+  limits_test.cpp
+  missions_test.cpp
+  params_test.cpp
+  reader_test.cpp
+  registry_test.cpp
+  value_test.cpp
+)
+target_link_libraries(mission_lang_tests PRIVATE manobra_warnings manobra_mission GTest::gtest_main
+                                                 fmt::fmt)
+target_compile_definitions(mission_lang_tests PRIVATE
+  MANOBRA_SOURCE_DIR="${MANOBRA_SOURCE_DIR}"
+  MANOBRA_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+gtest_discover_tests(mission_lang_tests)

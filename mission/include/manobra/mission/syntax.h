@@ -1,0 +1,75 @@
+// The parser contract: one mission file read into plain elements with their places, before any
+// name is resolved against a registry. Files are parsed alone, so a file holding only an action or
+// only transitions (an LFILE fragment) parses too; where its elements may stand is the loader's
+// business. The parser never recurses: any nesting depth is read with bounded stack.
+//
+// Thread-safety: parse() is reentrant; it touches only its arguments.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "manobra/mission/diagnostics.h"
+
+namespace manobra::mission::syntax {
+
+/// What a tag (or a `{…}` entry) is.
+enum class Kind : std::uint8_t {
+  Var,         ///< <VAR> … </VAR>
+  VarEntry,    ///< {N="x" TYPE="int" VAL="-3"}, only inside <VAR>
+  Maneuver,    ///< <MMAN="name"> … </MMAN>
+  Action,      ///< <MAC="name" …> … </MAC>
+  Transition,  ///< <TTRANS="name" …>, no closing tag
+  Include,     ///< <LFILE="path">, no closing tag
+  Sequence,    ///< <MSEQ="name"> … </MSEQ>
+};
+
+/// "VAR", "MMAN", "MAC", "TTRANS", "LFILE", "MSEQ"; "{…}" for an entry.
+std::string_view kind_tag(Kind kind);
+
+/// Line and column (UTF-8 code points), both from 1, in the element's file.
+struct Pos {
+  std::uint32_t line = 0;
+  std::uint32_t column = 0;
+  friend bool operator==(const Pos&, const Pos&) = default;
+};
+
+struct Attribute {
+  std::string key;
+  std::string value;  ///< between the quotes, as written
+  Pos key_at;
+  Pos value_at;  ///< the first character after the opening quote
+};
+
+struct Element {
+  Kind kind = Kind::Maneuver;
+  Pos where;         ///< the `<` or `{`
+  std::string name;  ///< the head's value: MMAN="name"; empty for VAR and entries
+  Pos name_at;
+  std::vector<Attribute> attributes;    ///< after the head, in file order, no duplicate keys
+  std::vector<std::uint32_t> children;  ///< indices into File::elements, in file order
+  bool misplaced = false;               ///< already reported as standing where it cannot; skip it
+  bool truncated = false;  ///< children were left out: a limit was reached (and reported)
+};
+
+struct File {
+  std::string name;  ///< as diagnostics name it
+  std::vector<Element> elements;
+  std::vector<std::uint32_t> roots;  ///< top-level elements, in file order
+};
+
+struct ParseLimits {
+  std::uint32_t max_depth = 128;         ///< nesting of elements within this file
+  std::uint32_t max_attributes = 256;    ///< per element
+  std::size_t max_elements = 4'000'000;  ///< in this file
+  std::size_t max_diagnostics = 1000;    ///< reading stops once `out` holds this many
+};
+
+/// Reads `text` as the file `name`, appending <LF> (and <CM> for limits) diagnostics to `out`.
+/// Elements that are malformed are left out; everything else is kept, so one pass finds all.
+File parse(std::string_view text, std::string name, const ParseLimits& limits, Diagnostics& out);
+
+}  // namespace manobra::mission::syntax

@@ -1,0 +1,125 @@
+// Once every maneuver is known: unique names per scope, sequence starts, jump targets.
+#include <fmt/format.h>
+
+#include <unordered_map>
+
+#include "builder.h"
+
+namespace manobra::mission::lang {
+namespace {
+
+/// A maneuver list: the mission's top level (all sequences share one name scope) or the
+/// sub-maneuvers of an action.
+constexpr Index kTopLevel = kNone;
+
+struct ScopeKey {
+  Index list;
+  std::string_view name;
+  friend bool operator==(const ScopeKey&, const ScopeKey&) = default;
+};
+
+struct ScopeHash {
+  std::size_t operator()(const ScopeKey& k) const {
+    return std::hash<std::string_view>{}(k.name) * 31u + k.list;
+  }
+};
+
+std::string place(const Location& l) {
+  return fmt::format("{}:{}:{}", l.file, l.line, l.column);
+}
+
+}  // namespace
+
+void Builder::resolve() {
+  std::unordered_map<ScopeKey, Index, ScopeHash> scope;
+  std::unordered_map<std::string_view, Index> anywhere;
+  scope.reserve(model_.maneuvers.size());
+  for (Index m = 0; m < model_.maneuvers.size(); ++m) {
+    const Maneuver& man = model_.maneuvers[m];
+    const auto [it, fresh] = scope.emplace(ScopeKey{man.parent_action, man.name}, m);
+    if (!fresh)
+      report_at(maneuver_origin_[m], Code::CM, man.where,
+                fmt::format("duplicate maneuver name \"{}\" in this scope (first at {})", man.name,
+                            place(model_.maneuvers[it->second].where)));
+    anywhere.emplace(man.name, m);
+  }
+
+  std::unordered_map<std::string_view, Index> sequence_names;
+  for (Index s = 0; s < model_.sequences.size(); ++s) {
+    const Sequence& seq = model_.sequences[s];
+    const auto [it, fresh] = sequence_names.emplace(seq.name, s);
+    if (!fresh)
+      report_at(sequence_origin_[s], Code::CM, seq.where,
+                fmt::format("duplicate sequence name \"{}\" (first at {})", seq.name,
+                            place(model_.sequences[it->second].where)));
+  }
+  for (const PendingInit& p : sequence_inits_) {
+    Sequence& seq = model_.sequences[p.sequence];
+    for (const Index m : seq.maneuvers)
+      if (model_.maneuvers[m].name == p.target) seq.init = m;
+    if (seq.init == kNone)
+      report_at(
+          p.origin, Code::TJPM, p.where,
+          fmt::format("INIT \"{}\" names no maneuver of sequence \"{}\"", p.target, seq.name));
+  }
+  for (Index s = 0; s < model_.sequences.size(); ++s) {
+    Sequence& seq = model_.sequences[s];
+    if (seq.maneuvers.empty())
+      report_at(sequence_origin_[s], Code::TJPM, seq.where,
+                fmt::format("sequence \"{}\" has no maneuver to start at", seq.name));
+    else if (seq.init == kNone)
+      seq.init = seq.maneuvers.front();
+  }
+  // Alone, an empty mission is an error of its own; beside others it is their consequence.
+  if (model_.sequences.empty() && diags_.empty())
+    report(Code::TJPM, Location{model_.source, 1, 1}, "the mission has no maneuver to start at");
+
+  for (const PendingJump& p : jumps_) {
+    Jump& jump = model_.transitions[p.transition].jump;
+    if (p.target == "END") {
+      jump.kind = Jump::Kind::End;
+      continue;
+    }
+    if (p.target == "ABORT") {
+      jump.kind = Jump::Kind::Abort;
+      continue;
+    }
+    const Index from = model_.transitions[p.transition].maneuver;
+    // Innermost list first (siblings), then each enclosing list outward.
+    Index cur = from;
+    Index found = kNone;
+    while (found == kNone) {
+      const Maneuver& man = model_.maneuvers[cur];
+      if (const auto it = scope.find(ScopeKey{man.parent_action, p.target}); it != scope.end())
+        found = it->second;
+      else if (man.parent_action == kTopLevel)
+        break;
+      else
+        cur = model_.actions[man.parent_action].maneuver;
+    }
+    const Maneuver& src = model_.maneuvers[from];
+    if (found != kNone && model_.maneuvers[found].sequence != src.sequence) {
+      report_at(
+          p.origin, Code::TJPM, p.where,
+          fmt::format("JPM \"{}\" crosses sequences: \"{}\" belongs to sequence \"{}\", "
+                      "this transition to \"{}\"",
+                      p.target, p.target, model_.sequences[model_.maneuvers[found].sequence].name,
+                      model_.sequences[src.sequence].name));
+      continue;
+    }
+    if (found == kNone) {
+      const auto any = anywhere.find(p.target);
+      report_at(p.origin, Code::TJPM, p.where,
+                any == anywhere.end()
+                    ? fmt::format("JPM \"{}\": no such maneuver (nor END or ABORT)", p.target)
+                    : fmt::format("JPM \"{}\" is not in scope here: \"{}\" is a sub-maneuver "
+                                  "inside another action",
+                                  p.target, model_.maneuvers[any->second].path));
+      continue;
+    }
+    jump.kind = Jump::Kind::Maneuver;
+    jump.maneuver = found;
+  }
+}
+
+}  // namespace manobra::mission::lang

@@ -1,0 +1,111 @@
+// Parameters against the registered manifest: types, ranges, choices, required, defaults, $var.
+#include <gtest/gtest.h>
+
+#include "lang_test_util.h"
+
+namespace manobra::mission::test {
+namespace {
+
+std::string with_action(std::string_view attrs) {
+  return "<VAR>{N=\"i\" TYPE=\"int\" VAL=\"2\"}{N=\"f\" TYPE=\"float\" VAL=\"2.5\"}</VAR>\n"
+         "<MMAN=\"a\">\n<MAC=\"straight\" " +
+         std::string(attrs) + "></MAC>\n<TTRANS=\"done\" JPM=\"END\">\n</MMAN>";
+}
+
+TEST(Params, DefaultsFillInInManifestOrder) {
+  const auto m = ok(with_action("LABEL=\"x y\" LENGTH=\"3.5\""), extended());
+  const auto& p = m.actions[0].params;
+  ASSERT_EQ(p.size(), 4u);
+  EXPECT_EQ(p[0].name, "LENGTH");
+  EXPECT_FALSE(p[0].defaulted);
+  EXPECT_EQ(p[1].name, "SPEED");
+  EXPECT_TRUE(p[1].defaulted);
+  EXPECT_EQ(p[1].literal, "1");
+  EXPECT_EQ(p[2].name, "MODE");
+  EXPECT_EQ(p[2].literal, "slow");
+  EXPECT_EQ(p[3].name, "LABEL");
+  EXPECT_EQ(p[3].literal, "x y");
+}
+
+TEST(Params, EveryTypeAccepted) {
+  const auto m = ok(
+      with_action("LENGTH=\"0\" SPEED=\"5\" MODE=\"fast\" COUNT=\"10\" FLAG=\"true\""), extended());
+  EXPECT_EQ(m.actions[0].params.size(), 5u);
+  ok(with_action("LENGTH=\"1e2\" COUNT=\"1\" FLAG=\"0\""), extended());
+  ok(with_action("LENGTH=\"1\" FLAG=\"1\""), extended());
+  ok(with_action("LENGTH=\"1\" FLAG=\"false\""), extended());
+}
+
+TEST(Params, VariablesBindByIndex) {
+  const auto m = ok(with_action("LENGTH=\"$f\" COUNT=\"$i\" FLAG=\"$i\" LABEL=\"$f\""), extended());
+  const auto& p = m.actions[0].params;
+  EXPECT_EQ(p[0].variable, 1u);
+  EXPECT_TRUE(p[0].literal.empty());
+  EXPECT_EQ(m.variables[p[0].variable].name, "f");
+  EXPECT_EQ(p[3].name, "COUNT");
+  EXPECT_EQ(p[3].variable, 0u);
+}
+
+TEST(Params, VarNameParameterNamesADeclaredVariable) {
+  const auto m =
+      ok("<VAR>{N=\"n\" TYPE=\"int\" VAL=\"1\"}</VAR><MMAN=\"a\">"
+         "<MAC=\"set\" VAR=\"n\" VAL=\"$n\"></MAC><TTRANS=\"done\" JPM=\"END\"></MMAN>");
+  EXPECT_EQ(m.actions[0].params[0].literal, "n");
+  EXPECT_EQ(m.actions[0].params[0].variable, kNone);
+  EXPECT_EQ(m.actions[0].params[1].variable, 0u);
+}
+
+TEST(ParamErrors, UnknownParameterIsR) {
+  one(with_action("LENGTH=\"1\" SPED=\"2\""), Code::R, 3, 28,
+      "unknown parameter SPED of action \"straight\" (did you mean \"SPEED\"?)", extended());
+  one("<MMAN=\"a\"><MAC=\"wait\" DURATION=\"1\" X=\"1\"></MAC><TTRANS=\"done\" JPM=\"END\">"
+      "</MMAN>",
+      Code::R, 1, 36, "it takes DURATION");
+  one("<MMAN=\"a\"><TTRANS=\"always\" JPM=\"END\" WHEN=\"1\"></MMAN>", Code::R, 1, 38,
+      "it takes none");
+}
+
+TEST(ParamErrors, RequiredMissingIsR) {
+  one(with_action("SPEED=\"2\""), Code::R, 3, 1,
+      "action \"straight\" needs parameter LENGTH (number, m)", extended());
+  one("<MMAN=\"a\"><TTRANS=\"var\" OP=\"==\" VALUE=\"1\" JPM=\"END\"></MMAN>", Code::R, 1, 11,
+      "transition \"var\" needs parameter VAR");
+}
+
+TEST(ParamErrors, WrongTypeOrRangeIsAV) {
+  one(with_action("LENGTH=\"-1\""), Code::AV, 3, 25, "is below 0", extended());
+  one(with_action("LENGTH=\"1\" SPEED=\"5.5\""), Code::AV, 3, 35, "is above 5", extended());
+  one(with_action("LENGTH=\"far\""), Code::AV, 3, 25, "is not a number", extended());
+  one(with_action("LENGTH=\"1e400\""), Code::AV, 3, 25, "out of range", extended());
+  one(with_action("LENGTH=\"1\" COUNT=\"2.5\""), Code::AV, 3, 35, "not a whole number", extended());
+  one(with_action("LENGTH=\"1\" COUNT=\"0\""), Code::AV, 3, 35, "is below 1", extended());
+  one(with_action("LENGTH=\"1\" MODE=\"medium\""), Code::AV, 3, 34, "is not one of fast slow",
+      extended());
+  one(with_action("LENGTH=\"1\" FLAG=\"yes\""), Code::AV, 3, 34, "is not a bool", extended());
+  one(with_action("LENGTH=\"1\" COUNT=\"$f\""), Code::AV, 3, 35, "takes integer; $f is float",
+      extended());
+  one(with_action("LENGTH=\"1\" MODE=\"$i\""), Code::AV, 3, 34, "takes choice", extended());
+  one("<MMAN=\"a\"><MAC=\"set\" VAR=\"nope\" VAL=\"1\"></MAC><TTRANS=\"done\" JPM=\"END\">"
+      "</MMAN>",
+      Code::AV, 1, 27, "names no declared variable");
+  one("<VAR>{N=\"n\" TYPE=\"int\" VAL=\"1\"}</VAR><MMAN=\"a\"><MAC=\"set\" VAR=\"$n\" VAL=\"1\">"
+      "</MAC><TTRANS=\"done\" JPM=\"END\"></MMAN>",
+      Code::AV, 1, 64, "write VAR=\"n\" without $");
+  one("<VAR>{N=\"n\" TYPE=\"int\" VAL=\"1\"}</VAR><MMAN=\"a\"><MAC=\"set\" VAR=\"n\" VAL=\"x\">"
+      "</MAC><TTRANS=\"done\" JPM=\"END\"></MMAN>",
+      Code::AV, 1, 72, "is not a number");
+}
+
+TEST(ParamErrors, UndeclaredVariableIsAV) {
+  one(with_action("LENGTH=\"$nope\""), Code::AV, 3, 25, "undeclared variable $nope", extended());
+  // Even where the action itself is unknown, its $var references are checked.
+  const auto r =
+      load("<MMAN=\"a\"><MAC=\"fly\" H=\"$h\"></MAC><TTRANS=\"done\" JPM=\"END\"></MMAN>");
+  ASSERT_EQ(r.diagnostics.size(), 2u) << all_lines(r);
+  EXPECT_EQ(r.diagnostics[0].code, Code::R);
+  EXPECT_EQ(r.diagnostics[1].code, Code::AV);
+  EXPECT_EQ(r.diagnostics[1].where.column, 25u);
+}
+
+}  // namespace
+}  // namespace manobra::mission::test

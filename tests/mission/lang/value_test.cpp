@@ -1,0 +1,140 @@
+// The seed's 15 types, their ranges exactly, and the strict VAL parser.
+#include "manobra/mission/value.h"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+
+namespace manobra::mission {
+namespace {
+
+struct IntRow {
+  const char* name;
+  std::int64_t lo, hi;
+};
+
+constexpr IntRow kIntegral[] = {
+    {"char", -128, 127},
+    {"unsigned char", 0, 255},
+    {"signed char", -128, 127},
+    {"int", -32768, 32767},
+    {"unsigned int", 0, 65535},
+    {"signed int", -32768, 32767},
+    {"short int", -32768, 32767},
+    {"unsigned short int", 0, 65535},
+    {"signed short int", -32768, 32767},
+    {"long int", -2147483648LL, 2147483647LL},
+    {"signed long int", -2147483648LL, 2147483647LL},
+    {"unsigned long int", 0, 4294967295LL},
+};
+
+TEST(Value, TypeNamesRoundTripAllFifteen) {
+  const char* names[] = {"char",
+                         "unsigned char",
+                         "signed char",
+                         "int",
+                         "unsigned int",
+                         "signed int",
+                         "short int",
+                         "unsigned short int",
+                         "signed short int",
+                         "long int",
+                         "signed long int",
+                         "unsigned long int",
+                         "float",
+                         "double",
+                         "long double"};
+  for (const char* n : names) {
+    const auto t = parse_var_type(n);
+    ASSERT_TRUE(t) << n;
+    EXPECT_EQ(var_type_name(*t), n);
+  }
+  EXPECT_FALSE(parse_var_type("integer"));
+  EXPECT_FALSE(parse_var_type("Int"));
+  EXPECT_FALSE(parse_var_type("unsigned  int"));
+  EXPECT_FALSE(parse_var_type(" int"));
+  EXPECT_FALSE(parse_var_type("long long int"));
+}
+
+TEST(Value, IntegralRangesAreTheSeedsExactly) {
+  for (const auto& row : kIntegral) {
+    const auto t = *parse_var_type(row.name);
+    EXPECT_TRUE(is_integral(t));
+    const auto lo = parse_value(t, std::to_string(row.lo));
+    const auto hi = parse_value(t, std::to_string(row.hi));
+    ASSERT_TRUE(lo.value) << row.name;
+    ASSERT_TRUE(hi.value) << row.name;
+    EXPECT_EQ(std::get<std::int64_t>(*lo.value), row.lo);
+    EXPECT_EQ(std::get<std::int64_t>(*hi.value), row.hi);
+    const auto below = parse_value(t, std::to_string(row.lo - 1));
+    const auto above = parse_value(t, std::to_string(row.hi + 1));
+    EXPECT_FALSE(below.value) << row.name;
+    EXPECT_EQ(below.error, ValueError::OutOfRange) << row.name;
+    EXPECT_FALSE(above.value) << row.name;
+    EXPECT_EQ(above.error, ValueError::OutOfRange) << row.name;
+  }
+}
+
+TEST(Value, IntegralParseIsStrict) {
+  for (const char* bad : {"", " 1", "1 ", "1.0", "1e3", "0x10", "--1", "+", "-", "1a", "１"}) {
+    const auto v = parse_value(VarType::Int, bad);
+    EXPECT_FALSE(v.value) << bad;
+    EXPECT_EQ(v.error, ValueError::Malformed) << bad;
+  }
+  EXPECT_EQ(std::get<std::int64_t>(*parse_value(VarType::Int, "-3").value), -3);
+  EXPECT_EQ(std::get<std::int64_t>(*parse_value(VarType::Int, "+7").value), 7);
+  EXPECT_EQ(std::get<std::int64_t>(*parse_value(VarType::Int, "007").value), 7);
+  EXPECT_EQ(parse_value(VarType::LongInt, "99999999999999999999999").error, ValueError::OutOfRange);
+}
+
+TEST(Value, RealRangesByMagnitudeWithZero) {
+  EXPECT_TRUE(parse_value(VarType::Float, "0").value);
+  EXPECT_TRUE(parse_value(VarType::Float, "-0.0").value);
+  EXPECT_TRUE(parse_value(VarType::Float, "3.4E+38").value);
+  EXPECT_TRUE(parse_value(VarType::Float, "-3.4E+38").value);
+  EXPECT_TRUE(parse_value(VarType::Float, "3.4E-38").value);
+  EXPECT_EQ(parse_value(VarType::Float, "3.5E+38").error, ValueError::OutOfRange);
+  EXPECT_EQ(parse_value(VarType::Float, "3.3E-38").error, ValueError::OutOfRange);
+  EXPECT_EQ(parse_value(VarType::Float, "-1e-39").error, ValueError::OutOfRange);
+  EXPECT_TRUE(parse_value(VarType::Double, "1.7E+308").value);
+  EXPECT_TRUE(parse_value(VarType::Double, "1.7E-308").value);
+  EXPECT_EQ(parse_value(VarType::Double, "1.8E+308").error, ValueError::OutOfRange);
+  EXPECT_EQ(parse_value(VarType::Double, "1.6E-308").error, ValueError::OutOfRange);
+  EXPECT_TRUE(parse_value(VarType::LongDouble, "3.4E-4932").value);
+  EXPECT_TRUE(parse_value(VarType::LongDouble, "1E+4000").value);
+  EXPECT_EQ(parse_value(VarType::LongDouble, "3.3E-4932").error, ValueError::OutOfRange);
+  EXPECT_EQ(parse_value(VarType::LongDouble, "1E+5000").error, ValueError::OutOfRange);
+  EXPECT_EQ(parse_value(VarType::LongDouble, "1E-5000").error, ValueError::OutOfRange);
+}
+
+TEST(Value, RealParseIsStrict) {
+  for (const char* bad : {"", "inf", "nan", "-inf", "1.5 ", " 1.5", "1,5", "1e", "1e+", ".", "e5",
+                          "0x1p3", "1.5f", "--1"}) {
+    EXPECT_FALSE(parse_value(VarType::Double, bad).value) << bad;
+    EXPECT_EQ(parse_value(VarType::Double, bad).error, ValueError::Malformed) << bad;
+  }
+  EXPECT_DOUBLE_EQ(to_double(*parse_value(VarType::Double, ".5").value), 0.5);
+  EXPECT_DOUBLE_EQ(to_double(*parse_value(VarType::Double, "5.").value), 5.0);
+  EXPECT_DOUBLE_EQ(to_double(*parse_value(VarType::Double, "+2.5e2").value), 250.0);
+}
+
+TEST(Value, FitToType) {
+  EXPECT_TRUE(fit_to_type(VarType::Int, Scalar(std::int64_t{32767})));
+  EXPECT_FALSE(fit_to_type(VarType::Int, Scalar(std::int64_t{32768})));
+  EXPECT_TRUE(fit_to_type(VarType::Int, Scalar(3.0L)));
+  EXPECT_FALSE(fit_to_type(VarType::Int, Scalar(3.5L)));
+  EXPECT_EQ(std::get<std::int64_t>(*fit_to_type(VarType::Int, Scalar(-4.0L))), -4);
+  EXPECT_FALSE(fit_to_type(VarType::UnsignedChar, Scalar(std::int64_t{-1})));
+  EXPECT_TRUE(fit_to_type(VarType::Float, Scalar(std::int64_t{0})));
+  EXPECT_FALSE(fit_to_type(VarType::Float, Scalar(1e39L)));
+  EXPECT_FALSE(fit_to_type(VarType::Double, Scalar(std::numeric_limits<long double>::infinity())));
+}
+
+TEST(Value, ScalarText) {
+  EXPECT_EQ(scalar_to_string(Scalar(std::int64_t{-3})), "-3");
+  EXPECT_EQ(scalar_to_string(Scalar(2.5L)), "2.5");
+  EXPECT_DOUBLE_EQ(to_double(Scalar(std::int64_t{4})), 4.0);
+}
+
+}  // namespace
+}  // namespace manobra::mission
