@@ -131,8 +131,12 @@ void TimelineSink::on_event(const Event& e) {
         e.message.empty() ? "" : ": " + e.message);
   } else if (k == "var_set") {
     line = fmt::format("{}  {}{} = {}", t, seq, e.var, e.value);
-  } else {
+  } else if (k == "maneuver_exit" || k == "action_start" || k == "action_end" ||
+             k == "action_halt") {
     return;
+  } else {  // an action's own event (plan, arrived, …)
+    line = fmt::format("{}  {}{} {}{}", t, seq, e.maneuver, k,
+                       e.message.empty() ? "" : ": " + e.message);
   }
   out_ << line << '\n';
   if (k == "mission_end") out_.flush();

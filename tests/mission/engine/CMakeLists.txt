@@ -3,6 +3,7 @@ add_executable(manobra_engine_tests
   engine_util.cpp
   plugin_test.cpp
   realtime_test.cpp
+  run_command_test.cpp
   runtime_test.cpp
   schedule_test.cpp
   structure_test.cpp
@@ -22,6 +23,10 @@ foreach(kind 1 2 3 4)
   target_compile_definitions(manobra_engine_tests PRIVATE
     BAD_PLUGIN_${kind}="$<TARGET_FILE:manobra_bad_plugin_${kind}>")
 endforeach()
+
+# `manobra run` itself.
+add_dependencies(manobra_engine_tests manobra)
+target_compile_definitions(manobra_engine_tests PRIVATE MANOBRA_EXE="$<TARGET_FILE:manobra>")
 
 gtest_discover_tests(manobra_engine_tests DISCOVERY_TIMEOUT 60)
 

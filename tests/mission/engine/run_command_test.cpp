@@ -1,0 +1,131 @@
+// `manobra run`: the real executable on mission files in a temporary directory.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Output {
+  int code = -1;
+  std::string text;  // stdout and stderr
+};
+
+Output manobra(const std::string& args) {
+  Output out;
+  const std::string cmd = std::string(MANOBRA_EXE) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return out;
+  char buf[4096];
+  std::size_t n = 0;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.text.append(buf, n);
+  const int status = pclose(p);
+  out.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return out;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class RunCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("manobra_run_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name, std::ios::binary) << text;
+    return (dir_ / name).string();
+  }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  fs::path dir_;
+};
+
+TEST_F(RunCommand, RunsPrintsTimelineAndSummaryAndWritesTheTrace) {
+  const auto m = write(
+      "ok.mis", R"(<MMAN="a"> <MAC="wait" DURATION="0.5"></MAC> <TTRANS="done" JPM="b"> </MMAN>
+<MMAN="b"> <TTRANS="elapsed" SECONDS="0.25" JPM="END"> </MMAN>
+)");
+  const auto r = manobra("run " + m + " --step 0.05 --trace " + path("t.jsonl"));
+  EXPECT_EQ(r.code, 0) << r.text;
+  EXPECT_NE(r.text.find("0.5  [main] a --done--> b"), std::string::npos) << r.text;
+  EXPECT_NE(r.text.find("result: completed"), std::string::npos) << r.text;
+  EXPECT_NE(r.text.find("mission time: 0.75 s"), std::string::npos) << r.text;
+  EXPECT_NE(r.text.find("maneuvers visited (2): a b"), std::string::npos) << r.text;
+  const auto trace = slurp(path("t.jsonl"));
+  EXPECT_EQ(trace.rfind("{\"t\":0,\"event\":\"mission_start\"", 0), 0u) << trace;
+  EXPECT_NE(trace.find("{\"t\":0.75,\"event\":\"mission_end\",\"result\":\"completed\""),
+            std::string::npos)
+      << trace;
+  EXPECT_EQ(slurp(path("ok.log")), "");  // the .log exists and is empty: no load error
+}
+
+TEST_F(RunCommand, SameInputsGiveTheSameTraceBytes) {
+  const auto m = write(
+      "d.mis",
+      R"(<MSEQ="x"> <MMAN="a"> <TTRANS="elapsed" SECONDS="0.3" JPM="END" TIME="0.07"> </MMAN> </MSEQ>
+<MSEQ="y"> <MMAN="b"> <MAC="wait" DURATION="0.2"></MAC> <TTRANS="done" JPM="END"> </MMAN> </MSEQ>)");
+  ASSERT_EQ(manobra("run " + m + " -q --seed 3 --trace " + path("1.jsonl")).code, 0);
+  ASSERT_EQ(manobra("run " + m + " -q --seed 3 --trace " + path("2.jsonl")).code, 0);
+  EXPECT_FALSE(slurp(path("1.jsonl")).empty());
+  EXPECT_EQ(slurp(path("1.jsonl")), slurp(path("2.jsonl")));
+}
+
+TEST_F(RunCommand, RefusesAMissionWithLoadErrorsAfterWritingItsLog) {
+  const auto m = write("bad.mis", "<MMAN=\"a\"> <MAC=\"fly_to_the_moon\"></MAC> </MMAN>\n");
+  const auto r = manobra("run " + m + " --trace " + path("t.jsonl"));
+  EXPECT_EQ(r.code, 1) << r.text;
+  const auto log = slurp(path("bad.log"));
+  EXPECT_EQ(log.rfind("<R> ", 0), 0u) << log;
+  EXPECT_NE(log.find("bad.mis:1:"), std::string::npos) << log;
+  EXPECT_NE(r.text.find("not running"), std::string::npos) << r.text;
+  EXPECT_FALSE(fs::exists(path("t.jsonl")));
+}
+
+TEST_F(RunCommand, ExitCodeReflectsTheResult) {
+  const auto aborted = write("ab.mis", R"(<MMAN="a"> <TTRANS="always" JPM="ABORT"> </MMAN>)");
+  EXPECT_EQ(manobra("run " + aborted + " -q").code, 3);
+  const auto forever = write("fo.mis", R"(<MMAN="a"> <MAC="wait" DURATION="100"></MAC> </MMAN>)");
+  const auto t = manobra("run " + forever + " --until 1.5");
+  EXPECT_EQ(t.code, 4) << t.text;
+  EXPECT_NE(t.text.find("result: timeout"), std::string::npos);
+  EXPECT_NE(t.text.find("mission time: 1.5 s"), std::string::npos);
+  const auto stuck = write("st.mis", R"(<MMAN="a"> <MAC="wait" DURATION="0.1"></MAC> </MMAN>)");
+  EXPECT_EQ(manobra("run " + stuck + " -q").code, 1);
+}
+
+TEST_F(RunCommand, UsageErrors) {
+  const auto m = write("u.mis", R"(<MMAN="a"> <TTRANS="always" JPM="END"> </MMAN>)");
+  EXPECT_EQ(manobra("run " + m + " --step 0").code, 2);
+  EXPECT_EQ(manobra("run " + m + " --until -1").code, 2);
+  EXPECT_EQ(manobra("run " + path("missing.mis")).code, 2);
+  EXPECT_EQ(manobra("run " + m + " --plugin " + path("missing.so")).code, 2);
+}
+
+TEST_F(RunCommand, PluginsAddActions) {
+  const auto m = write(
+      "p.mis", R"(<MMAN="a"> <MAC="countdown" FROM="1"></MAC> <TTRANS="done" JPM="END"> </MMAN>)");
+  EXPECT_EQ(manobra("run " + m + " -q").code, 1);  // unknown without the plugin
+  const auto r = manobra("run " + m + " --plugin " + EXAMPLE_PLUGIN + " --step 0.1");
+  EXPECT_EQ(r.code, 0) << r.text;
+  EXPECT_NE(r.text.find("mission time: 0.2 s"), std::string::npos) << r.text;
+  const auto bad = manobra("run " + m + " --plugin " + BAD_PLUGIN_1);
+  EXPECT_EQ(bad.code, 1);
+  EXPECT_NE(bad.text.find("no MANOBRA_PLUGIN entry point"), std::string::npos) << bad.text;
+}
+
+}  // namespace
