@@ -233,7 +233,7 @@ Points urban(VoxelGrid& g, Rng& rng) {
   return {{"home", Point(street / 2, street / 2, 2.0)},
           {"crossroads", Point(mid, mid, 5.0)},
           {"far_corner", Point(s.x() - street / 2, s.y() - street / 2, 5.0)},
-          {"rooftop", tallest + Point(0, 0, 6.0)}};
+          {"rooftop", tallest + Point(0, 0, 3.5)}};
 }
 
 // ---- cave: winding passages of varying width with chambers and side branches ----

@@ -41,11 +41,18 @@ tl::expected<Map, MapError> Map::load(const std::filesystem::path& file) {
 }
 
 std::string Map::toBytes(MapFormat format) const {
+  // The headers OctoMap writes, written here because its writers print progress to stderr.
+  const auto& t = *impl_->tree;
   std::ostringstream out(std::ios::binary);
+  out << (format == MapFormat::binary ? "# Octomap OcTree binary file\n"
+                                      : "# Octomap OcTree file\n")
+      << "# (feel free to add / change comments, but leave the first line as it is!)\n#\n";
+  out << "id " << t.getTreeType() << "\nsize " << t.size() << "\nres " << t.getResolution()
+      << "\ndata\n";
   if (format == MapFormat::binary)
-    impl_->tree->writeBinaryConst(out);
+    t.writeBinaryData(out);
   else
-    impl_->tree->write(out);
+    t.writeData(out);
   return out.str();
 }
 
@@ -147,10 +154,7 @@ void Map::setVoxel(const Point& p, Occupancy value) {
   auto& t = *impl_->tree;
   octomap::OcTreeKey key;
   if (!t.coordToKeyChecked(p.x(), p.y(), p.z(), key)) return;
-  if (value == Occupancy::unknown) {
-    t.deleteNode(key);
-    return;
-  }
+  if (value == Occupancy::unknown) return;  // voxels start unknown; knowledge is not erased
   const float v =
       value == Occupancy::occupied ? t.getClampingThresMaxLog() : t.getClampingThresMinLog();
   t.setNodeValue(key, v, true);
@@ -175,80 +179,79 @@ void Map::prune() {
 }  // namespace manobra::world
 
 namespace manobra::world::detail {
+
+void TmpNode::settle() {
+  if (!kids) return;
+  const std::uint8_t first = kids[0].kind;
+  bool same = first != 3;
+  bool any = false;
+  for (int i = 0; i < 8; ++i) {
+    same = same && kids[i].kind == first;
+    any = any || kids[i].kind != 0;
+  }
+  if (same || !any) {
+    kind = any ? first : 0;
+    kids.reset();
+  } else {
+    kind = 3;
+  }
+}
+
+void emitTmp(BuildTree& tree, octomap::OcTreeNode* node, const TmpNode& tmp) {
+  const float occ = tree.getClampingThresMaxLog(), free = tree.getClampingThresMinLog();
+  if (!tmp.kids) {
+    node->setLogOdds(tmp.kind == 2 ? occ : free);
+    return;
+  }
+  for (unsigned i = 0; i < 8; ++i) {
+    const TmpNode& k = tmp.kids[i];
+    if (k.kind == 0) continue;
+    emitTmp(tree, tree.createNodeChild(node, i), k);
+  }
+  node->setLogOdds(node->getMaxChildLogOdds());
+}
+
 namespace {
 
-struct GridBuild {
-  const std::vector<std::uint8_t>& cls;
-  Eigen::Vector3i n;
-  float occ, free;
-  BuildTree& tree;
-
-  // Fills `node` (covering `span` keys from `corner`); returns 0 when nothing is known below it,
-  // 1/2 when it is a uniform free/occupied leaf, 3 when it keeps children.
-  int fill(octomap::OcTreeNode* node, unsigned span, const std::array<int, 3>& corner) {
-    if (span == 1) {
-      const std::size_t i =
-          static_cast<std::size_t>(corner[0]) +
-          static_cast<std::size_t>(n.x()) *
-              (static_cast<std::size_t>(corner[1]) +
-               static_cast<std::size_t>(n.y()) * static_cast<std::size_t>(corner[2]));
-      const int c = cls[i];
-      if (c != 0) node->setLogOdds(c == 2 ? occ : free);
-      return c;
-    }
-    const int half = static_cast<int>(span / 2);
-    int kinds[8];
-    bool uniform = true;
-    for (unsigned i = 0; i < 8; ++i) {
-      const std::array<int, 3> c{corner[0] + ((i & 1) ? half : 0), corner[1] + ((i & 2) ? half : 0),
-                                 corner[2] + ((i & 4) ? half : 0)};
-      if (c[0] >= n.x() || c[1] >= n.y() || c[2] >= n.z()) {
-        kinds[i] = 0;
-      } else {
-        octomap::OcTreeNode* child = tree.createNodeChild(node, i);
-        kinds[i] = fill(child, span / 2, c);
-        if (kinds[i] == 0) tree.deleteNodeChild(node, i);
-      }
-      uniform = uniform && kinds[i] == kinds[0] && kinds[i] != 3;
-    }
-    if (uniform && kinds[0] != 0) {
-      for (unsigned i = 0; i < 8; ++i) tree.deleteNodeChild(node, i);
-      node->setLogOdds(kinds[0] == 2 ? occ : free);
-      return kinds[0];
-    }
-    bool any = false;
-    for (int k : kinds) any = any || k != 0;
-    if (!any) return 0;
-    node->setLogOdds(node->getMaxChildLogOdds());
-    return 3;
+TmpNode fromGrid(const std::vector<std::uint8_t>& cls, const Eigen::Vector3i& n, int span,
+                 const std::array<int, 3>& corner) {
+  TmpNode t;
+  if (corner[0] >= n.x() || corner[1] >= n.y() || corner[2] >= n.z()) return t;
+  if (span == 1) {
+    t.kind = cls[static_cast<std::size_t>(corner[0]) +
+                 static_cast<std::size_t>(n.x()) *
+                     (static_cast<std::size_t>(corner[1]) +
+                      static_cast<std::size_t>(n.y()) * static_cast<std::size_t>(corner[2]))];
+    return t;
   }
-};
+  const int half = span / 2;
+  t.kids = std::make_unique<TmpNode[]>(8);
+  for (unsigned i = 0; i < 8; ++i)
+    t.kids[i] = fromGrid(cls, n, half,
+                         {corner[0] + ((i & 1) ? half : 0), corner[1] + ((i & 2) ? half : 0),
+                          corner[2] + ((i & 4) ? half : 0)});
+  t.settle();
+  return t;
+}
 
 }  // namespace
 
 Map mapFromGrid(double resolution, const Eigen::Vector3i& n, const std::vector<std::uint8_t>& cls) {
   auto impl = std::make_unique<Map::Impl>();
   auto tree = std::make_unique<BuildTree>(resolution);
-  const int longest = n.maxCoeff();
-  unsigned span = 1;
-  while (static_cast<int>(span) < longest) span *= 2;
-  // The grid's voxel (0,0,0) is key 32768: descend from the root to the cube of `span` there.
-  octomap::OcTreeNode* node = tree->makeRoot();
-  unsigned cube = 1U << 16;
-  std::vector<octomap::OcTreeNode*> path{node};
-  while (cube > span) {
-    // child 0 of a cube starting at key 32768 is the cube starting at 32768 again, except for
-    // the root, whose child 7 starts there.
-    const unsigned child = cube == (1U << 16) ? 7 : 0;
-    node = tree->createNodeChild(node, child);
-    path.push_back(node);
-    cube /= 2;
-  }
-  GridBuild build{cls, n, tree->getClampingThresMaxLog(), tree->getClampingThresMinLog(), *tree};
-  const int kind = build.fill(node, span, {0, 0, 0});
-  if (kind == 0) {
-    tree->clear();
-  } else {
+  int span = 1;
+  while (span < n.maxCoeff()) span *= 2;
+  const TmpNode top = fromGrid(cls, n, span, {0, 0, 0});
+  if (top.kind != 0) {
+    // The grid's voxel (0,0,0) is key 32768: the root's child 7 starts there, and child 0 of
+    // every cube below it starts there again, down to the cube of `span` voxels.
+    octomap::OcTreeNode* node = tree->makeRoot();
+    std::vector<octomap::OcTreeNode*> path{node};
+    for (int cube = 1 << 16; cube > span; cube /= 2) {
+      node = tree->createNodeChild(node, cube == (1 << 16) ? 7 : 0);
+      path.push_back(node);
+    }
+    emitTmp(*tree, node, top);
     for (auto it = path.rbegin() + 1; it != path.rend(); ++it)
       (*it)->setLogOdds((*it)->getMaxChildLogOdds());
   }

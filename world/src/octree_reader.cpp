@@ -116,8 +116,11 @@ tl::expected<std::size_t, MapError> walk(std::string_view data, const Header& h,
   // Each record describes at most 8 children: bound the count before anything else.
   const unsigned long long maxNodes = h.binary ? 1 + 4ULL * data.size() : data.size() / 5;
   if (h.size > maxNodes)
-    return fail(name, fmt::format("header claims {} nodes but {} bytes of data hold at most {}",
-                                  h.size, data.size(), maxNodes));
+    return fail(
+        name,
+        fmt::format(
+            "truncated or corrupt: header claims {} nodes but {} bytes of data hold at most {}",
+            h.size, data.size(), maxNodes));
   std::size_t pos = 0;
   unsigned long long nodes = 1;
   std::array<std::uint8_t, kMaxDepth + 1> pending{};  // children still to read, per level

@@ -25,50 +25,41 @@ struct KeyBox {
   std::array<unsigned, 3> lo{}, hi{};  // inclusive
 };
 
-// Copies occupied leaves of `src` below `sn`; fills unknown cubes inside `g` as occupied when
-// asked. Returns whether anything was created under `dn`. Recursion depth is at most 16.
-bool copyOccupied(const octomap::OcTree& src, const OcTreeNode* sn, detail::BuildTree& dst,
-                  OcTreeNode* dn, unsigned depth, std::array<unsigned, 3> corner, bool fill,
-                  const KeyBox& g, float occ) {
-  const unsigned half = 1U << (kDepth - depth - 1);
-  bool any = false;
-  for (unsigned i = 0; i < 8; ++i) {
-    const std::array<unsigned, 3> c{corner[0] + ((i & 1) ? half : 0),
-                                    corner[1] + ((i & 2) ? half : 0),
-                                    corner[2] + ((i & 4) ? half : 0)};
-    if (sn != nullptr && src.nodeChildExists(sn, i)) {
-      const OcTreeNode* sc = src.getNodeChild(sn, i);
-      if (!src.nodeHasChildren(sc)) {
-        if (src.isNodeOccupied(sc)) {
-          dst.createNodeChild(dn, i)->setLogOdds(occ);
-          any = true;
-        }
-        continue;
-      }
-      OcTreeNode* dc = dst.createNodeChild(dn, i);
-      dc->setLogOdds(occ);
-      if (copyOccupied(src, sc, dst, dc, depth + 1, c, fill, g, occ))
-        any = true;
-      else
-        dst.deleteNodeChild(dn, i);
-      continue;
-    }
-    if (!fill) continue;
+// The occupied part of `src` below `sn` (a cube of 2^(16-depth) keys at `corner`); unknown cubes
+// inside `g` become occupied when `fill` is set. `sn` is null for a cube nobody observed.
+detail::TmpNode copyOccupied(const octomap::OcTree& src, const OcTreeNode* sn, unsigned depth,
+                             const std::array<unsigned, 3>& corner, bool fill, const KeyBox& g) {
+  detail::TmpNode t;
+  const unsigned span = 1U << (kDepth - depth);
+  if (sn == nullptr) {
+    if (!fill) return t;
     bool inside = true, touches = true;
-    for (int a = 0; a < 3; ++a) {
-      const unsigned last = c[static_cast<std::size_t>(a)] + half - 1;
-      inside = inside && c[static_cast<std::size_t>(a)] >= g.lo[static_cast<std::size_t>(a)] &&
-               last <= g.hi[static_cast<std::size_t>(a)];
-      touches = touches && last >= g.lo[static_cast<std::size_t>(a)] &&
-                c[static_cast<std::size_t>(a)] <= g.hi[static_cast<std::size_t>(a)];
+    for (std::size_t a = 0; a < 3; ++a) {
+      const unsigned last = corner[a] + span - 1;
+      inside = inside && corner[a] >= g.lo[a] && last <= g.hi[a];
+      touches = touches && last >= g.lo[a] && corner[a] <= g.hi[a];
     }
-    if (!touches) continue;
-    OcTreeNode* dc = dst.createNodeChild(dn, i);
-    dc->setLogOdds(occ);
-    any = true;
-    if (!inside) copyOccupied(src, nullptr, dst, dc, depth + 1, c, fill, g, occ);
+    if (!touches) return t;
+    if (inside) {
+      t.kind = 2;
+      return t;
+    }
+  } else if (!src.nodeHasChildren(sn)) {
+    t.kind = src.isNodeOccupied(sn) ? 2 : 0;
+    return t;
   }
-  return any;
+  const unsigned half = span / 2;
+  t.kids = std::make_unique<detail::TmpNode[]>(8);
+  for (unsigned i = 0; i < 8; ++i) {
+    const OcTreeNode* child =
+        sn != nullptr && src.nodeChildExists(sn, i) ? src.getNodeChild(sn, i) : nullptr;
+    t.kids[i] = copyOccupied(src, child, depth + 1,
+                             {corner[0] + ((i & 1) ? half : 0), corner[1] + ((i & 2) ? half : 0),
+                              corner[2] + ((i & 4) ? half : 0)},
+                             fill, g);
+  }
+  t.settle();
+  return t;
 }
 
 struct ObstacleBuild {
@@ -131,14 +122,10 @@ tl::expected<World, std::string> World::create(std::shared_ptr<const Map> map,
   // occupied.
   auto tree = std::make_shared<detail::BuildTree>(g.res);
   tree->setOccupancyThres(src.getOccupancyThres());
-  const float occ = tree->getClampingThresMaxLog();
   const KeyBox box{{klo[0], klo[1], klo[2]}, {khi[0], khi[1], khi[2]}};
-  if (src.getRoot() != nullptr || base->policy == UnknownSpace::occupied) {
-    OcTreeNode* root = tree->makeRoot();
-    root->setLogOdds(occ);
-    copyOccupied(src, src.getRoot(), *tree, root, 0, {0, 0, 0},
-                 base->policy == UnknownSpace::occupied, box, occ);
-  }
+  const detail::TmpNode top =
+      copyOccupied(src, src.getRoot(), 0, {0, 0, 0}, base->policy == UnknownSpace::occupied, box);
+  if (top.kind != 0) detail::emitTmp(*tree, tree->makeRoot(), top);
   tree->finish();
 
   // Occupancy grid of the field from the same effective tree.

@@ -32,6 +32,18 @@ struct BuildTree : octomap::OcTree {
   }
 };
 
+/// A tree built in memory first, so that only nodes that stay are ever given to OctoMap (its
+/// deleteNodeChild cannot remove a node that once had children).
+struct TmpNode {
+  std::uint8_t kind = 0;  // 0 nothing known, 1 free leaf, 2 occupied leaf, 3 inner
+  std::unique_ptr<TmpNode[]> kids;
+  /// Collapses eight uniform leaf children into one leaf, or no children into nothing.
+  void settle();
+};
+
+/// Creates `tmp`'s children under `node` of `tree` (recursion depth <= 16).
+void emitTmp(BuildTree& tree, octomap::OcTreeNode* node, const TmpNode& tmp);
+
 /// Validates an OctoMap file held in memory and builds its tree; never lets OctoMap read
 /// unchecked bytes. Errors name `name`.
 tl::expected<std::unique_ptr<octomap::OcTree>, MapError> readOcTree(std::string_view bytes,

@@ -89,6 +89,12 @@ class CollisionChecker {
   /// Occupancy with the policy and the dynamic obstacles applied (never `unknown`).
   Occupancy occupancy(const Point& p) const;
 
+  /// A checker for another vehicle over the same snapshot (the snapshot's unknown-space policy
+  /// stays; a vehicle much larger than the field's range gets few fast answers).
+  CollisionChecker forVehicle(const Vehicle& vehicle) const {
+    return CollisionChecker(snap_, vehicle);
+  }
+
   const Vehicle& vehicle() const { return vehicle_; }
   const Shape& shape() const { return shape_; }
   UnknownSpace unknownSpace() const;

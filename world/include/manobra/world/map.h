@@ -76,7 +76,8 @@ class Map {
                  UnknownSpace unknown) const;
 
   /// Builders (generators use these): mark the finest voxel at `p`, or every voxel whose centre
-  /// is inside `box`. Call prune() once when done.
+  /// is inside `box`, free or occupied (`unknown` changes nothing: voxels start unknown and
+  /// knowledge is not erased). Call prune() once when done.
   void setVoxel(const Point& p, Occupancy value);
   void setBox(const Aabb& box, Occupancy value);
   void prune();

@@ -24,6 +24,19 @@ struct Shape {
   Eigen::Vector3d size = Eigen::Vector3d::Constant(1.0);  ///< box: full extents x, y, z
   bool vertical = false;
 
+  static Shape sphere(double r) {
+    return Shape{ShapeType::sphere, r, 0.0, Eigen::Vector3d::Zero(), false};
+  }
+  static Shape box(const Eigen::Vector3d& size) {
+    return Shape{ShapeType::box, 0.0, 0.0, size, false};
+  }
+  static Shape cylinder(double r, double length, bool vertical = false) {
+    return Shape{ShapeType::cylinder, r, length, Eigen::Vector3d::Zero(), vertical};
+  }
+  static Shape capsule(double r, double length, bool vertical = false) {
+    return Shape{ShapeType::capsule, r, length, Eigen::Vector3d::Zero(), vertical};
+  }
+
   /// Radius of the smallest ball about the centre that holds the shape at any orientation.
   double boundingRadius() const;
   /// The shape grown by `margin` on every side (a superset of the Minkowski sum with a ball).

@@ -1,0 +1,159 @@
+// manobra map: `info FILE [--json]` and `generate KIND --out FILE [--seed N] [size options]`.
+#include <fmt/format.h>
+#include <manobra/world/generate.h>
+#include <manobra/world/map.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+
+namespace manobra::cli {
+namespace {
+
+namespace mw = manobra::world;
+
+struct MapOptions {
+  std::string file;
+  bool json = false;
+  std::string kind;
+  std::string out;
+  std::string points;
+  std::uint64_t seed = 1;
+  double resolution = 0.0;
+  std::vector<double> size;
+};
+
+double round3(double v) {
+  return std::round(v * 1000.0) / 1000.0;
+}
+
+int info(const MapOptions& o) {
+  auto map = mw::Map::load(o.file);
+  if (!map) {
+    std::cerr << "error: " << map.error().text() << "\n";
+    return 1;
+  }
+  const mw::MapStats s = map->stats();
+  const Eigen::Vector3d ext = s.bounds.size();
+  if (o.json) {
+    nlohmann::ordered_json j;
+    j["file"] = o.file;
+    j["resolution"] = s.resolution;
+    j["bounds"] = {{"min", {s.bounds.min.x(), s.bounds.min.y(), s.bounds.min.z()}},
+                   {"max", {s.bounds.max.x(), s.bounds.max.y(), s.bounds.max.z()}}};
+    j["size"] = {ext.x(), ext.y(), ext.z()};
+    j["leaves"] = {{"occupied", s.occupiedLeaves}, {"free", s.freeLeaves}};
+    j["voxels"] = {{"total", s.totalVoxels}, {"unknown", s.unknownVoxels}};
+    j["nodes"] = s.nodes;
+    j["depth"] = s.depth;
+    j["memory_bytes"] = s.memoryBytes;
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  fmt::print("file        {}\n", o.file);
+  fmt::print("resolution  {} m\n", s.resolution);
+  fmt::print("bounds      [{:.3f}, {:.3f}, {:.3f}] .. [{:.3f}, {:.3f}, {:.3f}] m\n",
+             s.bounds.min.x(), s.bounds.min.y(), s.bounds.min.z(), s.bounds.max.x(),
+             s.bounds.max.y(), s.bounds.max.z());
+  fmt::print("size        {:.3f} x {:.3f} x {:.3f} m\n", ext.x(), ext.y(), ext.z());
+  fmt::print("leaves      {} occupied, {} free\n", s.occupiedLeaves, s.freeLeaves);
+  fmt::print("voxels      {} in the bounds, {} unknown ({:.1f} %)\n", s.totalVoxels,
+             s.unknownVoxels,
+             s.totalVoxels
+                 ? 100.0 * static_cast<double>(s.unknownVoxels) / static_cast<double>(s.totalVoxels)
+                 : 0.0);
+  fmt::print("nodes       {} (depth {})\n", s.nodes, s.depth);
+  fmt::print("memory      {:.2f} MB\n", static_cast<double>(s.memoryBytes) / 1e6);
+  return 0;
+}
+
+int generate(const MapOptions& o) {
+  const auto kind = mw::parseMapKind(o.kind);
+  if (!kind) {
+    std::cerr << fmt::format(
+        "error: unknown map kind \"{}\" (tunnel, warehouse, forest, urban, cave, maze)\n", o.kind);
+    return 2;
+  }
+  mw::GeneratorOptions g;
+  g.seed = o.seed;
+  g.resolution = o.resolution;
+  if (!o.size.empty()) {
+    if (o.size.size() != 3) {
+      std::cerr << "error: --size takes three numbers: X,Y,Z (metres)\n";
+      return 2;
+    }
+    g.size = Eigen::Vector3d(o.size[0], o.size[1], o.size[2]);
+  }
+  auto made = mw::generateMap(*kind, g);
+  if (!made) {
+    std::cerr << "error: " << made.error() << "\n";
+    return 1;
+  }
+  if (auto saved = made->map.save(o.out); !saved) {
+    std::cerr << "error: " << saved.error().text() << "\n";
+    return 1;
+  }
+  std::filesystem::path pointsFile = o.points;
+  if (pointsFile.empty()) {
+    pointsFile = std::filesystem::path(o.out);
+    pointsFile.replace_extension(".points.json");
+  }
+  const mw::GeneratorOptions used = mw::withDefaults(*kind, g);
+  nlohmann::ordered_json j;
+  j["map"] = std::filesystem::path(o.out).filename().string();
+  j["kind"] = std::string(mw::toString(*kind));
+  j["seed"] = o.seed;
+  j["resolution"] = used.resolution;
+  j["size"] = {used.size.x(), used.size.y(), used.size.z()};
+  j["points"] = nlohmann::ordered_json::object();
+  for (const auto& p : made->points)
+    j["points"][p.name] = {round3(p.point.x()), round3(p.point.y()), round3(p.point.z())};
+  std::ofstream out(pointsFile, std::ios::trunc);
+  out << j.dump(2) << "\n";
+  out.close();
+  if (!out) {
+    std::cerr << "error: " << pointsFile.string() << ": cannot write the named points\n";
+    return 1;
+  }
+  const mw::MapStats s = made->map.stats();
+  fmt::print(
+      "{}: {} map, seed {}, {} m, {:.1f} x {:.1f} x {:.1f} m, {} occupied / {} free leaves; {} "
+      "points in {}\n",
+      o.out, o.kind, o.seed, s.resolution, s.bounds.size().x(), s.bounds.size().y(),
+      s.bounds.size().z(), s.occupiedLeaves, s.freeLeaves, made->points.size(),
+      pointsFile.string());
+  return 0;
+}
+
+}  // namespace
+
+Runner setup_map(CLI::App& map) {
+  auto o = std::make_shared<MapOptions>();
+  map.require_subcommand(1);
+  CLI::App* infoCmd =
+      map.add_subcommand("info", "Print a map's resolution, bounds, leaf counts and memory");
+  infoCmd->add_option("FILE", o->file, "OctoMap file (.bt or .ot)")->required();
+  infoCmd->add_flag("--json", o->json, "Print JSON");
+  CLI::App* gen = map.add_subcommand(
+      "generate", "Generate a deterministic world (writes FILE and FILE's .points.json)");
+  gen->add_option("KIND", o->kind, "tunnel, warehouse, forest, urban, cave or maze")->required();
+  gen->add_option("--out", o->out, "Output map (.bt, or .ot for the full format)")->required();
+  gen->add_option("--seed", o->seed, "Random seed (same seed, same bytes)");
+  gen->add_option("--resolution", o->resolution, "Voxel size in metres (default per kind)");
+  gen->add_option("--size", o->size, "Extent X,Y,Z in metres (default per kind)")
+      ->delimiter(',')
+      ->expected(3);
+  gen->add_option("--points", o->points, "Named points file (default: OUT with .points.json)");
+  return [o, infoCmd, gen]() {
+    if (infoCmd->parsed()) return info(*o);
+    if (gen->parsed()) return generate(*o);
+    return 2;
+  };
+}
+
+}  // namespace manobra::cli

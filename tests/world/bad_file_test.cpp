@@ -1,0 +1,178 @@
+// Every kind of bad map file gives an error naming the file; none crashes or hangs.
+#include <gtest/gtest.h>
+#include <manobra/world/map.h>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <random>
+
+#include "test_maps.h"
+
+namespace manobra::world {
+namespace {
+
+std::string validBinary() {
+  return test::roomMap(0.2).toBytes(MapFormat::binary);
+}
+
+std::size_t dataStart(const std::string& bytes) {
+  return bytes.find("data\n") + 5;
+}
+
+std::string error(const std::string& bytes, const std::string& name = "bad.bt") {
+  auto map = Map::fromBytes(bytes, name);
+  if (map) return "";
+  EXPECT_EQ(map.error().file, name);
+  return map.error().text();
+}
+
+TEST(BadFile, MissingFile) {
+  auto map = Map::load("/nonexistent/dir/none.bt");
+  ASSERT_FALSE(map);
+  EXPECT_EQ(map.error().text(), "/nonexistent/dir/none.bt: cannot open the file");
+}
+
+TEST(BadFile, Directory) {
+  auto map = Map::load(test::sourceDir());
+  ASSERT_FALSE(map);
+  EXPECT_NE(map.error().message.find("directory"), std::string::npos);
+}
+
+TEST(BadFile, Empty) {
+  EXPECT_EQ(error(""), "bad.bt: empty file, expected an OctoMap header");
+}
+
+TEST(BadFile, WrongHeader) {
+  EXPECT_NE(error("# Some other format\nid OcTree\n").find("line 1: not an OctoMap file"),
+            std::string::npos);
+  EXPECT_NE(error("\x89PNG\r\n\x1a\n").find("not an OctoMap file"), std::string::npos);
+}
+
+TEST(BadFile, NotAnOcTree) {
+  std::string bytes = validBinary();
+  bytes.replace(bytes.find("id OcTree"), 9, "id ColorOcTree");
+  EXPECT_EQ(error(bytes), "bad.bt: holds a ColorOcTree tree, not an OcTree");
+}
+
+TEST(BadFile, HeaderWithoutData) {
+  EXPECT_NE(error("# Octomap OcTree binary file\nid OcTree\nsize 1\nres 0.1\n")
+                .find("header ends before \"data\""),
+            std::string::npos);
+}
+
+TEST(BadFile, MissingHeaderFields) {
+  EXPECT_NE(error("# Octomap OcTree binary file\nsize 1\nres 0.1\ndata\n").find("no \"id\""),
+            std::string::npos);
+  EXPECT_NE(error("# Octomap OcTree binary file\nid OcTree\nres 0.1\ndata\n").find("no \"size\""),
+            std::string::npos);
+  EXPECT_NE(error("# Octomap OcTree binary file\nid OcTree\nsize 1\ndata\n").find("no \"res\""),
+            std::string::npos);
+  EXPECT_NE(error("# Octomap OcTree binary file\nid OcTree\ncolour red\ndata\n")
+                .find("unknown header field"),
+            std::string::npos);
+}
+
+TEST(BadFile, BadResolutionAndSize) {
+  for (const char* res : {"-0.1", "nan", "0", "1e9", "abc", "0.1x"})
+    EXPECT_NE(error(std::string("# Octomap OcTree binary file\nid OcTree\nsize 1\nres ") + res +
+                    "\ndata\n")
+                  .find("bad resolution"),
+              std::string::npos)
+        << res;
+  for (const char* size : {"-5", "abc", "99999999999999999999999"})
+    EXPECT_NE(error(std::string("# Octomap OcTree binary file\nid OcTree\nsize ") + size +
+                    "\nres 0.1\ndata\n")
+                  .find("bad node count"),
+              std::string::npos)
+        << size;
+}
+
+TEST(BadFile, Truncated) {
+  const std::string bytes = validBinary();
+  const std::string cut = bytes.substr(0, dataStart(bytes) + (bytes.size() - dataStart(bytes)) / 2);
+  EXPECT_NE(error(cut).find("truncated"), std::string::npos) << error(cut);
+}
+
+TEST(BadFile, EveryPrefixIsAnErrorNotACrash) {
+  for (const MapFormat format : {MapFormat::binary, MapFormat::full}) {
+    const std::string bytes = test::roomMap(0.4).toBytes(format);
+    ASSERT_TRUE(Map::fromBytes(bytes, "whole"));
+    for (std::size_t n = 0; n < bytes.size(); ++n) {
+      auto map = Map::fromBytes(bytes.substr(0, n), "cut");
+      EXPECT_FALSE(map) << n;
+    }
+  }
+}
+
+TEST(BadFile, RandomCorruptionNeverCrashes) {
+  const std::string bytes = validBinary();
+  std::mt19937_64 rng(7);
+  int errors = 0;
+  for (int i = 0; i < 2000; ++i) {
+    std::string b = bytes;
+    const std::size_t start = dataStart(b);
+    for (int k = 0; k < 3; ++k) b[start + rng() % (b.size() - start)] = static_cast<char>(rng());
+    if (!Map::fromBytes(b, "x")) ++errors;
+  }
+  EXPECT_GT(errors, 0);
+}
+
+TEST(BadFile, TooDeep) {
+  // 17 levels of "child 0 has children", then a record with one occupied leaf.
+  std::string data;
+  for (int i = 0; i < 17; ++i) data += std::string("\x03\x00", 2);
+  data += std::string("\x02\x00", 2);
+  const std::string bytes =
+      "# Octomap OcTree binary file\nid OcTree\nsize 19\nres 0.1\ndata\n" + data;
+  EXPECT_EQ(error(bytes), "bad.bt: tree deeper than OctoMap's 16 levels");
+  // 16 levels is fine.
+  std::string ok;
+  for (int i = 0; i < 15; ++i) ok += std::string("\x03\x00", 2);
+  ok += std::string("\x02\x00", 2);
+  EXPECT_EQ(error("# Octomap OcTree binary file\nid OcTree\nsize 17\nres 0.1\ndata\n" + ok), "");
+}
+
+TEST(BadFile, HugeCount) {
+  std::string bytes = validBinary();
+  const std::size_t at = bytes.find("size ");
+  bytes.replace(at, bytes.find('\n', at) - at, "size 1000000000000000");
+  EXPECT_NE(error(bytes).find("header claims 1000000000000000 nodes but"), std::string::npos)
+      << error(bytes);
+}
+
+TEST(BadFile, CountDisagreesWithData) {
+  std::string bytes = validBinary();
+  const std::size_t at = bytes.find("size ");
+  const std::size_t end = bytes.find('\n', at);
+  const long n = std::stol(bytes.substr(at + 5, end - at - 5));
+  std::string fewer = bytes;
+  fewer.replace(at, end - at, "size " + std::to_string(n - 1));
+  EXPECT_NE(error(fewer).find("more nodes than the header's"), std::string::npos) << error(fewer);
+  std::string more = bytes;
+  more.replace(at, end - at, "size " + std::to_string(n + 1));
+  EXPECT_NE(error(more).find("header says"), std::string::npos) << error(more);
+}
+
+TEST(BadFile, FullFormatNonFiniteValue) {
+  std::string bytes = test::roomMap(0.4).toBytes(MapFormat::full);
+  const float nan = std::nanf("");
+  std::memcpy(bytes.data() + dataStart(bytes), &nan, sizeof nan);
+  EXPECT_NE(error(bytes, "bad.ot").find("non-finite value"), std::string::npos);
+}
+
+TEST(BadFile, LoadNamesTheFileOnDisk) {
+  const auto path = std::filesystem::temp_directory_path() / "manobra_bad_map.bt";
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << "# Octomap OcTree binary file\nid OcTree\nsize 5\nres 0.1\ndata\n\x03";
+  }
+  auto map = Map::load(path);
+  ASSERT_FALSE(map);
+  EXPECT_EQ(map.error().file, path.string());
+  EXPECT_NE(map.error().message.find("truncated"), std::string::npos);
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace manobra::world

@@ -1,0 +1,108 @@
+// Loading the shipped and the shared maps; saving and reading back; queries.
+#include <gtest/gtest.h>
+#include <manobra/world/map.h>
+
+#include "test_maps.h"
+
+namespace manobra::world {
+namespace {
+
+void expectSane(const Map& map, const std::string& name) {
+  const MapStats s = map.stats();
+  EXPECT_GT(s.resolution, 0.0) << name;
+  EXPECT_FALSE(s.bounds.empty()) << name;
+  EXPECT_GT(s.occupiedLeaves, 0U) << name;
+  EXPECT_GT(s.nodes, s.occupiedLeaves) << name;
+  EXPECT_GT(s.memoryBytes, 0U) << name;
+  EXPECT_LE(s.unknownVoxels, s.totalVoxels) << name;
+}
+
+TEST(Map, LoadsEveryShippedMap) {
+  const auto maps = test::shippedMaps();
+  ASSERT_GE(maps.size(), 5U);
+  for (const auto& path : maps) {
+    auto map = Map::load(path);
+    ASSERT_TRUE(map) << map.error().text();
+    expectSane(*map, path.string());
+    EXPECT_LT(std::filesystem::file_size(path), 5U * 1024 * 1024) << path;
+  }
+}
+
+class SharedMap : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SharedMap, Loads) {
+  const auto path = test::sharedMapsDir() / (GetParam() + ".bt");
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared map not present: " << path;
+  auto map = Map::load(path);
+  ASSERT_TRUE(map) << map.error().text();
+  expectSane(*map, GetParam());
+  // Reading back what we write gives the same tree.
+  const std::string bytes = map->toBytes(MapFormat::binary);
+  auto again = Map::fromBytes(bytes, "again");
+  ASSERT_TRUE(again) << again.error().text();
+  EXPECT_EQ(again->toBytes(MapFormat::binary), bytes);
+}
+
+INSTANTIATE_TEST_SUITE_P(Real, SharedMap, ::testing::ValuesIn(test::sharedMapNames()));
+
+TEST(Map, Geb079MatchesItsSource) {
+  const auto path = test::sharedMapsDir() / "geb079.bt";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared map not present: " << path;
+  auto map = Map::load(path);
+  ASSERT_TRUE(map);
+  EXPECT_NEAR(map->resolution(), 0.08, 1e-9);
+  const Eigen::Vector3d size = map->bounds().size();
+  EXPECT_NEAR(size.x(), 39.0, 1.0);
+  EXPECT_NEAR(size.y(), 15.0, 1.0);
+}
+
+TEST(Map, RoundTripsBothFormats) {
+  const Map room = test::roomMap();
+  const auto dir = std::filesystem::temp_directory_path();
+  for (const char* ext : {".bt", ".ot"}) {
+    const auto path = dir / (std::string("manobra_room") + ext);
+    ASSERT_TRUE(room.save(path));
+    auto back = Map::load(path);
+    ASSERT_TRUE(back) << back.error().text();
+    EXPECT_EQ(back->toBytes(MapFormat::binary), room.toBytes(MapFormat::binary)) << ext;
+    std::filesystem::remove(path);
+  }
+  EXPECT_FALSE(room.save("/nonexistent/dir/x.bt"));
+}
+
+TEST(Map, StatsAndOccupancy) {
+  const Map room = test::roomMap();
+  const MapStats s = room.stats();
+  EXPECT_NEAR(s.bounds.min.x(), 0.0, 1e-9);
+  EXPECT_NEAR(s.bounds.max.x(), 6.0, 1e-9);
+  EXPECT_NEAR(s.bounds.max.z(), 3.0, 1e-9);
+  EXPECT_EQ(s.unknownVoxels, 0U);
+  EXPECT_EQ(s.totalVoxels, 60U * 40U * 30U);
+  EXPECT_EQ(room.occupancy(Point(1, 1, 1)), Occupancy::free);
+  EXPECT_EQ(room.occupancy(Point(3, 2, 1)), Occupancy::occupied);
+  EXPECT_EQ(room.occupancy(Point(0.05, 1, 1)), Occupancy::occupied);
+  EXPECT_EQ(room.occupancy(Point(-1, 1, 1)), Occupancy::unknown);
+}
+
+TEST(Map, CastRayStopsAtThePillarAndHonoursUnknown) {
+  const Map room = test::roomMap();
+  const RayHit hit =
+      room.castRay(Point(1, 2, 1), Eigen::Vector3d::UnitX(), 10.0, UnknownSpace::occupied);
+  ASSERT_TRUE(hit.hit);
+  EXPECT_NEAR(hit.point.x(), 2.85, 1e-9);
+  EXPECT_NEAR(hit.distance, 1.85, 1e-9);
+  Map open(0.1);
+  open.setBox(Aabb{Point(0, 0, 0), Point(2, 1, 1)}, Occupancy::free);
+  open.prune();
+  const RayHit intoUnknown =
+      open.castRay(Point(0.5, 0.5, 0.5), Eigen::Vector3d::UnitX(), 5.0, UnknownSpace::occupied);
+  EXPECT_TRUE(intoUnknown.hit);
+  EXPECT_NEAR(intoUnknown.point.x(), 2.05, 1e-9);
+  EXPECT_FALSE(
+      open.castRay(Point(0.5, 0.5, 0.5), Eigen::Vector3d::UnitX(), 5.0, UnknownSpace::free).hit);
+  EXPECT_FALSE(
+      open.castRay(Point(0.5, 0.5, 0.5), Eigen::Vector3d::Zero(), 5.0, UnknownSpace::free).hit);
+}
+
+}  // namespace
+}  // namespace manobra::world

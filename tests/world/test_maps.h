@@ -1,0 +1,21 @@
+// Where the tests find maps: shipped ones in maps/, real ones in ../shared/maps (optional).
+#pragma once
+
+#include <manobra/world/map.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace manobra::world::test {
+
+std::filesystem::path sourceDir();
+std::filesystem::path sharedMapsDir();
+/// maps/*.bt shipped with the repository, sorted.
+std::vector<std::filesystem::path> shippedMaps();
+/// The real maps listed in ../shared/maps/SOURCES.md.
+std::vector<std::string> sharedMapNames();
+/// A small map built in code: a 6 x 4 x 3 m room with a pillar, free inside, walls occupied.
+Map roomMap(double resolution = 0.1);
+
+}  // namespace manobra::world::test

@@ -1,0 +1,126 @@
+// Vehicle defaults and the vehicle file, including every error it reports.
+#include <gtest/gtest.h>
+#include <manobra/world/vehicle.h>
+
+#include "test_maps.h"
+
+namespace manobra::world {
+namespace {
+
+TEST(Vehicle, DefaultsPerKind) {
+  for (VehicleKind k :
+       {VehicleKind::multirotor, VehicleKind::auv, VehicleKind::fixed_wing, VehicleKind::ground}) {
+    const Vehicle v = Vehicle::defaults(k);
+    EXPECT_EQ(v.kind, k);
+    EXPECT_GT(v.maxSpeed, 0.0);
+    EXPECT_GT(v.collisionShape().boundingRadius(), v.shape.boundingRadius());
+    EXPECT_EQ(v.unknown, UnknownSpace::occupied);
+    EXPECT_EQ(parseVehicleKind(toString(k)), k);
+  }
+  EXPECT_EQ(Vehicle::defaults(VehicleKind::auv).shape.type, ShapeType::capsule);
+  EXPECT_GT(Vehicle::defaults(VehicleKind::fixed_wing).minTurnRadius, 0.0);
+}
+
+TEST(Vehicle, BoundingRadiusAndInflation) {
+  Shape box = Shape::box(Eigen::Vector3d(2, 2, 1));
+  EXPECT_DOUBLE_EQ(box.boundingRadius(), 1.5);
+  EXPECT_DOUBLE_EQ(box.inflated(0.5).boundingRadius(), std::sqrt(9 + 9 + 4) / 2);
+  Shape capsule = Shape::capsule(0.5, 2.0, false);
+  EXPECT_DOUBLE_EQ(capsule.boundingRadius(), 1.5);
+  EXPECT_DOUBLE_EQ(capsule.inflated(0.1).boundingRadius(), 1.6);
+  Shape cylinder = Shape::cylinder(0.3, 0.8, true);
+  EXPECT_DOUBLE_EQ(cylinder.boundingRadius(), 0.5);
+}
+
+TEST(Vehicle, ParsesAFile) {
+  auto v = parseVehicle(R"(name: inspector
+kind: auv
+shape: {type: cylinder, radius: 0.3, length: 1.5}
+max_speed: 2.5
+climb_rate: 0.4
+dive_rate: 0.6
+min_turn_radius: 4
+safety_margin: 0.25
+unknown: free
+)",
+                        "inspector.yaml");
+  ASSERT_TRUE(v) << v.error().text();
+  EXPECT_EQ(v->name, "inspector");
+  EXPECT_EQ(v->kind, VehicleKind::auv);
+  EXPECT_EQ(v->shape.type, ShapeType::cylinder);
+  EXPECT_DOUBLE_EQ(v->shape.radius, 0.3);
+  EXPECT_DOUBLE_EQ(v->shape.length, 1.5);
+  EXPECT_DOUBLE_EQ(v->maxSpeed, 2.5);
+  EXPECT_DOUBLE_EQ(v->minTurnRadius, 4);
+  EXPECT_DOUBLE_EQ(v->safetyMargin, 0.25);
+  EXPECT_EQ(v->unknown, UnknownSpace::free);
+}
+
+TEST(Vehicle, KeysNotGivenKeepTheKindsDefaults) {
+  auto v = parseVehicle("kind: ground\nmax_speed: 0.8\n", "g.yaml");
+  ASSERT_TRUE(v);
+  const Vehicle d = Vehicle::defaults(VehicleKind::ground);
+  EXPECT_EQ(v->shape.type, d.shape.type);
+  EXPECT_DOUBLE_EQ(v->maxSpeed, 0.8);
+  EXPECT_DOUBLE_EQ(v->safetyMargin, d.safetyMargin);
+}
+
+TEST(Vehicle, BoxNeedsThreeSizes) {
+  auto v = parseVehicle("shape:\n  type: box\n  size: [1, 2, 0.5]\n", "b.yaml");
+  ASSERT_TRUE(v) << v.error().text();
+  EXPECT_EQ(v->shape.size, Eigen::Vector3d(1, 2, 0.5));
+}
+
+struct BadCase {
+  const char* text;
+  const char* error;
+};
+
+TEST(Vehicle, ErrorsNameFileLineAndColumn) {
+  const BadCase cases[] = {
+      {"kind: submarine\n",
+       "v.yaml:1:7: unknown kind \"submarine\" (multirotor, auv, fixed-wing, ground)"},
+      {"kind: auv\nmax_sped: 3\n", "v.yaml:2:1: unknown key \"max_sped\""},
+      {"max_speed: fast\n", "v.yaml:1:12: \"max_speed\" must be a number, not \"fast\""},
+      {"max_speed: -1\n", "v.yaml:1:12: \"max_speed\" must be > 0, not -1"},
+      {"safety_margin: [1]\n", "v.yaml:1:16: \"safety_margin\" must be a number"},
+      {"shape:\n  type: cone\n", "v.yaml:2:9: unknown shape \"cone\""},
+      {"shape:\n  radius: 1\n", "v.yaml:2:3: \"shape\" needs a \"type\""},
+      {"shape: {type: sphere}\n", "v.yaml:1:8: a sphere needs a \"radius\""},
+      {"shape: {type: box, size: [1, 2]}\n", "v.yaml:1:26: \"size\" must be [x, y, z]"},
+      {"shape: {type: sphere, radius: 1, size: [1, 1, 1]}\n",
+       "v.yaml:1:40: a sphere has no \"size\""},
+      {"shape: {type: capsule, radius: 0.2}\n", "a capsule needs a \"length\""},
+      {"shape: sphere\n", "v.yaml:1:8: \"shape\" must be a mapping"},
+      {"unknown: maybe\n", "v.yaml:1:10: \"unknown\" must be occupied or free, not \"maybe\""},
+      {"kind: [auv\n", "v.yaml:2:1: "},
+      {"- 1\n- 2\n", "v.yaml:1:1: a vehicle file is a mapping"},
+      {"", "v.yaml:1:1: empty vehicle file"},
+  };
+  for (const auto& c : cases) {
+    auto v = parseVehicle(c.text, "v.yaml");
+    ASSERT_FALSE(v) << c.text;
+    EXPECT_NE(v.error().text().find(c.error), std::string::npos)
+        << c.text << " -> " << v.error().text();
+  }
+}
+
+TEST(Vehicle, LoadsShippedVehicles) {
+  int n = 0;
+  for (const auto& e :
+       std::filesystem::directory_iterator(test::sourceDir() / "maps" / "vehicles")) {
+    auto v = loadVehicle(e.path());
+    EXPECT_TRUE(v) << (v ? "" : v.error().text());
+    ++n;
+  }
+  EXPECT_GE(n, 4);
+}
+
+TEST(Vehicle, MissingFile) {
+  auto v = loadVehicle("/nonexistent/v.yaml");
+  ASSERT_FALSE(v);
+  EXPECT_EQ(v.error().text(), "/nonexistent/v.yaml: cannot open the vehicle file");
+}
+
+}  // namespace
+}  // namespace manobra::world
