@@ -34,7 +34,7 @@ find_package(Threads REQUIRED)
 include(GNUInstallDirs)
 
 add_subdirectory(mission)
-# add_subdirectory(world)  # enabled with its first sources
+add_subdirectory(world)
 # add_subdirectory(planning)  # joins mission and world once both exist
 add_subdirectory(cli)
 

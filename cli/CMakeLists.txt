@@ -1,9 +1,10 @@
 # The manobra executable: one small file per subcommand; no logic of its own.
 add_executable(manobra
   main.cpp
+  map.cpp
   plugins.cpp
   run.cpp
 )
-target_link_libraries(manobra PRIVATE manobra_warnings manobra_mission CLI11::CLI11 fmt::fmt
+target_link_libraries(manobra PRIVATE manobra_warnings manobra_mission manobra_world CLI11::CLI11 fmt::fmt
                                       nlohmann_json::nlohmann_json)
 install(TARGETS manobra RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -17,6 +17,10 @@ int main(int argc, char** argv) {
     auto* sub = app.add_subcommand("run", "run a mission (simulated time unless --realtime)");
     add(sub, manobra::cli::setup_run(*sub));
   }
+  {
+    auto* sub = app.add_subcommand("map", "inspect and generate OctoMap worlds");
+    add(sub, manobra::cli::setup_map(*sub));
+  }
 
   try {
     app.parse(argc, argv);

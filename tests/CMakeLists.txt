@@ -1,6 +1,6 @@
 # Tests mirror the modules. Each module's directory adds its own executables.
 set(MANOBRA_SOURCE_DIR ${PROJECT_SOURCE_DIR})
 add_subdirectory(mission)
-# add_subdirectory(world)  # enabled with its first sources
+add_subdirectory(world)
 # add_subdirectory(planning)  # joins mission and world once both exist
 add_subdirectory(cli)
