@@ -1,6 +1,7 @@
 # tests of the mission engine
 add_executable(manobra_engine_tests
   engine_util.cpp
+  missions_test.cpp
   plugin_test.cpp
   realtime_test.cpp
   run_command_test.cpp
@@ -23,6 +24,8 @@ foreach(kind 1 2 3 4)
   target_compile_definitions(manobra_engine_tests PRIVATE
     BAD_PLUGIN_${kind}="$<TARGET_FILE:manobra_bad_plugin_${kind}>")
 endforeach()
+
+target_compile_definitions(manobra_engine_tests PRIVATE MANOBRA_SOURCE_DIR="${MANOBRA_SOURCE_DIR}")
 
 # `manobra run` itself.
 add_dependencies(manobra_engine_tests manobra)
