@@ -1,5 +1,8 @@
 # The manobra executable: one small file per subcommand; no logic of its own.
 add_executable(manobra
+  check.cpp
+  graph.cpp
+  list.cpp
   main.cpp
   map.cpp
   plugins.cpp

@@ -18,4 +18,14 @@ Runner setup_run(CLI::App& sub);
 /// `map info FILE [--json]`, `map generate KIND --out FILE [--seed N] [--resolution R] [--size X,Y,Z]`.
 Runner setup_map(CLI::App& sub);
 
+/// `check FILE… [--log PATH] [--root DIR] [--json]`: exit 0 no errors, 1 errors, 2 usage.
+Runner setup_check(CLI::App& sub);
+
+/// `graph FILE [--format dot|svg|mermaid] [-o OUT] [--root DIR]`.
+Runner setup_graph(CLI::App& sub);
+
+/// `list-actions [--json]`, `list-transitions [--json]`.
+Runner setup_list_actions(CLI::App& sub);
+Runner setup_list_transitions(CLI::App& sub);
+
 }  // namespace manobra::cli

@@ -22,6 +22,24 @@ int main(int argc, char** argv) {
     add(sub, manobra::cli::setup_map(*sub));
   }
 
+  {
+    auto* sub = app.add_subcommand("check", "load and validate missions; write their .log");
+    add(sub, manobra::cli::setup_check(*sub));
+  }
+  {
+    auto* sub = app.add_subcommand("graph", "draw a mission's graph (dot, svg or mermaid)");
+    add(sub, manobra::cli::setup_graph(*sub));
+  }
+  {
+    auto* sub = app.add_subcommand("list-actions", "the registered actions and their parameters");
+    add(sub, manobra::cli::setup_list_actions(*sub));
+  }
+  {
+    auto* sub =
+        app.add_subcommand("list-transitions", "the registered transitions and their parameters");
+    add(sub, manobra::cli::setup_list_transitions(*sub));
+  }
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

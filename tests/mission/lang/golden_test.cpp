@@ -29,7 +29,7 @@ TEST(Golden, LogsMatchByteForByte) {
     ASSERT_TRUE(fs::exists(mission));
     LoadOptions o;
     o.display_name = mission.filename().string();
-    const auto r = load_mission_file(mission, extended(), dir, o);
+    const auto r = load_mission_file(mission, builtins(), dir, o);
     EXPECT_EQ(all_lines(r), slurp(e.path()));
     ++compared;
   }

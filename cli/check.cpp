@@ -1,0 +1,111 @@
+// `manobra check FILE… [--log PATH] [--root DIR] [--json] [--plugin LIB…]`
+// Loads and validates each mission; writes its .log (the seed's error lines) beside it, prints
+// the same lines to stderr, or the diagnostics as JSON on stdout.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "commands.h"
+#include "manobra/mission/loader.h"
+#include "plugins.h"
+
+namespace manobra::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace manobra::mission;
+
+struct CheckArgs {
+  std::vector<std::string> files;
+  std::string log;
+  std::string root;
+  bool json = false;
+  std::vector<std::string> plugins;
+};
+
+nlohmann::json location_json(const Location& l) {
+  return {{"file", l.file}, {"line", l.line}, {"column", l.column}};
+}
+
+nlohmann::json diagnostic_json(const Diagnostic& d) {
+  nlohmann::json j = location_json(d.where);
+  const auto tag = code_tag(d.code);
+  j["code"] = std::string(tag.substr(1, tag.size() - 2));
+  j["message"] = d.message;
+  j["included_from"] = nlohmann::json::array();
+  for (const auto& l : d.included_from) j["included_from"].push_back(location_json(l));
+  j["line_text"] = format_diagnostic(d);
+  return j;
+}
+
+fs::path log_beside(const std::string& file) {
+  return fs::path(file).replace_extension(".log");
+}
+
+int run_check(const CheckArgs& a) {
+  Registry registry;
+  if (!make_registry(a.plugins, registry, std::cerr)) return 1;
+  const std::optional<fs::path> root =
+      a.root.empty() ? std::nullopt : std::optional<fs::path>(a.root);
+  std::unique_ptr<std::ofstream> shared_log;
+  if (!a.log.empty()) {
+    shared_log = std::make_unique<std::ofstream>(a.log, std::ios::binary | std::ios::trunc);
+    if (!*shared_log) {
+      std::cerr << "manobra: cannot write " << a.log << '\n';
+      return 1;
+    }
+  }
+  bool errors = false;
+  nlohmann::json report = nlohmann::json::array();
+  for (const auto& file : a.files) {
+    const LoadResult r = load_mission_file(file, registry, root);
+    std::string lines;
+    for (const auto& d : r.diagnostics) lines += format_diagnostic(d) + '\n';
+    const fs::path log_path = a.log.empty() ? log_beside(file) : fs::path(a.log);
+    if (shared_log) {
+      *shared_log << lines;
+    } else {
+      std::ofstream out(log_path, std::ios::binary | std::ios::trunc);
+      out << lines;
+      if (!out) {
+        std::cerr << "manobra: cannot write " << log_path.string() << '\n';
+        errors = true;
+      }
+    }
+    if (!a.json) std::cerr << lines;
+    errors |= r.status != LoadStatus::Ok;
+    nlohmann::json entry = {{"file", file},
+                            {"status", r.status == LoadStatus::Ok ? "ok" : "errors"},
+                            {"log", log_path.string()},
+                            {"diagnostics", nlohmann::json::array()}};
+    for (const auto& d : r.diagnostics) entry["diagnostics"].push_back(diagnostic_json(d));
+    report.push_back(std::move(entry));
+  }
+  if (shared_log && !shared_log->flush()) {
+    std::cerr << "manobra: cannot write " << a.log << '\n';
+    errors = true;
+  }
+  if (a.json) std::cout << report.dump(2) << '\n';
+  return errors ? 1 : 0;
+}
+
+}  // namespace
+
+Runner setup_check(CLI::App& sub) {
+  auto args = std::make_shared<CheckArgs>();
+  sub.add_option("files", args->files, "mission files to check")->required()->type_name("FILE");
+  sub.add_option("--log", args->log, "write the .log here (default: <stem>.log beside each file)")
+      ->type_name("PATH");
+  sub.add_option("--root", args->root,
+                 "mission root that LFILE paths stay inside (default: each file's directory)")
+      ->type_name("DIR")
+      ->check(CLI::ExistingDirectory);
+  sub.add_flag("--json", args->json, "print the diagnostics as JSON on stdout");
+  add_plugin_option(&sub, args->plugins);
+  return [args] { return run_check(*args); };
+}
+
+}  // namespace manobra::cli

@@ -1,0 +1,114 @@
+// `manobra check`: the .log beside the mission, the same lines on stderr, exit codes, --json.
+#include <nlohmann/json.hpp>
+
+#include "cli_test_util.h"
+
+namespace manobra::cli::test {
+namespace {
+
+using CheckCli = CliTest;
+
+TEST_F(CheckCli, CleanMissionExitsZeroWithAnEmptyLog) {
+  write("ok.mis", kClean);
+  const auto r = run("check ok.mis");
+  EXPECT_EQ(r.exit, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  EXPECT_EQ(r.out, "");
+  ASSERT_TRUE(fs::exists(dir_ / "ok.log"));
+  EXPECT_EQ(slurp(dir_ / "ok.log"), "");
+}
+
+TEST_F(CheckCli, ErrorsGoToTheLogAndStderr) {
+  write("m/bad.mis", kBroken);
+  const auto r = run("check bad.mis", dir_ / "m");
+  EXPECT_EQ(r.exit, 1);
+  EXPECT_EQ(r.err, kBrokenLog);
+  EXPECT_EQ(slurp(dir_ / "m" / "bad.log"), kBrokenLog);
+}
+
+TEST_F(CheckCli, LogOptionAndSeveralFiles) {
+  write("bad.mis", kBroken);
+  write("ok.mis", kClean);
+  const auto r = run("check ok.mis bad.mis --log all.log");
+  EXPECT_EQ(r.exit, 1);
+  EXPECT_EQ(slurp(dir_ / "all.log"), kBrokenLog);
+  EXPECT_FALSE(fs::exists(dir_ / "bad.log"));
+  const auto two = run("check ok.mis ok.mis");
+  EXPECT_EQ(two.exit, 0);
+}
+
+TEST_F(CheckCli, RootOptionConfinesLfile) {
+  write("r/sub/top.mis", "<MMAN=\"a\"><LFILE=\"../t.mis\"></MMAN>");
+  write("r/t.mis", "<TTRANS=\"always\" JPM=\"END\">");
+  const auto narrow = run("check r/sub/top.mis");
+  EXPECT_EQ(narrow.exit, 1);
+  EXPECT_EQ(narrow.err, "<LF> r/sub/top.mis:1:11: LFILE \"../t.mis\" leaves the mission root\n");
+  const auto wide = run("check r/sub/top.mis --root r");
+  EXPECT_EQ(wide.exit, 0) << wide.err;
+}
+
+TEST_F(CheckCli, JsonReport) {
+  write("bad.mis", kBroken);
+  const auto r = run("check bad.mis --json");
+  EXPECT_EQ(r.exit, 1);
+  EXPECT_EQ(r.err, "");
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j.size(), 1u);
+  EXPECT_EQ(j[0]["file"], "bad.mis");
+  EXPECT_EQ(j[0]["status"], "errors");
+  EXPECT_EQ(j[0]["log"], "bad.log");
+  ASSERT_EQ(j[0]["diagnostics"].size(), 2u);
+  const auto& d = j[0]["diagnostics"][1];
+  EXPECT_EQ(d["code"], "TJPM");
+  EXPECT_EQ(d["file"], "bad.mis");
+  EXPECT_EQ(d["line"], 3);
+  EXPECT_EQ(d["column"], 23);
+  EXPECT_EQ(d["message"], "JPM \"zz\": no such maneuver (nor END or ABORT)");
+  EXPECT_TRUE(d["included_from"].empty());
+  EXPECT_EQ(slurp(dir_ / "bad.log"), kBrokenLog);  // the .log is written with --json too
+}
+
+TEST_F(CheckCli, MissingFileIsAnError) {
+  const auto r = run("check nope.mis");
+  EXPECT_EQ(r.exit, 1);
+  EXPECT_EQ(r.err, "<LF> nope.mis:1:1: cannot read nope.mis: no such file\n");
+}
+
+TEST_F(CheckCli, UnwritableLog) {
+  write("ok.mis", kClean);
+  const auto r = run("check ok.mis --log no/such/dir/x.log");
+  EXPECT_EQ(r.exit, 1);
+  EXPECT_NE(r.err.find("cannot write no/such/dir/x.log"), std::string::npos) << r.err;
+}
+
+TEST_F(CheckCli, UsageErrorsExitTwo) {
+  EXPECT_EQ(run("check").exit, 2);
+  write("ok.mis", kClean);
+  EXPECT_EQ(run("check ok.mis --bogus").exit, 2);
+  EXPECT_EQ(run("check ok.mis --root does/not/exist").exit, 2);
+  EXPECT_EQ(run("nosuchcommand").exit, 2);
+}
+
+TEST_F(CheckCli, GoldenLogs) {
+  const fs::path golden = fs::path(MANOBRA_SOURCE_DIR) / "tests/mission/lang/golden";
+  for (const char* name : {"clean", "every_code", "reading", "includes"}) {
+    SCOPED_TRACE(name);
+    const auto log = dir_ / (std::string(name) + ".log");
+    const auto r = run(std::string("check ") + name + ".mis --log '" + log.string() + "'", golden);
+    EXPECT_EQ(r.exit, std::string(name) == "clean" ? 0 : 1);
+    EXPECT_EQ(slurp(log), slurp(golden / (std::string(name) + ".log")));
+    EXPECT_EQ(r.err, slurp(log));
+  }
+}
+
+TEST_F(CheckCli, ShippedMissions) {
+  const fs::path missions = fs::path(MANOBRA_SOURCE_DIR) / "missions";
+  for (const char* name : {"vacuum_robot.mis", "industrial_robot.mis", "includes.mis"}) {
+    const auto r =
+        run(std::string("check ") + name + " --log '" + (dir_ / "x.log").string() + "'", missions);
+    EXPECT_EQ(r.exit, 0) << name << "\n" << r.err;
+  }
+}
+
+}  // namespace
+}  // namespace manobra::cli::test

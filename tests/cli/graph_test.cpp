@@ -1,0 +1,63 @@
+// `manobra graph`: DOT, Mermaid and SVG (through Graphviz), to stdout or -o.
+#include "cli_test_util.h"
+
+namespace manobra::cli::test {
+namespace {
+
+using GraphCli = CliTest;
+
+TEST_F(GraphCli, DotToStdoutAndFile) {
+  write("ok.mis", kClean);
+  const auto r = run("graph ok.mis");
+  EXPECT_EQ(r.exit, 0) << r.err;
+  EXPECT_TRUE(r.out.starts_with("digraph mission {\n")) << r.out;
+  EXPECT_NE(r.out.find("m0 -> m1 [label=\"done\\nevery 0.5 s\"];"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("m1 -> s0_end [label=\"always\"];"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("s0_start -> m0"), std::string::npos);
+  EXPECT_EQ(run("graph ok.mis -o g.dot").exit, 0);
+  EXPECT_EQ(slurp(dir_ / "g.dot"), r.out);
+  EXPECT_EQ(run("graph ok.mis --format dot").out, r.out);  // the same bytes every time
+}
+
+TEST_F(GraphCli, Mermaid) {
+  write("ok.mis", kClean);
+  const auto r = run("graph ok.mis --format mermaid");
+  EXPECT_EQ(r.exit, 0) << r.err;
+  EXPECT_TRUE(r.out.starts_with("flowchart TB\n"));
+  EXPECT_NE(r.out.find("m0 -->|\"done, every 0.5 s\"| m1"), std::string::npos) << r.out;
+}
+
+TEST_F(GraphCli, SvgThroughGraphviz) {
+  write("ok.mis", kClean);
+  const auto r = run("graph ok.mis --format svg");
+  EXPECT_EQ(r.exit, 0) << r.err;
+  EXPECT_NE(r.out.find("<svg"), std::string::npos);
+  EXPECT_NE(r.out.find("every 0.5 s"), std::string::npos);
+  EXPECT_EQ(run("graph ok.mis --format svg -o g.svg").exit, 0);
+  EXPECT_NE(slurp(dir_ / "g.svg").find("</svg>"), std::string::npos);
+}
+
+TEST_F(GraphCli, ShippedMissionWithSequencesAndSubManeuvers) {
+  const fs::path missions = fs::path(MANOBRA_SOURCE_DIR) / "missions";
+  const auto r = run("graph industrial_robot.mis", missions);
+  EXPECT_EQ(r.exit, 0) << r.err;
+  EXPECT_NE(r.out.find("label=\"sequence route\""), std::string::npos);
+  EXPECT_NE(r.out.find("label=\"sequence arm\""), std::string::npos);
+  const auto v = run("graph vacuum_robot.mis", missions);
+  EXPECT_NE(v.out.find("subgraph cluster_a1"), std::string::npos) << v.out;
+}
+
+TEST_F(GraphCli, ErrorsAndUsage) {
+  write("bad.mis", kBroken);
+  const auto r = run("graph bad.mis");
+  EXPECT_EQ(r.exit, 1);
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(r.err, kBrokenLog);
+  write("ok.mis", kClean);
+  EXPECT_EQ(run("graph ok.mis --format png").exit, 2);
+  EXPECT_EQ(run("graph").exit, 2);
+  EXPECT_EQ(run("graph ok.mis -o no/such/dir/g.dot").exit, 1);
+}
+
+}  // namespace
+}  // namespace manobra::cli::test
