@@ -35,7 +35,7 @@ include(GNUInstallDirs)
 
 add_subdirectory(mission)
 add_subdirectory(world)
-# add_subdirectory(planning)  # joins mission and world once both exist
+add_subdirectory(planning)
 add_subdirectory(cli)
 
 if(MANOBRA_BUILD_TESTS)

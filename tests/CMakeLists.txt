@@ -2,5 +2,5 @@
 set(MANOBRA_SOURCE_DIR ${PROJECT_SOURCE_DIR})
 add_subdirectory(mission)
 add_subdirectory(world)
-# add_subdirectory(planning)  # joins mission and world once both exist
+add_subdirectory(planning)
 add_subdirectory(cli)

@@ -1,1 +1,8 @@
 # tests for planning
+add_executable(manobra_planning_tests
+  test_geometry.cpp
+  test_follower.cpp
+  test_plan.cpp
+  test_planners.cpp)
+target_link_libraries(manobra_planning_tests PRIVATE manobra_planning manobra_warnings GTest::gtest_main)
+gtest_discover_tests(manobra_planning_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,42 @@
+// What the planners ask about space. The world binding implements it over the map and the vehicle;
+// tests implement it analytically.
+//
+// Thread-safety contract: every method is const and may be called from any thread, concurrently
+// with other calls (planning runs on worker threads while transitions query the same space).
+#pragma once
+
+#include "manobra/planning/geometry.h"
+
+namespace manobra::planning {
+
+class SpaceQuery {
+ public:
+  virtual ~SpaceQuery() = default;
+
+  /// Whether the vehicle at this pose touches no obstacle.
+  virtual bool pose_free(const Pose& pose) const = 0;
+
+  /// A lower bound on the distance from the vehicle's bounding sphere at this pose to the nearest
+  /// obstacle, in metres; zero or negative when that sphere touches one. May be capped at a
+  /// maximum the implementation documents. Because it bounds the bounding sphere, every pose whose
+  /// position lies within this distance is free, whatever its yaw.
+  virtual double clearance(const Pose& pose) const = 0;
+
+  /// The shortest piece (m) a motion check subdivides a motion into. Motions are certified free
+  /// by clearance balls (see docs/planning.md); a motion passing closer than about this to an
+  /// obstacle is refused rather than risked.
+  virtual double resolution() const = 0;
+
+  /// Whether the straight motion a→b (position linear, yaw along the shortest turn) keeps the
+  /// bounding sphere clear. The default certifies it by clearance balls; implementations may
+  /// answer faster but never less safely.
+  virtual bool segment_free(const Pose& a, const Pose& b) const;
+};
+
+/// Minimum clearance along a polyline, sampled every `step` metres and at every vertex.
+double min_clearance(const SpaceQuery& query, const Path& path, double step = 0.05);
+
+/// Whether every segment of the polyline is free.
+bool path_free(const SpaceQuery& query, const Path& path);
+
+}  // namespace manobra::planning

@@ -1,0 +1,84 @@
+// OMPL side of a plan: state spaces, conversions, validity and motion checking over a SpaceQuery,
+// the clearance objective. Internal to planning/.
+#pragma once
+
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/OptimizationObjective.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/StateValidityChecker.h>
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+#include "manobra/planning/plan.h"
+#include "manobra/planning/space_query.h"
+
+namespace manobra::planning::detail {
+
+namespace ob = ompl::base;
+
+/// Work counters shared by the checkers of one plan (atomic: some planners use helper threads).
+struct Counters {
+  std::atomic<std::uint64_t> checks{0};
+  std::atomic<std::uint64_t> iterations{0};
+};
+
+/// The space for a request, bounds set, with a position projection registered as default.
+ob::StateSpacePtr make_space(const PlanRequest& request);
+
+void to_state(SpaceKind kind, const Pose& pose, ob::State* state);
+Pose from_state(SpaceKind kind, const ob::State* state);
+
+/// Optional corridor around the segment a→b (straight's MAX_DEVIATION).
+struct Corridor {
+  Eigen::Vector3d a;
+  Eigen::Vector3d b;
+  double radius;
+  bool contains(const Eigen::Vector3d& p) const;
+};
+
+class QueryValidityChecker final : public ob::StateValidityChecker {
+ public:
+  QueryValidityChecker(const ob::SpaceInformationPtr& si, const SpaceQuery& query, SpaceKind kind,
+                       std::optional<Corridor> corridor, Counters& counters);
+  bool isValid(const ob::State* state) const override;
+  double clearance(const ob::State* state) const override;
+  /// Validity without counting (for the start/goal test and the final re-check).
+  bool valid_pose(const Pose& pose) const;
+  /// Inside the corridor, when there is one.
+  bool in_region(const Pose& pose) const;
+
+ private:
+  const SpaceQuery& query_;
+  SpaceKind kind_;
+  std::optional<Corridor> corridor_;
+  Counters& counters_;
+};
+
+/// Walks a motion along the space's own interpolation (Dubins curves included), jumping by the
+/// clearance where it allows and stepping by the query's resolution elsewhere. Every point
+/// evaluated counts as one check.
+class QueryMotionValidator final : public ob::MotionValidator {
+ public:
+  QueryMotionValidator(const ob::SpaceInformationPtr& si, const SpaceQuery& query, SpaceKind kind,
+                       const QueryValidityChecker& checker, Counters& counters);
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override;
+  bool checkMotion(const ob::State* s1, const ob::State* s2,
+                   std::pair<ob::State*, double>& last_valid) const override;
+
+ private:
+  /// Euclidean length bound of the motion's curve (m).
+  double curve_length(const ob::State* s1, const ob::State* s2) const;
+  const SpaceQuery& query_;
+  SpaceKind kind_;
+  const QueryValidityChecker& checker_;
+  Counters& counters_;
+};
+
+/// length + weight · ∫ 1/max(clearance, floor) ds.
+ob::OptimizationObjectivePtr make_objective(const ob::SpaceInformationPtr& si, Objective objective,
+                                            double clearance_weight);
+
+}  // namespace manobra::planning::detail

@@ -1,0 +1,63 @@
+#include "manobra/planning/geometry.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "detail/cover.h"
+#include "manobra/planning/space_query.h"
+
+namespace manobra::planning {
+
+double path_length(const Path& path) {
+  double total = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    total += (path[i].position - path[i - 1].position).norm();
+  }
+  return total;
+}
+
+double angle_diff(double from, double to) {
+  double d = std::remainder(to - from, 2.0 * std::numbers::pi);
+  if (d <= -std::numbers::pi) d += 2.0 * std::numbers::pi;
+  return d;
+}
+
+Pose interpolate(const Pose& a, const Pose& b, double t) {
+  Pose p;
+  p.position = a.position + t * (b.position - a.position);
+  p.yaw = std::remainder(a.yaw + t * angle_diff(a.yaw, b.yaw), 2.0 * std::numbers::pi);
+  return p;
+}
+
+bool SpaceQuery::segment_free(const Pose& a, const Pose& b) const {
+  const double length = (b.position - a.position).norm();
+  const auto at = [&](double t) { return clearance(interpolate(a, b, t)); };
+  return detail::cover(at, length, clearance(a), resolution()).free;
+}
+
+double min_clearance(const SpaceQuery& query, const Path& path, double step) {
+  double best = std::numeric_limits<double>::infinity();
+  if (path.empty()) return best;
+  best = query.clearance(path.front());
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const double length = (path[i].position - path[i - 1].position).norm();
+    const auto n = static_cast<std::size_t>(std::ceil(length / step));
+    for (std::size_t k = 1; k <= n; ++k) {
+      const double t = static_cast<double>(k) / static_cast<double>(n);
+      best = std::min(best, query.clearance(interpolate(path[i - 1], path[i], t)));
+    }
+    if (n == 0) best = std::min(best, query.clearance(path[i]));
+  }
+  return best;
+}
+
+bool path_free(const SpaceQuery& query, const Path& path) {
+  if (path.empty()) return true;
+  if (!query.pose_free(path.front())) return false;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    if (!query.segment_free(path[i - 1], path[i])) return false;
+  }
+  return true;
+}
+
+}  // namespace manobra::planning

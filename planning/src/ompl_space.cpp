@@ -1,0 +1,234 @@
+// State spaces, conversions, validity and motion checkers, objective.
+#include "detail/ompl_space.h"
+
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/objectives/StateCostIntegralObjective.h>
+#include <ompl/base/samplers/informed/RejectionInfSampler.h>
+#include <ompl/base/spaces/DubinsStateSpace.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SO2StateSpace.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "detail/cover.h"
+
+namespace manobra::planning::detail {
+namespace {
+
+/// Projects a state on its position, for KPIECE, SBL, STRIDE, ProjEST … (grid cells of 1/20 of
+/// the bounds on each axis).
+class PositionProjection final : public ob::ProjectionEvaluator {
+ public:
+  PositionProjection(const ob::StateSpace* space, SpaceKind kind, const Bounds& bounds)
+      : ob::ProjectionEvaluator(space), kind_(kind), bounds_(bounds) {}
+  unsigned int getDimension() const override { return 3; }
+  void defaultCellSizes() override {
+    cellSizes_.resize(3);
+    for (int i = 0; i < 3; ++i) cellSizes_[i] = (bounds_.hi[i] - bounds_.lo[i]) / 20.0;
+  }
+  void project(const ob::State* state, Eigen::Ref<Eigen::VectorXd> out) const override {
+    const Pose p = from_state(kind_, state);
+    out = p.position;
+  }
+
+ private:
+  SpaceKind kind_;
+  Bounds bounds_;
+};
+
+class ClearanceIntegralObjective final : public ob::StateCostIntegralObjective {
+ public:
+  explicit ClearanceIntegralObjective(const ob::SpaceInformationPtr& si)
+      : ob::StateCostIntegralObjective(si, false) {}
+  ob::Cost stateCost(const ob::State* s) const override {
+    constexpr double kFloor = 0.05;  // m: a touching state costs 20 per metre, not infinity
+    return ob::Cost(1.0 / std::max(kFloor, si_->getStateValidityChecker()->clearance(s)));
+  }
+};
+
+/// Dubins curves are asymmetric and break the triangle inequality: say so, so that OMPL picks
+/// nearest-neighbour structures that do not assume a metric (GNAT would not terminate).
+class NonMetricCompound final : public ob::CompoundStateSpace {
+ public:
+  bool isMetricSpace() const override { return false; }
+};
+
+/// Path length, with informed sampling by rejection: OMPL's direct informed sampler handles only
+/// plain R^n, SE(2) and SE(3), not R³ × SO(2) or Dubins × R.
+class LengthObjective final : public ob::PathLengthOptimizationObjective {
+ public:
+  using ob::PathLengthOptimizationObjective::PathLengthOptimizationObjective;
+  ob::InformedSamplerPtr allocInformedStateSampler(const ob::ProblemDefinitionPtr& problem,
+                                                   unsigned int max_calls) const override {
+    return std::make_shared<ob::RejectionInfSampler>(problem, max_calls);
+  }
+};
+
+}  // namespace
+
+ob::StateSpacePtr make_space(const PlanRequest& request) {
+  const Bounds& b = request.bounds;
+  std::shared_ptr<ob::CompoundStateSpace> compound;
+  if (request.space == SpaceKind::PositionYaw) {
+    compound = std::make_shared<ob::CompoundStateSpace>();
+  } else {
+    compound = std::make_shared<NonMetricCompound>();
+  }
+  if (request.space == SpaceKind::PositionYaw) {
+    auto r3 = std::make_shared<ob::RealVectorStateSpace>(3);
+    ob::RealVectorBounds rb(3);
+    for (int i = 0; i < 3; ++i) {
+      rb.setLow(i, b.lo[i]);
+      rb.setHigh(i, b.hi[i]);
+    }
+    r3->setBounds(rb);
+    compound->addSubspace(r3, 1.0);
+    compound->addSubspace(std::make_shared<ob::SO2StateSpace>(), 0.5);
+  } else {
+    auto dubins = std::make_shared<ob::DubinsStateSpace>(request.turn_radius);
+    ob::RealVectorBounds xy(2);
+    for (int i = 0; i < 2; ++i) {
+      xy.setLow(i, b.lo[i]);
+      xy.setHigh(i, b.hi[i]);
+    }
+    dubins->setBounds(xy);
+    auto z = std::make_shared<ob::RealVectorStateSpace>(1);
+    z->setBounds(b.lo.z(), b.hi.z());
+    compound->addSubspace(dubins, 1.0);
+    compound->addSubspace(z, 1.0);
+  }
+  compound->lock();
+  compound->registerDefaultProjection(
+      std::make_shared<PositionProjection>(compound.get(), request.space, b));
+  return compound;
+}
+
+void to_state(SpaceKind kind, const Pose& pose, ob::State* state) {
+  auto* c = state->as<ob::CompoundState>();
+  if (kind == SpaceKind::PositionYaw) {
+    auto* r = c->as<ob::RealVectorStateSpace::StateType>(0);
+    for (int i = 0; i < 3; ++i) r->values[i] = pose.position[i];
+    c->as<ob::SO2StateSpace::StateType>(1)->value = std::remainder(pose.yaw, 2.0 * M_PI);
+  } else {
+    auto* se2 = c->as<ob::SE2StateSpace::StateType>(0);
+    se2->setXY(pose.position.x(), pose.position.y());
+    se2->setYaw(std::remainder(pose.yaw, 2.0 * M_PI));
+    c->as<ob::RealVectorStateSpace::StateType>(1)->values[0] = pose.position.z();
+  }
+}
+
+Pose from_state(SpaceKind kind, const ob::State* state) {
+  const auto* c = state->as<ob::CompoundState>();
+  Pose p;
+  if (kind == SpaceKind::PositionYaw) {
+    const auto* r = c->as<ob::RealVectorStateSpace::StateType>(0);
+    p.position = {r->values[0], r->values[1], r->values[2]};
+    p.yaw = c->as<ob::SO2StateSpace::StateType>(1)->value;
+  } else {
+    const auto* se2 = c->as<ob::SE2StateSpace::StateType>(0);
+    p.position = {se2->getX(), se2->getY(),
+                  c->as<ob::RealVectorStateSpace::StateType>(1)->values[0]};
+    p.yaw = se2->getYaw();
+  }
+  return p;
+}
+
+bool Corridor::contains(const Eigen::Vector3d& p) const {
+  const Eigen::Vector3d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (p - (a + t * ab)).norm() <= radius;
+}
+
+QueryValidityChecker::QueryValidityChecker(const ob::SpaceInformationPtr& si,
+                                           const SpaceQuery& query, SpaceKind kind,
+                                           std::optional<Corridor> corridor, Counters& counters)
+    : ob::StateValidityChecker(si),
+      query_(query),
+      kind_(kind),
+      corridor_(std::move(corridor)),
+      counters_(counters) {
+  specs_.clearanceComputationType = ob::StateValidityCheckerSpecs::BOUNDED_APPROXIMATE;
+}
+
+bool QueryValidityChecker::in_region(const Pose& pose) const {
+  return !corridor_ || corridor_->contains(pose.position);
+}
+
+bool QueryValidityChecker::valid_pose(const Pose& pose) const {
+  return in_region(pose) && query_.pose_free(pose);
+}
+
+bool QueryValidityChecker::isValid(const ob::State* state) const {
+  counters_.checks.fetch_add(1, std::memory_order_relaxed);
+  if (!si_->satisfiesBounds(state)) return false;
+  return valid_pose(from_state(kind_, state));
+}
+
+double QueryValidityChecker::clearance(const ob::State* state) const {
+  counters_.checks.fetch_add(1, std::memory_order_relaxed);
+  return query_.clearance(from_state(kind_, state));
+}
+
+QueryMotionValidator::QueryMotionValidator(const ob::SpaceInformationPtr& si,
+                                           const SpaceQuery& query, SpaceKind kind,
+                                           const QueryValidityChecker& checker, Counters& counters)
+    : ob::MotionValidator(si), query_(query), kind_(kind), checker_(checker), counters_(counters) {}
+
+double QueryMotionValidator::curve_length(const ob::State* s1, const ob::State* s2) const {
+  const Pose a = from_state(kind_, s1);
+  const Pose b = from_state(kind_, s2);
+  if (kind_ == SpaceKind::PositionYaw) return (b.position - a.position).norm();
+  const auto* space = si_->getStateSpace()->as<ob::CompoundStateSpace>();
+  const double planar = space->getSubspace(0)->distance(s1->as<ob::CompoundState>()->components[0],
+                                                        s2->as<ob::CompoundState>()->components[0]);
+  const double dz = b.position.z() - a.position.z();
+  return std::sqrt(planar * planar + dz * dz);
+}
+
+bool QueryMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const {
+  std::pair<ob::State*, double> ignored{nullptr, 0.0};
+  return checkMotion(s1, s2, ignored);
+}
+
+bool QueryMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
+                                       std::pair<ob::State*, double>& last_valid) const {
+  const auto& space = si_->getStateSpace();
+  ob::State* probe = si_->allocState();
+  // Outside the bounds or the corridor counts as blocked.
+  const auto clearance_of = [&](const ob::State* s) {
+    const Pose p = from_state(kind_, s);
+    if (!si_->satisfiesBounds(s) || !checker_.in_region(p)) return -1.0;
+    return query_.clearance(p);
+  };
+  const auto at = [&](double t) {
+    space->interpolate(s1, s2, t, probe);
+    return clearance_of(probe);
+  };
+  const detail::CoverResult r =
+      detail::cover(at, curve_length(s1, s2), clearance_of(s1), query_.resolution());
+  counters_.checks.fetch_add(r.evaluations + 1, std::memory_order_relaxed);
+  si_->freeState(probe);
+  if (r.free) {
+    ++valid_;
+    return true;
+  }
+  if (last_valid.first != nullptr) space->interpolate(s1, s2, r.last_free_t, last_valid.first);
+  last_valid.second = r.last_free_t;
+  ++invalid_;
+  return false;
+}
+
+ob::OptimizationObjectivePtr make_objective(const ob::SpaceInformationPtr& si, Objective objective,
+                                            double clearance_weight) {
+  auto length = std::make_shared<LengthObjective>(si);
+  if (objective == Objective::Length) return length;
+  auto multi = std::make_shared<ob::MultiOptimizationObjective>(si);
+  multi->addObjective(length, 1.0);
+  multi->addObjective(std::make_shared<ClearanceIntegralObjective>(si), clearance_weight);
+  multi->lock();
+  return multi;
+}
+
+}  // namespace manobra::planning::detail

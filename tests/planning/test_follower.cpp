@@ -1,0 +1,86 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "manobra/planning/follower.h"
+
+namespace manobra::planning {
+namespace {
+
+const Path kLine{{{0, 0, 0}, 0}, {{10, 0, 0}, 0}};
+
+TEST(Follower, AdvancesAtSpeed) {
+  auto f = PathFollower::make(kLine, 2.0, {5.0, 0.0, 0.0});
+  ASSERT_TRUE(f);
+  f->advance(1.5);
+  EXPECT_NEAR(f->pose().position.x(), 3.0, 1e-12);
+  EXPECT_NEAR(f->progress(), 0.3, 1e-12);
+  EXPECT_FALSE(f->arrived());
+  ASSERT_EQ(f->remaining().size(), 2u);
+  EXPECT_NEAR(f->remaining().front().position.x(), 3.0, 1e-12);
+  f->advance(10.0);
+  EXPECT_TRUE(f->arrived());
+  EXPECT_DOUBLE_EQ(f->progress(), 1.0);
+  EXPECT_TRUE(f->pose().position.isApprox(Eigen::Vector3d(10, 0, 0)));
+}
+
+TEST(Follower, SpeedIsClampedToTheVehicle) {
+  auto f = PathFollower::make(kLine, 20.0, {4.0, 0.0, 0.0});
+  ASSERT_TRUE(f);
+  EXPECT_DOUBLE_EQ(f->speed(), 4.0);
+  f->advance(1.0);
+  EXPECT_NEAR(f->pose().position.x(), 4.0, 1e-12);
+}
+
+TEST(Follower, ClimbRateSlowsASteepSegment) {
+  // 3 m up over 4 m ahead: 5 m at 5 m/s would climb at 3 m/s; the limit is 1 m/s.
+  auto f = PathFollower::make({{{0, 0, 0}, 0}, {{4, 0, 3}, 0}}, 5.0, {5.0, 1.0, 0.0});
+  ASSERT_TRUE(f);
+  f->advance(1.5);
+  EXPECT_NEAR(f->pose().position.z(), 1.5, 1e-12);
+  f->advance(1.5);
+  EXPECT_TRUE(f->arrived());
+}
+
+TEST(Follower, YawRateLimitsATurnInPlace) {
+  const Path turn{{{0, 0, 0}, 0}, {{0, 0, 0}, std::numbers::pi / 2}};
+  auto f = PathFollower::make(turn, 1.0, {1.0, 0.0, std::numbers::pi / 4});
+  ASSERT_TRUE(f);
+  f->advance(1.0);
+  EXPECT_NEAR(f->pose().yaw, std::numbers::pi / 4, 1e-12);
+  EXPECT_FALSE(f->arrived());
+  f->advance(1.0);
+  EXPECT_TRUE(f->arrived());
+}
+
+TEST(Follower, CrossesSeveralSegmentsInOneStep) {
+  const Path zig{{{0, 0, 0}, 0}, {{1, 0, 0}, 0}, {{1, 1, 0}, 0}, {{2, 1, 0}, 0}};
+  auto f = PathFollower::make(zig, 1.0, {1.0, 0.0, 0.0});
+  ASSERT_TRUE(f);
+  f->advance(2.5);
+  EXPECT_TRUE(f->pose().position.isApprox(Eigen::Vector3d(1.5, 1, 0)));
+  EXPECT_NEAR(f->travelled(), 2.5, 1e-12);
+}
+
+TEST(Follower, RejectsBadInput) {
+  EXPECT_FALSE(PathFollower::make({}, 1.0, {}));
+  EXPECT_FALSE(PathFollower::make(kLine, 0.0, {}));
+  EXPECT_FALSE(PathFollower::make(kLine, std::nan(""), {}));
+  EXPECT_FALSE(PathFollower::make(kLine, 1.0, {0.0, 0.0, 0.0}));
+  EXPECT_FALSE(PathFollower::make(kLine, 1.0, {1.0, -1.0, 0.0}));
+  EXPECT_FALSE(PathFollower::make({{{0, 0, std::nan("")}, 0}}, 1.0, {}));
+  const auto bad = PathFollower::make(kLine, -2.0, {});
+  ASSERT_FALSE(bad);
+  EXPECT_NE(bad.error().find("speed"), std::string::npos);
+}
+
+TEST(Follower, SinglePoseHasArrived) {
+  auto f = PathFollower::make({{{1, 2, 3}, 0}}, 1.0, {});
+  ASSERT_TRUE(f);
+  EXPECT_TRUE(f->arrived());
+  EXPECT_DOUBLE_EQ(f->progress(), 1.0);
+}
+
+}  // namespace
+}  // namespace manobra::planning
