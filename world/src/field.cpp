@@ -51,7 +51,7 @@ void envelope(const std::int64_t* f, std::int64_t* out, int n, std::int64_t inf,
 
 }  // namespace
 
-void distanceTransform(std::vector<std::int32_t>& d, const Eigen::Vector3i& n, std::int32_t inf) {
+void distanceTransform(std::vector<Squared>& d, const Eigen::Vector3i& n, Squared inf) {
   const int longest = n.maxCoeff();
   std::vector<std::int64_t> f(static_cast<std::size_t>(longest)), out(f.size());
   std::vector<int> v(f.size());
@@ -70,24 +70,25 @@ void distanceTransform(std::vector<std::int32_t>& d, const Eigen::Vector3i& n, s
         envelope(f.data(), out.data(), len, inf, v.data(), z.data());
         for (int q = 0; q < len; ++q)
           d[static_cast<std::size_t>(start + q * step)] =
-              static_cast<std::int32_t>(out[static_cast<std::size_t>(q)]);
+              static_cast<Squared>(out[static_cast<std::size_t>(q)]);
       }
   }
 }
 
-std::uint8_t quantize(std::int32_t sq, int clampUnits) {
-  if (sq >= (1 << 28)) return static_cast<std::uint8_t>(clampUnits);
+Squared squaredCap(int clampUnits) {
+  const int cells = clampUnits / kUnitsPerCell + 2;
+  return static_cast<Squared>(cells * cells);
+}
+
+std::uint8_t quantize(Squared sq, int clampUnits) {
+  if (sq >= squaredCap(clampUnits)) return static_cast<std::uint8_t>(clampUnits);
   const double units = std::floor(std::sqrt(static_cast<double>(sq)) * kUnitsPerCell);
   return static_cast<std::uint8_t>(std::min<double>(units, clampUnits));
 }
 
-std::shared_ptr<const Field> buildField(const Grid& g, const std::vector<std::uint8_t>& occupied,
-                                        int clampUnits,
+std::shared_ptr<const Field> buildField(const Grid& g, std::vector<Squared>& d, int clampUnits,
                                         const std::vector<std::shared_ptr<const Block>>& uniform) {
-  constexpr std::int32_t inf = 1 << 28;
-  std::vector<std::int32_t> d(occupied.size());
-  for (std::size_t i = 0; i < d.size(); ++i) d[i] = occupied[i] ? 0 : inf;
-  distanceTransform(d, g.n, inf);
+  distanceTransform(d, g.n, squaredCap(clampUnits));
   auto field = std::make_shared<Field>();
   const auto blocks = static_cast<std::size_t>(g.nb.x()) * g.nb.y() * g.nb.z();
   field->blocks.resize(blocks);

@@ -197,17 +197,18 @@ void TmpNode::settle() {
   }
 }
 
-void emitTmp(BuildTree& tree, octomap::OcTreeNode* node, const TmpNode& tmp) {
+void emitTmp(BuildTree& tree, octomap::OcTreeNode* node, TmpNode& tmp) {
   const float occ = tree.getClampingThresMaxLog(), free = tree.getClampingThresMinLog();
   if (!tmp.kids) {
     node->setLogOdds(tmp.kind == 2 ? occ : free);
     return;
   }
   for (unsigned i = 0; i < 8; ++i) {
-    const TmpNode& k = tmp.kids[i];
+    TmpNode& k = tmp.kids[i];
     if (k.kind == 0) continue;
     emitTmp(tree, tree.createNodeChild(node, i), k);
   }
+  tmp.kids.reset();
   node->setLogOdds(node->getMaxChildLogOdds());
 }
 
@@ -241,7 +242,7 @@ Map mapFromGrid(double resolution, const Eigen::Vector3i& n, const std::vector<s
   auto tree = std::make_unique<BuildTree>(resolution);
   int span = 1;
   while (span < n.maxCoeff()) span *= 2;
-  const TmpNode top = fromGrid(cls, n, span, {0, 0, 0});
+  TmpNode top = fromGrid(cls, n, span, {0, 0, 0});
   if (top.kind != 0) {
     // The grid's voxel (0,0,0) is key 32768: the root's child 7 starts there, and child 0 of
     // every cube below it starts there again, down to the cube of `span` voxels.

@@ -123,13 +123,20 @@ tl::expected<World, std::string> World::create(std::shared_ptr<const Map> map,
   auto tree = std::make_shared<detail::BuildTree>(g.res);
   tree->setOccupancyThres(src.getOccupancyThres());
   const KeyBox box{{klo[0], klo[1], klo[2]}, {khi[0], khi[1], khi[2]}};
-  const detail::TmpNode top =
+  detail::TmpNode top =
       copyOccupied(src, src.getRoot(), 0, {0, 0, 0}, base->policy == UnknownSpace::occupied, box);
   if (top.kind != 0) detail::emitTmp(*tree, tree->makeRoot(), top);
   tree->finish();
 
   // Occupancy grid of the field from the same effective tree.
-  std::vector<std::uint8_t> occupied(static_cast<std::size_t>(cells), 0);
+  const double bounding = vehicle.collisionShape().boundingRadius();
+  double maxDistance =
+      options.maxDistance > 0.0 ? options.maxDistance : std::max(2.0, 3.0 * bounding);
+  maxDistance = std::max(maxDistance, 2.0 * (bounding + detail::kSqrt3 * g.res));
+  base->clampUnits = static_cast<int>(
+      std::clamp(std::floor(maxDistance * g.inv * detail::kUnitsPerCell), 16.0, 255.0));
+  const detail::Squared far = detail::squaredCap(base->clampUnits);
+  std::vector<detail::Squared> occupied(static_cast<std::size_t>(cells), far);
   const auto idx = [&](int x, int y, int z) {
     return static_cast<std::size_t>(x) +
            static_cast<std::size_t>(g.n.x()) *
@@ -142,7 +149,7 @@ tl::expected<World, std::string> World::create(std::shared_ptr<const Map> map,
         for (int x = 0; x < g.n.x(); ++x)
           if (x == 0 || y == 0 || z == 0 || x == g.n.x() - 1 || y == g.n.y() - 1 ||
               z == g.n.z() - 1)
-            occupied[idx(x, y, z)] = 1;
+            occupied[idx(x, y, z)] = 0;
   for (auto it = tree->begin_leafs(), end = tree->end_leafs(); it != end; ++it) {
     const OcTreeKey k = it.getIndexKey();
     const int span = 1 << (kDepth - it.getDepth());
@@ -154,15 +161,9 @@ tl::expected<World, std::string> World::create(std::shared_ptr<const Map> map,
     }
     for (int z = lo[2]; z <= hi[2]; ++z)
       for (int y = lo[1]; y <= hi[1]; ++y)
-        for (int x = lo[0]; x <= hi[0]; ++x) occupied[idx(x, y, z)] = 1;
+        for (int x = lo[0]; x <= hi[0]; ++x) occupied[idx(x, y, z)] = 0;
   }
 
-  const double bounding = vehicle.collisionShape().boundingRadius();
-  double maxDistance =
-      options.maxDistance > 0.0 ? options.maxDistance : std::max(2.0, 3.0 * bounding);
-  maxDistance = std::max(maxDistance, 2.0 * (bounding + detail::kSqrt3 * g.res));
-  base->clampUnits = static_cast<int>(
-      std::clamp(std::floor(maxDistance * g.inv * detail::kUnitsPerCell), 16.0, 255.0));
   base->uniform.resize(256);
   for (int v = 0; v < 256; ++v) {
     auto b = std::make_shared<detail::Block>();

@@ -18,8 +18,8 @@ std::shared_ptr<const Field> updateField(const Grid& g, const Field& field, Eige
   const Eigen::Vector3i wlo = (lo.array() - reach).max(0);
   const Eigen::Vector3i whi = (hi.array() + reach).min(g.n.array() - 1);
   const Eigen::Vector3i wn = whi - wlo + Eigen::Vector3i::Ones();
-  constexpr std::int32_t inf = 1 << 28;
-  std::vector<std::int32_t> d(static_cast<std::size_t>(wn.x()) * wn.y() * wn.z());
+  const Squared inf = squaredCap(clampUnits);
+  std::vector<Squared> d(static_cast<std::size_t>(wn.x()) * wn.y() * wn.z());
   std::size_t i = 0;
   for (int z = wlo.z(); z <= whi.z(); ++z)
     for (int y = wlo.y(); y <= whi.y(); ++y)

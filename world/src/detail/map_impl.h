@@ -41,8 +41,8 @@ struct TmpNode {
   void settle();
 };
 
-/// Creates `tmp`'s children under `node` of `tree` (recursion depth <= 16).
-void emitTmp(BuildTree& tree, octomap::OcTreeNode* node, const TmpNode& tmp);
+/// Moves `tmp`'s children under `node` of `tree`, freeing `tmp` as it goes (depth <= 16).
+void emitTmp(BuildTree& tree, octomap::OcTreeNode* node, TmpNode& tmp);
 
 /// Validates an OctoMap file held in memory and builds its tree; never lets OctoMap read
 /// unchecked bytes. Errors name `name`.

@@ -85,9 +85,15 @@ struct CollisionChecker::Snapshot {
 
 namespace manobra::world::detail {
 
-/// Builds the field of the whole grid from an occupancy grid (1 = occupied), x fastest.
-std::shared_ptr<const Field> buildField(const Grid& g, const std::vector<std::uint8_t>& occupied,
-                                        int clampUnits,
+/// Squared distances in cells^2, truncated: the transform only needs to be exact below the cap
+/// (capping every pass at C gives min(true distance^2, C)), so 16 bits are enough.
+using Squared = std::uint16_t;
+/// The cap for a field saturating at `clampUnits`.
+Squared squaredCap(int clampUnits);
+
+/// Builds the field of the whole grid from `d`: 0 for occupied cells, squaredCap() for the
+/// others, x fastest. `d` is used as scratch space.
+std::shared_ptr<const Field> buildField(const Grid& g, std::vector<Squared>& d, int clampUnits,
                                         const std::vector<std::shared_ptr<const Block>>& uniform);
 
 /// Recomputes `field` over the cell box [lo, hi] (inclusive) with `occupied(x, y, z)` as the
@@ -96,12 +102,12 @@ template <class Occ>
 std::shared_ptr<const Field> updateField(const Grid& g, const Field& field, Eigen::Vector3i lo,
                                          Eigen::Vector3i hi, int clampUnits, const Occ& occupied);
 
-/// Squared-distance transform (cells^2) of a box of cells, in place: input 0 for occupied and
-/// `inf` for free, x fastest.
-void distanceTransform(std::vector<std::int32_t>& d, const Eigen::Vector3i& n, std::int32_t inf);
+/// Truncated squared-distance transform (cells^2) of a box of cells, in place: input 0 for
+/// occupied and `inf` (the cap) for free, x fastest; output min(distance^2, inf).
+void distanceTransform(std::vector<Squared>& d, const Eigen::Vector3i& n, Squared inf);
 
 /// Field value of a squared distance in cells.
-std::uint8_t quantize(std::int32_t sq, int clampUnits);
+std::uint8_t quantize(Squared sq, int clampUnits);
 
 /// Cells whose voxel touches the obstacle, as an inclusive box (may be empty: lo > hi).
 void obstacleCells(const Grid& g, const Obstacle& o, Eigen::Vector3i& lo, Eigen::Vector3i& hi);

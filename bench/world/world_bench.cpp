@@ -1,0 +1,207 @@
+// Collision checking speed: the distance-field checker against FCL alone on the same poses, on
+// the real maps (../shared/maps when present) and the shipped generated ones; field build time
+// and memory, including an Atlas-size map (200 x 170 x 10 m at 0.2 m).
+#include <benchmark/benchmark.h>
+#include <manobra/world/collision.h>
+#include <manobra/world/generate.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <random>
+
+namespace mw = manobra::world;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Case {
+  std::string name;
+  fs::path path;
+  std::shared_ptr<mw::Map> map;
+  std::shared_ptr<mw::World> world;
+  std::vector<mw::Pose> poses;
+  std::vector<std::pair<mw::Pose, mw::Pose>> segments;
+};
+
+double uniform(std::mt19937_64& rng) {
+  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
+}
+
+mw::Vehicle sphereVehicle() {
+  return mw::Vehicle::defaults(mw::VehicleKind::multirotor);
+}
+
+Case& prepare(Case& c) {
+  if (c.world) return c;
+  auto map = mw::Map::load(c.path);
+  if (!map) throw std::runtime_error(map.error().text());
+  c.map = std::make_shared<mw::Map>(std::move(*map));
+  auto world = mw::World::create(c.map, sphereVehicle());
+  if (!world) throw std::runtime_error(world.error());
+  c.world = std::make_shared<mw::World>(std::move(*world));
+  // Poses a sampling planner would draw: uniform in the map's bounds, random yaw.
+  std::mt19937_64 rng(12345);
+  const mw::Aabb b = c.map->bounds();
+  const auto draw = [&] {
+    const Eigen::Vector3d u(uniform(rng), uniform(rng), uniform(rng));
+    return mw::Pose::fromYaw(b.min + b.size().cwiseProduct(u), uniform(rng) * 2 * M_PI);
+  };
+  for (int i = 0; i < 8192; ++i) c.poses.push_back(draw());
+  // Short motions (planner edges up to 2 m) starting from free poses.
+  const mw::CollisionChecker checker = c.world->checker();
+  while (c.segments.size() < 512) {
+    const mw::Pose a = draw();
+    if (checker.check(a) != mw::Validity::free) continue;
+    Eigen::Vector3d d(uniform(rng) - 0.5, uniform(rng) - 0.5, uniform(rng) - 0.5);
+    d = d.normalized() * (0.5 + 1.5 * uniform(rng));
+    c.segments.emplace_back(a, mw::Pose::fromYaw(a.position + d, uniform(rng) * 2 * M_PI));
+  }
+  return c;
+}
+
+void checks(benchmark::State& state, Case* c, bool fast) {
+  prepare(*c);
+  const mw::CollisionChecker checker = c->world->checker();
+  mw::CheckCounters n;
+  std::size_t i = 0, freeCount = 0;
+  for (auto _ : state) {
+    const mw::Pose& p = c->poses[i++ & (c->poses.size() - 1)];
+    const mw::Validity v = fast ? checker.check(p, &n) : checker.checkExact(p, &n);
+    freeCount += v == mw::Validity::free;
+    benchmark::DoNotOptimize(v);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+  state.counters["free%"] =
+      100.0 * static_cast<double>(freeCount) / static_cast<double>(state.iterations());
+  state.counters["fcl%"] = 100.0 * static_cast<double>(n.exact) / static_cast<double>(n.checks);
+}
+
+void segments(benchmark::State& state, Case* c, bool fast) {
+  prepare(*c);
+  const mw::CollisionChecker checker = c->world->checker();
+  std::size_t i = 0, poses = 0, freeCount = 0;
+  for (auto _ : state) {
+    const auto& s = c->segments[i++ & (c->segments.size() - 1)];
+    const mw::SegmentResult r = fast ? checker.checkSegment(s.first, s.second)
+                                     : checker.checkSegmentExact(s.first, s.second);
+    poses += r.poses;
+    freeCount += r.validity == mw::Validity::free;
+    benchmark::DoNotOptimize(r);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+  state.counters["poses/seg"] =
+      static_cast<double>(poses) / static_cast<double>(state.iterations());
+  state.counters["free%"] =
+      100.0 * static_cast<double>(freeCount) / static_cast<double>(state.iterations());
+}
+
+long peakRssKb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss;
+}
+
+double rssMb() {
+  long pages = 0, resident = 0;
+  if (FILE* f = std::fopen("/proc/self/statm", "r")) {
+    if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0;
+    std::fclose(f);
+  }
+  return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / 1e6;
+}
+
+void build(benchmark::State& state, std::shared_ptr<mw::Map> map) {
+  mw::FieldStats stats;
+  const double before = rssMb();
+  const double peakBefore = static_cast<double>(peakRssKb()) / 1e3;
+  double held = 0.0;
+  for (auto _ : state) {
+    auto world = mw::World::create(map, sphereVehicle());
+    held = rssMb() - before;
+    if (!world) {
+      state.SkipWithError(world.error().c_str());
+      return;
+    }
+    stats = world->checker().fieldStats();
+    benchmark::DoNotOptimize(stats);
+  }
+  state.counters["cells_M"] = static_cast<double>(stats.cells.cast<double>().prod()) / 1e6;
+  state.counters["field_MB"] = static_cast<double>(stats.fieldBytes) / 1e6;
+  state.counters["tree_MB"] = static_cast<double>(stats.treeBytes) / 1e6;
+  state.counters["unique_blocks%"] =
+      100.0 * static_cast<double>(stats.uniqueBlocks) / static_cast<double>(stats.blocks);
+  state.counters["world_MB"] = held;  // resident memory the built World holds
+  state.counters["map_MB"] = static_cast<double>(map->stats().memoryBytes) / 1e6;
+  state.counters["peak_rss_MB"] = static_cast<double>(peakRssKb()) / 1e3;
+  state.counters["peak_before_MB"] = peakBefore;
+}
+
+void update(benchmark::State& state, Case* c) {
+  prepare(*c);
+  const mw::Aabb b = c->map->bounds();
+  const mw::Obstacle box = mw::Obstacle::box(b.center(), Eigen::Vector3d(1.0, 1.0, 1.0));
+  for (auto _ : state) {
+    auto id = c->world->addObstacle(box);
+    if (!id) {
+      state.SkipWithError(id.error().c_str());
+      return;
+    }
+    benchmark::DoNotOptimize(c->world->removeObstacle(*id));
+  }
+  state.SetItemsProcessed(2 * static_cast<std::int64_t>(state.iterations()));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  static std::vector<Case> cases;
+  const fs::path root = MANOBRA_SOURCE_DIR;
+  for (const char* shared : {"geb079", "mbzirc_challenge3"}) {
+    const fs::path p = root / ".." / "shared" / "maps" / (std::string(shared) + ".bt");
+    if (fs::exists(p)) cases.push_back(Case{shared, p, {}, {}, {}, {}});
+  }
+  for (const char* kind : {"tunnel", "warehouse", "forest", "urban", "cave", "maze"})
+    cases.push_back(Case{kind, root / "maps" / (std::string(kind) + ".bt"), {}, {}, {}, {}});
+  cases.reserve(cases.size());
+  for (auto& c : cases) {
+    benchmark::RegisterBenchmark(("check/fast/" + c.name).c_str(), checks, &c, true);
+    benchmark::RegisterBenchmark(("check/fcl/" + c.name).c_str(), checks, &c, false);
+    benchmark::RegisterBenchmark(("segment/fast/" + c.name).c_str(), segments, &c, true);
+    benchmark::RegisterBenchmark(("segment/fcl/" + c.name).c_str(), segments, &c, false);
+    benchmark::RegisterBenchmark(("update/box/" + c.name).c_str(), update, &c);
+    benchmark::RegisterBenchmark(("build/" + c.name).c_str(),
+                                 [&c](benchmark::State& s) {
+                                   prepare(c);
+                                   build(s, c.map);
+                                 })
+        ->Unit(benchmark::kMillisecond)
+        ->Iterations(3);
+  }
+  // Atlas-size: 200 x 170 x 10 m at 0.2 m (42.5 M voxels), built once.
+  benchmark::RegisterBenchmark("build/atlas_200x170x10_0.2",
+                               [](benchmark::State& s) {
+                                 static std::shared_ptr<mw::Map> atlas;
+                                 if (!atlas) {
+                                   mw::GeneratorOptions o;
+                                   o.resolution = 0.2;
+                                   o.size = Eigen::Vector3d(200, 170, 10);
+                                   auto g = mw::generateMap(mw::MapKind::warehouse, o);
+                                   if (!g) {
+                                     s.SkipWithError(g.error().c_str());
+                                     return;
+                                   }
+                                   atlas = std::make_shared<mw::Map>(std::move(g->map));
+                                 }
+                                 build(s, atlas);
+                               })
+      ->Unit(benchmark::kMillisecond)
+      ->Iterations(1);
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
