@@ -1,3 +1,3 @@
 # Benchmarks (Google Benchmark): never run as tests; figures go in the README.
 add_subdirectory(mission)
-# add_subdirectory(world)  # enabled with the world module
+add_subdirectory(world)
