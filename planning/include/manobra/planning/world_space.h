@@ -1,0 +1,40 @@
+// The world as the planners see it: a SpaceQuery over one snapshot of a world::CollisionChecker
+// (the map, the vehicle's collision shape and the dynamic obstacles at the time it was taken).
+//
+// Thread-safety: as world::CollisionChecker, every member may be called from any thread at once.
+#pragma once
+
+#include "manobra/planning/space_query.h"
+#include "manobra/world/collision.h"
+
+namespace manobra::planning {
+
+class WorldSpace final : public SpaceQuery {
+ public:
+  /// `resolution` 0 chooses a quarter of the map's voxel size.
+  explicit WorldSpace(world::CollisionChecker checker, double resolution = 0.0);
+
+  /// Distance field first, FCL in the band (world::CollisionChecker::check).
+  bool pose_free(const Pose& pose) const override;
+  /// Field distance minus the collision shape's bounding radius.
+  double clearance(const Pose& pose) const override;
+  double resolution() const override { return resolution_; }
+  /// The world's own segment check (exact in the band).
+  bool segment_free(const Pose& a, const Pose& b) const override;
+
+  const world::CollisionChecker& checker() const { return checker_; }
+  /// The region planners may use: the field's grid.
+  Bounds bounds() const;
+
+ private:
+  world::CollisionChecker checker_;
+  double resolution_;
+};
+
+world::Pose to_world(const Pose& pose);
+
+/// Re-checks a path with FCL only (no distance field), every `step` metres and at each vertex:
+/// the ground-truth test of a flown or planned path.
+bool path_free_exact(const world::CollisionChecker& checker, const Path& path, double step);
+
+}  // namespace manobra::planning

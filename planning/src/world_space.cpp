@@ -1,0 +1,48 @@
+#include "manobra/planning/world_space.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace manobra::planning {
+
+world::Pose to_world(const Pose& pose) {
+  return world::Pose::fromYaw(pose.position, pose.yaw);
+}
+
+WorldSpace::WorldSpace(world::CollisionChecker checker, double resolution)
+    : checker_(std::move(checker)),
+      resolution_(resolution > 0.0 ? resolution : checker_.resolution() / 4.0) {}
+
+bool WorldSpace::pose_free(const Pose& pose) const {
+  return checker_.check(to_world(pose)) == world::Validity::free;
+}
+
+double WorldSpace::clearance(const Pose& pose) const {
+  return checker_.clearance(to_world(pose));
+}
+
+bool WorldSpace::segment_free(const Pose& a, const Pose& b) const {
+  return checker_.checkSegment(to_world(a), to_world(b)).validity == world::Validity::free;
+}
+
+Bounds WorldSpace::bounds() const {
+  const world::Aabb box = checker_.bounds();
+  return Bounds{box.min, box.max};
+}
+
+bool path_free_exact(const world::CollisionChecker& checker, const Path& path, double step) {
+  if (path.empty()) return true;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    if (checker.checkExact(to_world(path[i])) != world::Validity::free) return false;
+    if (i == 0) continue;
+    const double len = (path[i].position - path[i - 1].position).norm();
+    const auto n = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(len / step)));
+    for (std::size_t k = 1; k < n; ++k) {
+      const Pose p = interpolate(path[i - 1], path[i], static_cast<double>(k) / n);
+      if (checker.checkExact(to_world(p)) != world::Validity::free) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace manobra::planning

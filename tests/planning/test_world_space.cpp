@@ -1,0 +1,98 @@
+// Planning over a real world::World (OctoMap + distance field + FCL): paths re-checked with FCL.
+#include <gtest/gtest.h>
+
+#include "manobra/planning/plan.h"
+#include "manobra/planning/world_space.h"
+
+namespace manobra::planning {
+namespace {
+
+using world::Aabb;
+using world::Occupancy;
+using world::Point;
+
+/// A 10 × 6 × 3 m room, walls all round, split at x = 5 by a wall with a 1.2 m door at y ∈
+/// [4, 5.2].
+world::World room_with_door(double vehicle_radius) {
+  world::Map map(0.1);
+  map.setBox(Aabb{Point(-0.5, -0.5, -0.5), Point(10.5, 6.5, 3.5)}, Occupancy::occupied);
+  map.setBox(Aabb{Point(0, 0, 0), Point(10, 6, 3)}, Occupancy::free);
+  map.setBox(Aabb{Point(4.8, 0, 0), Point(5.2, 4, 3)}, Occupancy::occupied);
+  map.setBox(Aabb{Point(4.8, 5.2, 0), Point(5.2, 6, 3)}, Occupancy::occupied);
+  map.prune();
+  world::Vehicle v = world::Vehicle::defaults(world::VehicleKind::multirotor);
+  v.shape = world::Shape::sphere(vehicle_radius);
+  v.safetyMargin = 0.05;
+  auto w = world::World::create(std::make_shared<world::Map>(std::move(map)), v);
+  EXPECT_TRUE(w) << w.error();
+  return std::move(*w);
+}
+
+TEST(WorldSpace, PlansThroughTheDoorAndFclAgrees) {
+  const world::World w = room_with_door(0.25);
+  const WorldSpace space(w.checker());
+  PlanRequest req;
+  req.bounds = space.bounds();
+  req.start = {{2, 2, 1.5}, 0};
+  req.goal = {{8, 2, 1.5}, 0};
+  req.seed = 5;
+  ASSERT_FALSE(space.segment_free(req.start, req.goal));
+  const PlanResult r = plan(req, space);
+  ASSERT_EQ(r.status, PlanStatus::Solved) << r.message;
+  EXPECT_TRUE(path_free_exact(w.checker(), r.path, 0.02));
+  // The only way is the door.
+  bool through_door = false;
+  for (std::size_t i = 1; i < r.path.size(); ++i) {
+    const auto& a = r.path[i - 1].position;
+    const auto& b = r.path[i].position;
+    if ((a.x() - 5.0) * (b.x() - 5.0) <= 0.0) {
+      const double t = (5.0 - a.x()) / (b.x() - a.x());
+      const double y = a.y() + t * (b.y() - a.y());
+      through_door = y > 4.0 && y < 5.2;
+    }
+  }
+  EXPECT_TRUE(through_door);
+  // The field's distance is a lower bound that may undershoot by up to a voxel; FCL (above) is
+  // the ground truth.
+  EXPECT_GT(r.min_clearance, -0.1);
+}
+
+TEST(WorldSpace, DubinsPathOverTheWorldIsFree) {
+  const world::World w = room_with_door(0.2);
+  const WorldSpace space(w.checker());
+  PlanRequest req;
+  req.space = SpaceKind::DubinsAltitude;
+  req.turn_radius = 0.6;
+  req.bounds = space.bounds();
+  req.start = {{2, 2, 1.0}, 0};
+  req.goal = {{8, 2, 2.0}, 0};
+  req.budget.max_checks = 400'000;
+  const PlanResult r = plan(req, space);
+  ASSERT_EQ(r.status, PlanStatus::Solved) << r.message;
+  EXPECT_TRUE(path_free_exact(w.checker(), r.path, 0.02));
+}
+
+TEST(WorldSpace, GoalInsideTheWallIsInvalid) {
+  const world::World w = room_with_door(0.25);
+  const WorldSpace space(w.checker());
+  PlanRequest req;
+  req.bounds = space.bounds();
+  req.start = {{2, 2, 1.5}, 0};
+  req.goal = {{5, 2, 1.5}, 0};
+  EXPECT_EQ(plan(req, space).status, PlanStatus::InvalidGoal);
+}
+
+TEST(WorldSpace, AnObstacleAddedLaterBlocksANewSnapshotOnly) {
+  world::World w = room_with_door(0.25);
+  const WorldSpace before(w.checker());
+  const Pose a{{1, 1, 1.5}, 0}, b{{4, 1, 1.5}, 0};
+  ASSERT_TRUE(before.segment_free(a, b));
+  ASSERT_TRUE(w.addObstacle(world::Obstacle::box(Point(2.5, 1, 1.5), {0.6, 1.0, 1.0})));
+  const WorldSpace after(w.checker());
+  EXPECT_FALSE(after.segment_free(a, b));
+  EXPECT_TRUE(before.segment_free(a, b));
+  EXPECT_FALSE(path_free_exact(after.checker(), {a, b}, 0.02));
+}
+
+}  // namespace
+}  // namespace manobra::planning
