@@ -1,3 +1,5 @@
 # mission benchmarks
 add_executable(manobra_engine_bench engine_bench.cpp)
 target_link_libraries(manobra_engine_bench PRIVATE manobra_warnings manobra_mission benchmark::benchmark)
+add_executable(manobra_lang_bench load_bench.cpp)
+target_link_libraries(manobra_lang_bench PRIVATE manobra_warnings manobra_mission benchmark::benchmark)

@@ -133,7 +133,7 @@ const syntax::File* Builder::read_file(const std::string& path, const std::strin
   return parsed_.emplace(path, std::move(file)).first->second.get();
 }
 
-void Builder::walk(const syntax::File& f, const std::vector<std::uint32_t>& items, const Ctx& ctx) {
+void Builder::walk(const syntax::File& f, syntax::Siblings items, const Ctx& ctx) {
   for (const auto i : items) element(f, f.elements[i], ctx);
 }
 
@@ -194,7 +194,7 @@ void Builder::element(const syntax::File& f, const syntax::Element& e, const Ctx
 }
 
 void Builder::var_block(const syntax::File& f, const syntax::Element& e) {
-  for (const auto i : e.children) {
+  for (const auto i : f.children(e)) {
     ++ordinal_;
     variable(f, f.elements[i]);
   }
@@ -204,7 +204,7 @@ void Builder::variable(const syntax::File& f, const syntax::Element& e) {
   const syntax::Attribute* n = nullptr;
   const syntax::Attribute* type = nullptr;
   const syntax::Attribute* val = nullptr;
-  for (const auto& a : e.attributes) {
+  for (const auto& a : f.attributes_of(e)) {
     if (a.key == "N")
       n = &a;
     else if (a.key == "TYPE")
@@ -264,7 +264,7 @@ void Builder::variable(const syntax::File& f, const syntax::Element& e) {
 }
 
 void Builder::only_head(const syntax::File& f, const syntax::Element& e, std::string_view what) {
-  for (const auto& a : e.attributes)
+  for (const auto& a : f.attributes_of(e))
     report(Code::LF, at(f, a.key_at),
            fmt::format("unknown attribute {} of <{}>: {}", a.key, syntax::kind_tag(e.kind), what));
 }
@@ -310,7 +310,7 @@ void Builder::maneuver(const syntax::File& f, const syntax::Element& e, const Ct
   }
   model_.maneuvers.push_back(std::move(man));
   maneuver_origin_.push_back(origin());
-  walk(f, e.children, {Where::Maneuver, seq, m, kNone, ctx.depth + 1});
+  walk(f, f.children(e), {Where::Maneuver, seq, m, kNone, ctx.depth + 1});
 }
 
 void Builder::sequence(const syntax::File& f, const syntax::Element& e) {
@@ -318,7 +318,7 @@ void Builder::sequence(const syntax::File& f, const syntax::Element& e) {
   model_.sequences.push_back({e.name, {}, kNone, at(f, e.where)});
   sequence_origin_.push_back(origin());
   if (e.name.empty()) report(Code::LF, at(f, e.name_at), "a sequence needs a name: <MSEQ=\"…\">");
-  for (const auto& a : e.attributes) {
+  for (const auto& a : f.attributes_of(e)) {
     if (a.key == "INIT")
       sequence_inits_.push_back({s, a.value, at(f, a.value_at), origin()});
     else
@@ -326,7 +326,7 @@ void Builder::sequence(const syntax::File& f, const syntax::Element& e) {
           Code::LF, at(f, a.key_at),
           fmt::format("unknown attribute {} of <MSEQ>: a sequence takes its name and INIT", a.key));
   }
-  walk(f, e.children, {Where::Sequence, s, kNone, kNone, 1});
+  walk(f, f.children(e), {Where::Sequence, s, kNone, kNone, 1});
 }
 
 void Builder::include(const syntax::File& f, const syntax::Element& e, const Ctx& ctx) {
@@ -369,7 +369,7 @@ void Builder::include(const syntax::File& f, const syntax::Element& e, const Ctx
   const std::uint32_t outer_chain = chain_id_;
   chain_id_ = static_cast<std::uint32_t>(chains_.size());
   chains_.emplace_back(chain_.rbegin(), chain_.rend());
-  walk(*inc, inc->roots, ctx);
+  walk(*inc, inc->roots(), ctx);
   chain_id_ = outer_chain;
   open_files_.pop_back();
   chain_.pop_back();
@@ -380,7 +380,17 @@ LoadResult Builder::run(std::string_view top, std::string display_name) {
   model_.source = display_name;
   open_files_.push_back(path);
   if (const syntax::File* file = read_file(path, display_name, nullptr)) {
-    walk(*file, file->roots, {});
+    // Room for the top file's elements up front: the model's vectors do not grow element by
+    // element (included files still may).
+    std::size_t counts[7] = {};
+    for (const auto& e : file->elements) ++counts[static_cast<std::size_t>(e.kind)];
+    model_.variables.reserve(counts[static_cast<std::size_t>(syntax::Kind::VarEntry)]);
+    model_.maneuvers.reserve(counts[static_cast<std::size_t>(syntax::Kind::Maneuver)]);
+    maneuver_origin_.reserve(counts[static_cast<std::size_t>(syntax::Kind::Maneuver)]);
+    model_.actions.reserve(counts[static_cast<std::size_t>(syntax::Kind::Action)]);
+    model_.transitions.reserve(counts[static_cast<std::size_t>(syntax::Kind::Transition)]);
+    jumps_.reserve(counts[static_cast<std::size_t>(syntax::Kind::Transition)]);
+    walk(*file, file->roots(), {});
     resolve();
   }
   return finish();

@@ -2,6 +2,8 @@
 // names against the Registry and reporting every error it finds in one pass.
 #pragma once
 
+#include <fmt/format.h>
+
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -11,6 +13,23 @@
 
 #include "manobra/mission/loader.h"
 #include "manobra/mission/syntax.h"
+
+namespace manobra::mission::lang {
+
+/// `action "wait"` in messages, formatted only when a message is made.
+struct Owner {
+  std::string_view what;
+  std::string_view name;
+};
+
+}  // namespace manobra::mission::lang
+
+template <>
+struct fmt::formatter<manobra::mission::lang::Owner> : fmt::formatter<std::string_view> {
+  auto format(const manobra::mission::lang::Owner& o, fmt::format_context& ctx) const {
+    return fmt::format_to(ctx.out(), "{} \"{}\"", o.what, o.name);
+  }
+};
 
 namespace manobra::mission::lang {
 
@@ -51,7 +70,7 @@ class Builder {
   // builder.cpp: the walk.
   const syntax::File* read_file(const std::string& path, const std::string& name,
                                 const Location* included_at);
-  void walk(const syntax::File& f, const std::vector<std::uint32_t>& items, const Ctx& ctx);
+  void walk(const syntax::File& f, syntax::Siblings items, const Ctx& ctx);
   void element(const syntax::File& f, const syntax::Element& e, const Ctx& ctx);
   bool placed(const syntax::File& f, const syntax::Element& e, const Ctx& ctx);
   void var_block(const syntax::File& f, const syntax::Element& e);
@@ -65,10 +84,10 @@ class Builder {
   void action(const syntax::File& f, const syntax::Element& e, const Ctx& ctx);
   void transition(const syntax::File& f, const syntax::Element& e, const Ctx& ctx);
   std::vector<ParamBinding> bind(const syntax::File& f, const syntax::Element& e,
-                                 const std::vector<ParamSpec>* specs, std::string_view owner,
+                                 const std::vector<ParamSpec>* specs, const Owner& owner,
                                  std::initializer_list<std::string_view> reserved);
   bool check_literal(const syntax::File& f, const syntax::Attribute& a, const ParamSpec& spec,
-                     std::string_view owner);
+                     const Owner& owner);
   const ActionEntry* find_action(const std::string& name);
   const TransitionEntry* find_transition(const std::string& name);
 
@@ -112,6 +131,7 @@ class Builder {
   std::vector<Origin> sequence_origin_;
   std::vector<PendingJump> jumps_;
   std::vector<PendingInit> sequence_inits_;
+  std::vector<const syntax::Attribute*> given_;  ///< bind()'s scratch
 };
 
 /// Closest of `candidates` to `name` (small edit distance or other case), for "did you mean".

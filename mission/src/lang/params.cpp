@@ -83,7 +83,7 @@ const TransitionEntry* Builder::find_transition(const std::string& name) {
 }
 
 bool Builder::check_literal(const syntax::File& f, const syntax::Attribute& a,
-                            const ParamSpec& spec, std::string_view owner) {
+                            const ParamSpec& spec, const Owner& owner) {
   const auto bad = [&](std::string why) {
     report(Code::AV, at(f, a.value_at),
            fmt::format("parameter {} of {}: \"{}\" {}", a.key, owner, a.value, why));
@@ -123,11 +123,13 @@ bool Builder::check_literal(const syntax::File& f, const syntax::Attribute& a,
 }
 
 std::vector<ParamBinding> Builder::bind(const syntax::File& f, const syntax::Element& e,
-                                        const std::vector<ParamSpec>* specs, std::string_view owner,
+                                        const std::vector<ParamSpec>* specs, const Owner& owner,
                                         std::initializer_list<std::string_view> reserved) {
   std::vector<ParamBinding> out;
-  std::vector<const syntax::Attribute*> given(specs ? specs->size() : 0, nullptr);
-  for (const auto& a : e.attributes) {
+  std::vector<const syntax::Attribute*>& given = given_;
+  given.assign(specs ? specs->size() : 0, nullptr);
+  if (specs) out.reserve(specs->size());
+  for (const auto& a : f.attributes_of(e)) {
     if (std::find(reserved.begin(), reserved.end(), a.key) != reserved.end()) continue;
     const ParamSpec* spec = nullptr;
     if (specs) {
@@ -221,7 +223,7 @@ void Builder::action(const syntax::File& f, const syntax::Element& e, const Ctx&
     return;
   }
   const ActionEntry* entry = find_action(e.name);
-  const std::string owner = fmt::format("action \"{}\"", e.name);
+  const Owner owner{"action", e.name};
   if (!entry) {
     std::vector<std::string_view> names;
     for (const auto& a : registry_.actions()) {
@@ -246,7 +248,7 @@ void Builder::action(const syntax::File& f, const syntax::Element& e, const Ctx&
   model_.maneuvers[ctx.maneuver].actions.push_back(ai);
 
   const syntax::Attribute* init = nullptr;
-  for (const auto& a : e.attributes)
+  for (const auto& a : f.attributes_of(e))
     if (a.key == "INIT") init = &a;
   bool init_ok = true;
   std::int64_t init_value = 0;
@@ -262,7 +264,7 @@ void Builder::action(const syntax::File& f, const syntax::Element& e, const Ctx&
                          init->value, owner));
   }
   const std::size_t cuts = depth_cuts_;
-  walk(f, e.children, {Where::Action, ctx.sequence, ctx.maneuver, ai, ctx.depth + 1});
+  walk(f, f.children(e), {Where::Action, ctx.sequence, ctx.maneuver, ai, ctx.depth + 1});
   if (e.truncated || cuts != depth_cuts_) return;  // its sub-maneuvers were left out: reported
 
   ActionNode& a = model_.actions[ai];
@@ -285,7 +287,7 @@ void Builder::action(const syntax::File& f, const syntax::Element& e, const Ctx&
 
 void Builder::transition(const syntax::File& f, const syntax::Element& e, const Ctx& ctx) {
   const TransitionEntry* entry = find_transition(e.name);
-  const std::string owner = fmt::format("transition \"{}\"", e.name);
+  const Owner owner{"transition", e.name};
   if (!entry) {
     std::vector<std::string_view> names;
     for (const auto& t : registry_.transitions()) {
@@ -308,7 +310,7 @@ void Builder::transition(const syntax::File& f, const syntax::Element& e, const 
   t.params = bind(f, e, entry ? &entry->params : nullptr, owner, {"JPM", "TIME", "EXEC"});
   const syntax::Attribute* jpm = nullptr;
   const syntax::Attribute* exec = nullptr;
-  for (const auto& a : e.attributes) {
+  for (const auto& a : f.attributes_of(e)) {
     if (a.key == "JPM") jpm = &a;
     if (a.key == "EXEC") exec = &a;
     if (a.key != "TIME") continue;

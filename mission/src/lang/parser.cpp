@@ -1,6 +1,8 @@
 // The parser: tokens to elements, with an explicit stack (no recursion at any depth).
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "lexer.h"
 #include "manobra/mission/syntax.h"
 
@@ -128,7 +130,9 @@ class Parser {
     e.where = tok.where;
     e.name = std::move(tok.name);
     e.name_at = tok.name_at;
-    e.attributes = std::move(tok.attributes);
+    e.first_attribute = static_cast<std::uint32_t>(f_.attributes.size());
+    e.attribute_count = static_cast<std::uint32_t>(tok.attributes.size());
+    for (auto& a : tok.attributes) f_.attributes.push_back(std::move(a));
     if (tok.broken || (top() && top()->misplaced)) {
       e.misplaced = true;  // reported already: by the lexer, or as its parent
     } else if (const auto why = misplacement(top(), kind); !why.empty()) {
@@ -138,16 +142,21 @@ class Parser {
       error(Code::LF, tok.where,
             fmt::format("<{}> needs its value: <{}=\"…\">", kind_tag(kind), kind_tag(kind)));
       e.misplaced = true;
-    } else if (kind == Kind::Var && (tok.named || !e.attributes.empty())) {
+    } else if (kind == Kind::Var && (tok.named || e.attribute_count > 0)) {
       error(Code::LF, tok.where, "<VAR> takes no attributes: variables are {N=… TYPE=… VAL=…}");
     }
     const auto index = static_cast<std::uint32_t>(f_.elements.size());
-    if (Element* parent = top())
-      parent->children.push_back(index);
+    // Link as the last child of the open element (or the last root).
+    std::uint32_t& last = stack_.empty() ? last_root_ : stack_.back().last_child;
+    if (last != kNoElement)
+      f_.elements[last].next_sibling = index;
+    else if (Element* parent = top())
+      parent->first_child = index;
     else
-      f_.roots.push_back(index);
+      f_.first_root = index;
+    last = index;
     f_.elements.push_back(std::move(e));
-    if (is_container(kind)) stack_.push_back({index, tok.broken});
+    if (is_container(kind)) stack_.push_back({index, tok.broken, kNoElement});
   }
 
   void close(const Token& tok) {
@@ -179,7 +188,9 @@ class Parser {
   struct Open {
     std::uint32_t index;
     bool broken;  ///< its tag was malformed (and reported): no "not closed" for it
+    std::uint32_t last_child;
   };
+  std::uint32_t last_root_ = kNoElement;
   std::vector<Open> stack_;
   std::uint32_t skip_ = 0;
 };
@@ -209,6 +220,11 @@ std::string_view kind_tag(Kind kind) {
 File parse(std::string_view text, std::string name, const ParseLimits& limits, Diagnostics& out) {
   File file;
   file.name = std::move(name);
+  // Every element starts with '<' or '{': reserve once instead of growing.
+  const auto marks = static_cast<std::size_t>(std::count(text.begin(), text.end(), '<') +
+                                              std::count(text.begin(), text.end(), '{'));
+  file.elements.reserve(std::min(marks, limits.max_elements));
+  file.attributes.reserve(std::min(marks, limits.max_elements) * 2);
   lang::check_characters(text, file.name, out, 20);
   lang::Lexer lexer(text, file.name, limits.max_attributes, limits.max_diagnostics, out);
   Parser parser(file, limits, out);

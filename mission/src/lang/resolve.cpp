@@ -41,7 +41,6 @@ void Builder::resolve() {
       report_at(maneuver_origin_[m], Code::CM, man.where,
                 fmt::format("duplicate maneuver name \"{}\" in this scope (first at {})", man.name,
                             place(model_.maneuvers[it->second].where)));
-    anywhere.emplace(man.name, m);
   }
 
   std::unordered_map<std::string_view, Index> sequence_names;
@@ -108,6 +107,9 @@ void Builder::resolve() {
       continue;
     }
     if (found == kNone) {
+      if (anywhere.empty())  // only for messages: built at the first unresolved jump
+        for (Index k = 0; k < model_.maneuvers.size(); ++k)
+          anywhere.emplace(model_.maneuvers[k].name, k);
       const auto any = anywhere.find(p.target);
       report_at(p.origin, Code::TJPM, p.where,
                 any == anywhere.end()

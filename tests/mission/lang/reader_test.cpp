@@ -23,6 +23,12 @@ std::string lines(const Diagnostics& ds) {
   return s;
 }
 
+std::vector<std::uint32_t> list(Siblings s) {
+  std::vector<std::uint32_t> v;
+  for (const auto i : s) v.push_back(i);
+  return v;
+}
+
 void expect_one(std::string_view text, Code code, std::uint32_t line, std::uint32_t col,
                 std::string_view part) {
   const auto p = read(text);
@@ -40,30 +46,35 @@ TEST(Reader, SeedSyntaxWithTypographicQuotes) {
       "<MMAN=”nome_m”>\n<MAC=”nome_acção” INIT=”0”>\n</MAC>\n"
       "<TTRANS=”nome_t” JPM=”manobra” TIME=”em segundos”>\n<LFILE=”nome_ficheiro”>\n</MMAN>\n");
   ASSERT_TRUE(p.diags.empty()) << lines(p.diags);
-  ASSERT_EQ(p.file.roots.size(), 2u);
-  const Element& var = p.file.elements[p.file.roots[0]];
+  const auto roots = list(p.file.roots());
+  ASSERT_EQ(roots.size(), 2u);
+  const Element& var = p.file.elements[roots[0]];
   EXPECT_EQ(var.kind, Kind::Var);
-  ASSERT_EQ(var.children.size(), 2u);
-  const Element& y = p.file.elements[var.children[1]];
+  const auto vars = list(p.file.children(var));
+  ASSERT_EQ(vars.size(), 2u);
+  const Element& y = p.file.elements[vars[1]];
   EXPECT_EQ(y.kind, Kind::VarEntry);
-  ASSERT_EQ(y.attributes.size(), 3u);
-  EXPECT_EQ(y.attributes[0].value, "y");
-  EXPECT_EQ(y.attributes[1].value, "unsigned int");
-  const Element& man = p.file.elements[p.file.roots[1]];
+  const auto ya = p.file.attributes_of(y);
+  ASSERT_EQ(ya.size(), 3u);
+  EXPECT_EQ(ya[0].value, "y");
+  EXPECT_EQ(ya[1].value, "unsigned int");
+  const Element& man = p.file.elements[roots[1]];
   EXPECT_EQ(man.kind, Kind::Maneuver);
   EXPECT_EQ(man.name, "nome_m");
   EXPECT_EQ(man.where, (Pos{5, 1}));
   EXPECT_EQ(man.name_at, (Pos{5, 8}));
-  ASSERT_EQ(man.children.size(), 3u);
-  const Element& mac = p.file.elements[man.children[0]];
+  const auto kids = list(p.file.children(man));
+  ASSERT_EQ(kids.size(), 3u);
+  const Element& mac = p.file.elements[kids[0]];
   EXPECT_EQ(mac.name, "nome_acção");
-  ASSERT_EQ(mac.attributes.size(), 1u);
-  EXPECT_EQ(mac.attributes[0].key, "INIT");
+  const auto ma = p.file.attributes_of(mac);
+  ASSERT_EQ(ma.size(), 1u);
+  EXPECT_EQ(ma[0].key, "INIT");
   // Columns count code points: “nome_acção” is 12 of them, then a blank.
-  EXPECT_EQ(mac.attributes[0].key_at, (Pos{6, 19}));
-  EXPECT_EQ(p.file.elements[man.children[1]].kind, Kind::Transition);
-  EXPECT_EQ(p.file.elements[man.children[2]].kind, Kind::Include);
-  EXPECT_EQ(p.file.elements[man.children[2]].name, "nome_ficheiro");
+  EXPECT_EQ(ma[0].key_at, (Pos{6, 19}));
+  EXPECT_EQ(p.file.elements[kids[1]].kind, Kind::Transition);
+  EXPECT_EQ(p.file.elements[kids[2]].kind, Kind::Include);
+  EXPECT_EQ(p.file.elements[kids[2]].name, "nome_ficheiro");
 }
 
 TEST(Reader, QuotesPairAsWritten) {
@@ -83,21 +94,21 @@ TEST(Reader, CrlfCommentsBlanksAndBom) {
   EXPECT_EQ(man.where, (Pos{3, 2}));
   const Element& mac = p.file.elements[1];
   EXPECT_EQ(mac.where, (Pos{4, 13}));
-  EXPECT_EQ(mac.attributes[0].key_at, (Pos{5, 2}));
-  EXPECT_EQ(mac.attributes[0].value_at, (Pos{5, 12}));
+  EXPECT_EQ(p.file.attributes_of(mac)[0].key_at, (Pos{5, 2}));
+  EXPECT_EQ(p.file.attributes_of(mac)[0].value_at, (Pos{5, 12}));
 }
 
 TEST(Reader, Utf8NamesAndColumnsInCodePoints) {
   const auto p = read("<MMAN=\"açãoé\"><TTRANS=\"always\" JPM=\"ñ\"></MMAN>");
   ASSERT_TRUE(p.diags.empty()) << lines(p.diags);
   EXPECT_EQ(p.file.elements[1].where, (Pos{1, 15}));
-  EXPECT_EQ(p.file.elements[1].attributes[0].value_at, (Pos{1, 37}));
+  EXPECT_EQ(p.file.attributes_of(p.file.elements[1])[0].value_at, (Pos{1, 37}));
 }
 
 TEST(Reader, FragmentsParseAlone) {
   const auto p = read("<TTRANS=\"always\" JPM=\"a\">\n<TTRANS=\"done\" JPM=\"b\">\n");
   EXPECT_TRUE(p.diags.empty()) << lines(p.diags);
-  EXPECT_EQ(p.file.roots.size(), 2u);
+  EXPECT_EQ(list(p.file.roots()).size(), 2u);
 }
 
 TEST(ReaderErrors, InvalidCharacters) {
@@ -205,7 +216,7 @@ TEST(ReaderLimits, ElementsAndAttributes) {
   ASSERT_EQ(p.diags.size(), 1u) << lines(p.diags);
   EXPECT_EQ(p.diags[0].code, Code::CM);
   EXPECT_EQ(p.diags[0].where.column, 32u);
-  EXPECT_EQ(p.file.elements[1].attributes.size(), 2u);
+  EXPECT_EQ(p.file.attributes_of(p.file.elements[1]).size(), 2u);
 }
 
 TEST(ReaderLimits, DiagnosticsAreCapped) {

@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -44,21 +45,59 @@ struct Attribute {
   Pos value_at;  ///< the first character after the opening quote
 };
 
+constexpr std::uint32_t kNoElement = 0xFFFFFFFFu;
+
+/// Elements link to their children and siblings by index: no allocation per element.
 struct Element {
   Kind kind = Kind::Maneuver;
-  Pos where;         ///< the `<` or `{`
-  std::string name;  ///< the head's value: MMAN="name"; empty for VAR and entries
-  Pos name_at;
-  std::vector<Attribute> attributes;    ///< after the head, in file order, no duplicate keys
-  std::vector<std::uint32_t> children;  ///< indices into File::elements, in file order
-  bool misplaced = false;               ///< already reported as standing where it cannot; skip it
+  bool misplaced = false;  ///< already reported as standing where it cannot; skip it
   bool truncated = false;  ///< children were left out: a limit was reached (and reported)
+  Pos where;               ///< the `<` or `{`
+  std::string name;        ///< the head's value: MMAN="name"; empty for VAR and entries
+  Pos name_at;
+  std::uint32_t first_attribute = 0;  ///< attributes after the head: File::attributes
+  std::uint32_t attribute_count = 0;  ///< in file order, no duplicate keys
+  std::uint32_t first_child = kNoElement;
+  std::uint32_t next_sibling = kNoElement;
+};
+
+/// Indices of a chain of siblings, in file order.
+class Siblings {
+ public:
+  class iterator {
+   public:
+    iterator(const std::vector<Element>* e, std::uint32_t i) : e_(e), i_(i) {}
+    std::uint32_t operator*() const { return i_; }
+    iterator& operator++() {
+      i_ = (*e_)[i_].next_sibling;
+      return *this;
+    }
+    bool operator!=(const iterator& o) const { return i_ != o.i_; }
+
+   private:
+    const std::vector<Element>* e_;
+    std::uint32_t i_;
+  };
+  Siblings(const std::vector<Element>& e, std::uint32_t first) : e_(&e), first_(first) {}
+  iterator begin() const { return {e_, first_}; }
+  iterator end() const { return {e_, kNoElement}; }
+
+ private:
+  const std::vector<Element>* e_;
+  std::uint32_t first_;
 };
 
 struct File {
   std::string name;  ///< as diagnostics name it
   std::vector<Element> elements;
-  std::vector<std::uint32_t> roots;  ///< top-level elements, in file order
+  std::vector<Attribute> attributes;
+  std::uint32_t first_root = kNoElement;  ///< top-level elements, linked as siblings
+
+  Siblings roots() const { return {elements, first_root}; }
+  Siblings children(const Element& e) const { return {elements, e.first_child}; }
+  std::span<const Attribute> attributes_of(const Element& e) const {
+    return {attributes.data() + e.first_attribute, e.attribute_count};
+  }
 };
 
 struct ParseLimits {

@@ -1,0 +1,67 @@
+// Load + validate of generated missions with 1k, 10k and 100k maneuvers (not a test).
+// Each maneuver holds an action and two transitions; every tenth also holds an action with two
+// sub-maneuvers. peak_rss_MiB is the process's peak resident set (getrusage): run one size per
+// process (--benchmark_filter=Load/100000) to read it for that size alone.
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+
+#include <string>
+
+#include "manobra/mission/loader.h"
+
+namespace {
+
+using namespace manobra::mission;
+
+std::string generate(int maneuvers) {
+  std::string s =
+      "<VAR>\n{N=\"x\" TYPE=\"long int\" VAL=\"0\"}\n{N=\"y\" TYPE=\"float\" VAL=\"2.5\"}\n"
+      "</VAR>\n";
+  s.reserve(static_cast<std::size_t>(maneuvers) * 220);
+  for (int i = 0; i < maneuvers; ++i) {
+    const std::string next = i + 1 < maneuvers ? "m" + std::to_string(i + 1) : "END";
+    s += "<MMAN=\"m" + std::to_string(i) + "\">\n  <MAC=\"wait\" DURATION=\"1.5\"></MAC>\n";
+    if (i % 10 == 0)
+      s += "  <MAC=\"sub\" INIT=\"1\">\n"
+           "    <MMAN=\"a\"><MAC=\"set\" VAR=\"x\" VAL=\"1\"></MAC><TTRANS=\"done\" JPM=\"b\">"
+           "</MMAN>\n"
+           "    <MMAN=\"b\"><TTRANS=\"elapsed\" SECONDS=\"$y\" JPM=\"END\"></MMAN>\n  </MAC>\n";
+    s += "  <TTRANS=\"done\" JPM=\"" + next + "\" TIME=\"0.5\">\n" +
+         "  <TTRANS=\"var\" VAR=\"x\" OP=\">=\" VALUE=\"$y\" JPM=\"ABORT\">\n</MMAN>\n";
+  }
+  return s;
+}
+
+double peak_rss_mib() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+void Load(benchmark::State& state) {
+  Registry registry;
+  register_builtins(registry);
+  MemorySource source;
+  const std::string text = generate(static_cast<int>(state.range(0)));
+  source.add("generated.mis", text);
+  std::size_t maneuvers = 0;
+  for (auto _ : state) {
+    const LoadResult r = load_mission(source, "generated.mis", registry);
+    if (r.status != LoadStatus::Ok) {
+      state.SkipWithError("generated mission did not load");
+      return;
+    }
+    maneuvers = r.mission->maneuvers.size();
+    benchmark::DoNotOptimize(r.mission->transitions.data());
+  }
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * text.size()));
+  state.counters["maneuvers"] = static_cast<double>(maneuvers);
+  state.counters["file_MiB"] = static_cast<double>(text.size()) / (1024.0 * 1024.0);
+  state.counters["peak_rss_MiB"] = peak_rss_mib();
+}
+
+BENCHMARK(Load)->Arg(1'000)->Arg(10'000)->Arg(100'000)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
