@@ -56,15 +56,21 @@ class SlowAction final : public Action {
     const auto wall =
         std::chrono::milliseconds(static_cast<int>(ctx.param_number("WALL_MS").value_or(20)));
     auto result = result_;
+    const bool fail = ctx.param_number("THROW").value_or(0) != 0;
     job_ = ctx.submit(
-        [result, wall] {
+        [result, wall, fail] {
           std::this_thread::sleep_for(wall);
+          if (fail) throw std::runtime_error("planner exploded");
           result->store(42);
         },
         cost);
   }
   ActionStatus step(Context& ctx) override {
     if (!job_->ready()) return ActionStatus::Running;
+    if (job_->state() == JobState::Failed) {
+      ctx.note("job_failed", job_->error());
+      return ActionStatus::Failed;
+    }
     ctx.note("job_done", "result " + std::to_string(result_->load()));
     return job_->state() == JobState::Done && result_->load() == 42 ? ActionStatus::Succeeded
                                                                     : ActionStatus::Failed;
@@ -107,7 +113,7 @@ Registry test_registry() {
   {
     ActionEntry e;
     e.name = "slow";
-    e.params = {number("JOB", "1"), number("WALL_MS", "20")};
+    e.params = {number("JOB", "1"), number("WALL_MS", "20"), number("THROW", "0")};
     e.factory = [] { return std::make_unique<SlowAction>(); };
     r.add_action(e);
   }

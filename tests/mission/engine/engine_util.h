@@ -26,8 +26,8 @@ constexpr Micros operator""_s(unsigned long long s) {
 /// The built-ins plus a few test entries whose behaviour is real (no canned results):
 ///   transitions yes/no (true/false) with an execute function that adds 1 to variable `n`;
 ///   transition boom (its test throws); action boom (its step throws); action boom_start;
-///   action slow (submits JOB seconds of virtual work, succeeds when the job is ready);
-///   transition job_pending (the slow action of this maneuver has a job not yet ready).
+///   action slow (submits JOB seconds of virtual work that sleeps WALL_MS and throws when THROW=1;
+///   succeeds when the job is ready and done, fails when it failed);
 Registry test_registry();
 
 struct Run {

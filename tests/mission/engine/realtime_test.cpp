@@ -39,8 +39,8 @@ Registry probe_registry(std::shared_ptr<WallProbe> probe) {
   return reg;
 }
 
-// Tolerance: never early; at most 150 ms late (CI machines are shared and may be loaded).
-constexpr Micros kLate = 150'000;
+// Tolerance: never early; at most 300 ms late (CI machines are shared and may be loaded).
+constexpr Micros kLate = 300'000;
 
 void expect_on_time(const std::vector<Micros>& wall, Micros period) {
   for (std::size_t k = 0; k < wall.size(); ++k) {

@@ -116,6 +116,16 @@ TEST_F(RunCommand, UsageErrors) {
   EXPECT_EQ(manobra("run " + m + " --plugin " + path("missing.so")).code, 2);
 }
 
+TEST_F(RunCommand, UnwritableOutputsAreErrors) {
+  const auto m = write("w.mis", R"(<MMAN="a"> <TTRANS="always" JPM="END"> </MMAN>)");
+  const auto t = manobra("run " + m + " --trace " + path("no/such/dir/t.jsonl"));
+  EXPECT_EQ(t.code, 1);
+  EXPECT_NE(t.text.find("cannot write"), std::string::npos) << t.text;
+  const auto l = manobra("run " + m + " --log " + path("no/such/dir/w.log"));
+  EXPECT_EQ(l.code, 1);
+  EXPECT_NE(l.text.find("cannot write"), std::string::npos) << l.text;
+}
+
 TEST_F(RunCommand, PluginsAddActions) {
   const auto m = write(
       "p.mis", R"(<MMAN="a"> <MAC="countdown" FROM="1"></MAC> <TTRANS="done" JPM="END"> </MMAN>)");

@@ -99,6 +99,9 @@ struct ExecCase {
   const char* transition;
   int mode;
   bool runs;
+  friend std::ostream& operator<<(std::ostream& out, const ExecCase& c) {
+    return out << c.transition << " EXEC=" << c.mode;
+  }
 };
 
 class ExecModes : public ::testing::TestWithParam<ExecCase> {};
@@ -126,7 +129,11 @@ TEST_P(ExecModes, ExecuteFunctionRunsPerMode) {
 INSTANTIATE_TEST_SUITE_P(Modes, ExecModes,
                          ::testing::Values(ExecCase{"yes", 0, false}, ExecCase{"no", 0, false},
                                            ExecCase{"yes", 1, true}, ExecCase{"no", 1, false},
-                                           ExecCase{"yes", 2, false}, ExecCase{"no", 2, true}));
+                                           ExecCase{"yes", 2, false}, ExecCase{"no", 2, true}),
+                         [](const ::testing::TestParamInfo<ExecCase>& info) {
+                           return std::string(info.param.transition) + "_exec" +
+                                  std::to_string(info.param.mode);
+                         });
 
 TEST(Schedule, ExecWithoutJumpNeverLeaves) {
   const auto r = run_text(R"(<VAR> {N="n" TYPE="int" VAL="0"} </VAR>
