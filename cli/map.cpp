@@ -44,9 +44,10 @@ int info(const MapOptions& o) {
     nlohmann::ordered_json j;
     j["file"] = o.file;
     j["resolution"] = s.resolution;
-    j["bounds"] = {{"min", {s.bounds.min.x(), s.bounds.min.y(), s.bounds.min.z()}},
-                   {"max", {s.bounds.max.x(), s.bounds.max.y(), s.bounds.max.z()}}};
-    j["size"] = {ext.x(), ext.y(), ext.z()};
+    const auto r6 = [](double v) { return std::round(v * 1e6) / 1e6; };
+    j["bounds"] = {{"min", {r6(s.bounds.min.x()), r6(s.bounds.min.y()), r6(s.bounds.min.z())}},
+                   {"max", {r6(s.bounds.max.x()), r6(s.bounds.max.y()), r6(s.bounds.max.z())}}};
+    j["size"] = {r6(ext.x()), r6(ext.y()), r6(ext.z())};
     j["leaves"] = {{"occupied", s.occupiedLeaves}, {"free", s.freeLeaves}};
     j["voxels"] = {{"total", s.totalVoxels}, {"unknown", s.unknownVoxels}};
     j["nodes"] = s.nodes;
