@@ -6,6 +6,25 @@ target_sources(manobra_planning PRIVATE
   planners.cpp
   plan.cpp)
 if(TARGET manobra_world)
-  target_sources(manobra_planning PRIVATE world_space.cpp)
+  target_sources(manobra_planning PRIVATE
+    world_space.cpp
+    flight.cpp
+    register.cpp
+    actions/fly.cpp
+    actions/straight.cpp
+    actions/curve.cpp
+    actions/tunnel.cpp
+    actions/goto.cpp
+    actions/home.cpp
+    actions/hover.cpp
+    transitions/progress.cpp
+    transitions/obstacle_ahead.cpp
+    transitions/path_blocked.cpp
+    transitions/plan_failed.cpp
+    transitions/near.cpp
+    transitions/clearance_below.cpp
+    transitions/battery_below.cpp
+    transitions/low_light.cpp
+    transitions/light_ok.cpp)
 endif()
 target_include_directories(manobra_planning PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

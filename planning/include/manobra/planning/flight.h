@@ -1,0 +1,115 @@
+// The simulated vehicle of one mission run over a world: its pose, lights, battery, the path it
+// is flying, scheduled world events and named points. A run-scoped service: the binding creates
+// one per run and hands it to the engine (mission::Services); planning's actions and transitions
+// find it through Context::service<Flight>().
+//
+// Thread-safety: engine thread only. Planning jobs never touch it: they get a WorldSpace
+// snapshot (space()) and a copy of their request.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "manobra/mission/behaviour.h"
+#include "manobra/planning/follower.h"
+#include "manobra/planning/world_space.h"
+#include "manobra/world/collision.h"
+
+namespace manobra::planning {
+
+/// A box appearing (or vanishing) at a mission time: `--event "t=12 box=x,y,z,sx,sy,sz"`.
+struct WorldEvent {
+  mission::Micros t = 0;
+  world::Obstacle obstacle;
+  bool remove = false;  ///< vanish: removes the obstacle an earlier event with the same box added
+};
+
+/// Energy model: percent of battery per metre flown and per second elapsed.
+struct EnergyModel {
+  double percent_per_metre = 0.05;
+  double percent_per_second = 0.02;
+};
+
+/// One sample of the flown path, written to the run's CSV/PLY.
+struct FlownSample {
+  mission::Micros t = 0;
+  Pose pose;
+  std::string maneuver;
+};
+
+class Flight {
+ public:
+  static constexpr std::string_view kServiceName = "manobra.planning.flight";
+
+  /// `world` is not owned and must outlive the flight; events are applied to it in time order.
+  Flight(world::World& world, Pose start, std::map<std::string, Eigen::Vector3d> points = {},
+         std::vector<WorldEvent> events = {}, EnergyModel energy = {});
+
+  /// Applies the events due at or before `now` (idempotent). Called by every planning action
+  /// and transition before it looks at the world.
+  void sync(mission::Micros now);
+  /// The events applied so far, with their error text when the world refused one.
+  const std::vector<std::string>& event_log() const { return event_log_; }
+
+  /// The world as it is now (a consistent snapshot for the vehicle).
+  WorldSpace space() const;
+  const world::Vehicle& vehicle() const { return vehicle_; }
+  MotionLimits limits() const;
+
+  const Pose& pose() const { return pose_; }
+  const Pose& start() const { return start_; }
+  /// Moves the vehicle; accounts the energy for the distance and the time since the last move.
+  void move_to(const Pose& pose, mission::Micros now, std::string_view maneuver);
+
+  std::optional<Eigen::Vector3d> point(std::string_view name) const;
+  const std::map<std::string, Eigen::Vector3d>& points() const { return points_; }
+
+  bool lights() const { return lights_; }
+  void set_lights(bool on) { lights_ = on; }
+  /// Dark where a roof (anything occupied) is straight above the vehicle within 30 m.
+  bool dark() const;
+
+  double battery_percent() const { return battery_; }
+
+  /// The leg being flown: what transitions watch. Cleared when a flying action ends.
+  struct Leg {
+    Path remaining;         ///< current pose first
+    double progress = 0.0;  ///< fraction of the path travelled
+    bool active = false;
+  };
+  Leg& leg() { return leg_; }
+  const Leg& leg() const { return leg_; }
+  /// Set when the latest plan of this run failed; cleared by the next successful one.
+  bool plan_failed() const { return plan_failed_; }
+  void set_plan_failed(bool failed) { plan_failed_ = failed; }
+
+  /// A fresh seed for the next plan of the run: deterministic in the order plans are made.
+  std::uint32_t next_plan_seed(std::uint64_t run_seed);
+
+  const std::vector<FlownSample>& flown() const { return flown_; }
+
+ private:
+  world::World& world_;
+  world::Vehicle vehicle_;
+  Pose start_;
+  Pose pose_;
+  std::map<std::string, Eigen::Vector3d> points_;
+  std::vector<WorldEvent> events_;
+  std::size_t next_event_ = 0;
+  std::map<std::size_t, world::ObstacleId> added_;  ///< event index → obstacle
+  std::vector<std::string> event_log_;
+  EnergyModel energy_;
+  double battery_ = 100.0;
+  mission::Micros last_move_ = 0;
+  bool lights_ = false;
+  Leg leg_;
+  bool plan_failed_ = false;
+  std::uint64_t plans_ = 0;
+  std::vector<FlownSample> flown_;
+};
+
+}  // namespace manobra::planning

@@ -1,0 +1,42 @@
+// straight / recta: LENGTH metres ahead along the current heading (optional CLIMB). The straight
+// segment when free; otherwise a planned way to the same end point within MAX_DEVIATION.
+//   <MAC="straight" LENGTH="10" CLIMB="1" MAX_DEVIATION="2" SPEED="1">
+#include <cmath>
+
+#include "actions/fly.h"
+
+namespace manobra::planning::actions {
+namespace {
+
+class StraightAction final : public FlyAction {
+  tl::expected<LegSpec, std::string> make_leg(mission::Context& ctx, Flight& flight) override {
+    const Pose& from = flight.pose();
+    const double length = ctx.param_number("LENGTH").value_or(0.0);
+    const double climb = ctx.param_number("CLIMB").value_or(0.0);
+    Pose goal = from;
+    goal.position += Eigen::Vector3d(std::cos(from.yaw), std::sin(from.yaw), 0.0) * length;
+    goal.position.z() += climb;
+    LegSpec leg{request_to(flight, goal), Path{from, goal}};
+    leg.request.max_deviation = ctx.param_number("MAX_DEVIATION").value_or(2.0);
+    return leg;
+  }
+};
+
+}  // namespace
+
+mission::ActionEntry straight_entry() {
+  mission::ActionEntry e;
+  e.name = "straight";
+  e.aliases = {"recta"};
+  e.description = "LENGTH m ahead along the heading; round obstacles within MAX_DEVIATION";
+  e.params = fly_params();
+  auto length = number_param("LENGTH", "m", std::nullopt, "distance ahead", 0.0);
+  length.required = true;
+  e.params.push_back(length);
+  e.params.push_back(number_param("CLIMB", "m", "0", "height gained over the leg"));
+  e.params.push_back(number_param("MAX_DEVIATION", "m", "2", "how far a detour may stray", 0.01));
+  e.factory = [] { return std::make_unique<StraightAction>(); };
+  return e;
+}
+
+}  // namespace manobra::planning::actions

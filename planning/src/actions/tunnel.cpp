@@ -1,0 +1,51 @@
+// tunnel / túnel / tunel: traverse a narrow passage (LENGTH along the heading, or to TARGET or
+// X, Y, Z) keeping as far from the walls as it can: path length plus a clearance cost, with an
+// asymptotically optimal planner (RRTstar by default) over its whole TIME_LIMIT. The plan event
+// reports the path's minimum clearance.
+//   <MAC="tunnel" LENGTH="40" TIME_LIMIT="2">     <MAC="túnel" TARGET="tunnel_exit">
+#include <cmath>
+
+#include "actions/fly.h"
+
+namespace manobra::planning::actions {
+namespace {
+
+class TunnelAction final : public FlyAction {
+  std::string default_planner() const override { return std::string(kDefaultOptimizingPlanner); }
+  tl::expected<LegSpec, std::string> make_leg(mission::Context& ctx, Flight& flight) override {
+    const Pose& from = flight.pose();
+    Pose goal = from;
+    if (auto length = ctx.param_number("LENGTH")) {
+      goal.position += Eigen::Vector3d(std::cos(from.yaw), std::sin(from.yaw), 0.0) * *length;
+    } else {
+      auto p = goal_point(ctx, flight, from.position);
+      if (!p) return tl::unexpected(std::string("give LENGTH, X, Y, Z or TARGET"));
+      goal.position = *p;
+    }
+    LegSpec leg{request_to(flight, goal), std::nullopt};
+    leg.request.objective = Objective::ClearanceAndLength;
+    leg.request.clearance_weight = ctx.param_number("CLEARANCE_WEIGHT").value_or(1.0);
+    return leg;
+  }
+};
+
+}  // namespace
+
+mission::ActionEntry tunnel_entry() {
+  mission::ActionEntry e;
+  e.name = "tunnel";
+  e.aliases = {"túnel", "tunel"};
+  e.description = "traverse a passage maximising clearance (optimising planner)";
+  e.params = fly_params(2.0);
+  e.params.push_back(number_param("LENGTH", "m", std::nullopt, "distance ahead", 0.0));
+  e.params.push_back(number_param("X", "m", std::nullopt, "goal x"));
+  e.params.push_back(number_param("Y", "m", std::nullopt, "goal y"));
+  e.params.push_back(number_param("Z", "m", std::nullopt, "goal z"));
+  e.params.push_back(text_param("TARGET", "a named point of the map"));
+  e.params.push_back(
+      number_param("CLEARANCE_WEIGHT", "", "1", "weight of the clearance cost against length", 0));
+  e.factory = [] { return std::make_unique<TunnelAction>(); };
+  return e;
+}
+
+}  // namespace manobra::planning::actions

@@ -1,0 +1,98 @@
+#include "manobra/planning/flight.h"
+
+#include <algorithm>
+
+#include "manobra/mission/trace.h"
+
+namespace manobra::planning {
+
+Flight::Flight(world::World& world, Pose start, std::map<std::string, Eigen::Vector3d> points,
+               std::vector<WorldEvent> events, EnergyModel energy)
+    : world_(world),
+      vehicle_(world.checker().vehicle()),
+      start_(start),
+      pose_(start),
+      points_(std::move(points)),
+      events_(std::move(events)),
+      energy_(energy) {
+  std::stable_sort(events_.begin(), events_.end(),
+                   [](const WorldEvent& a, const WorldEvent& b) { return a.t < b.t; });
+  flown_.push_back({0, start_, {}});
+}
+
+void Flight::sync(mission::Micros now) {
+  while (next_event_ < events_.size() && events_[next_event_].t <= now) {
+    const WorldEvent& e = events_[next_event_];
+    const std::string when = mission::format_seconds(e.t);
+    if (!e.remove) {
+      auto id = world_.addObstacle(e.obstacle);
+      if (id) {
+        added_[next_event_] = *id;
+        event_log_.push_back("t=" + when + " obstacle added");
+      } else {
+        event_log_.push_back("t=" + when + " obstacle refused: " + id.error());
+      }
+    } else {
+      // Vanish: the latest earlier addition of the same box.
+      bool found = false;
+      for (std::size_t i = next_event_; i-- > 0 && !found;) {
+        const auto it = added_.find(i);
+        if (it == added_.end()) continue;
+        const world::Obstacle& o = events_[i].obstacle;
+        if (o.center == e.obstacle.center && o.size == e.obstacle.size) {
+          (void)world_.removeObstacle(it->second);
+          added_.erase(it);
+          found = true;
+        }
+      }
+      event_log_.push_back("t=" + when + (found ? " obstacle removed" : " nothing to remove"));
+    }
+    ++next_event_;
+  }
+}
+
+WorldSpace Flight::space() const {
+  return WorldSpace(world_.checker());
+}
+
+MotionLimits Flight::limits() const {
+  return MotionLimits{vehicle_.maxSpeed, std::max(vehicle_.climbRate, 0.0), 0.0};
+}
+
+void Flight::move_to(const Pose& pose, mission::Micros now, std::string_view maneuver) {
+  const double metres = (pose.position - pose_.position).norm();
+  const double seconds = static_cast<double>(now - last_move_) / 1e6;
+  battery_ = std::max(0.0, battery_ - metres * energy_.percent_per_metre -
+                               std::max(0.0, seconds) * energy_.percent_per_second);
+  last_move_ = now;
+  pose_ = pose;
+  if (flown_.empty() || flown_.back().t != now) {
+    flown_.push_back({now, pose, std::string(maneuver)});
+  } else {
+    flown_.back() = {now, pose, std::string(maneuver)};
+  }
+}
+
+std::optional<Eigen::Vector3d> Flight::point(std::string_view name) const {
+  const auto it = points_.find(std::string(name));
+  if (it == points_.end()) return std::nullopt;
+  return it->second;
+}
+
+bool Flight::dark() const {
+  const world::RayHit hit =
+      world_.checker().castRay(pose_.position, Eigen::Vector3d::UnitZ(), 30.0);
+  return hit.hit;
+}
+
+std::uint32_t Flight::next_plan_seed(std::uint64_t run_seed) {
+  // SplitMix64 of (run seed, plan number): independent streams per plan, same order same seeds.
+  std::uint64_t z = run_seed + 0x9E3779B97F4A7C15ull * (++plans_);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  const auto s = static_cast<std::uint32_t>(z);
+  return s == 0 ? 1u : s;
+}
+
+}  // namespace manobra::planning

@@ -1,0 +1,24 @@
+// near: the vehicle is within RADIUS metres of X, Y, Z (or TARGET).
+//   <TTRANS="near" TARGET="home" RADIUS="1" JPM="land">
+#include "transitions/watch.h"
+
+namespace manobra::planning::transitions {
+
+mission::TransitionEntry near_entry() {
+  mission::TransitionEntry e;
+  e.name = "near";
+  e.description = "within RADIUS of X, Y, Z or TARGET";
+  e.params = {actions::number_param("X", "m", std::nullopt, "point x"),
+              actions::number_param("Y", "m", std::nullopt, "point y"),
+              actions::number_param("Z", "m", std::nullopt, "point z"),
+              actions::text_param("TARGET", "a named point of the map"),
+              actions::number_param("RADIUS", "m", "1", "distance", 0.0)};
+  e.factory = flight_condition([](mission::Context& ctx, const Flight& flight) {
+    const auto p = actions::goal_point(ctx, flight, flight.pose().position);
+    if (!p) return false;
+    return (*p - flight.pose().position).norm() <= ctx.param_number("RADIUS").value_or(1.0);
+  });
+  return e;
+}
+
+}  // namespace manobra::planning::transitions

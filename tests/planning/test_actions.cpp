@@ -1,0 +1,239 @@
+// Planner-backed actions and transitions run by the real engine over a real world, in simulated
+// time. Flown paths are re-checked with FCL.
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "manobra/mission/engine.h"
+#include "manobra/mission/loader.h"
+#include "manobra/mission/services.h"
+#include "manobra/mission/trace.h"
+#include "manobra/planning/flight.h"
+#include "manobra/planning/register.h"
+
+namespace manobra::planning {
+namespace {
+
+using world::Aabb;
+using world::Occupancy;
+using world::Point;
+
+/// A 10 × 6 × 3 m room with a roof, split at x = 5 by a wall with a door at y ∈ [4, 5.2].
+world::World room() {
+  world::Map map(0.1);
+  map.setBox(Aabb{Point(-0.5, -0.5, -0.5), Point(10.5, 6.5, 3.5)}, Occupancy::occupied);
+  map.setBox(Aabb{Point(0, 0, 0), Point(10, 6, 3)}, Occupancy::free);
+  map.setBox(Aabb{Point(4.8, 0, 0), Point(5.2, 4, 3)}, Occupancy::occupied);
+  map.setBox(Aabb{Point(4.8, 5.2, 0), Point(5.2, 6, 3)}, Occupancy::occupied);
+  map.prune();
+  world::Vehicle v = world::Vehicle::defaults(world::VehicleKind::multirotor);
+  v.shape = world::Shape::sphere(0.2);
+  v.safetyMargin = 0.05;
+  v.maxSpeed = 3.0;
+  auto w = world::World::create(std::make_shared<world::Map>(std::move(map)), v);
+  EXPECT_TRUE(w) << w.error();
+  return std::move(*w);
+}
+
+struct Outcome {
+  mission::RunResult result;
+  std::vector<mission::Event> events;
+  std::string jsonl;
+  Path flown;
+  bool lights = false;
+};
+
+Outcome fly(const std::string& text, std::vector<WorldEvent> events = {},
+            Pose start = {{2, 2, 1.5}, 0}) {
+  world::World w = room();
+  Flight flight(w, start, {{"far_corner", {9, 1, 1}}}, std::move(events));
+  mission::Registry registry;
+  mission::register_builtins(registry);
+  EXPECT_EQ(register_planning(registry), mission::RegisterStatus::Ok);
+  auto loaded = mission::load_mission_text(text, registry);
+  EXPECT_EQ(loaded.status, mission::LoadStatus::Ok)
+      << (loaded.diagnostics.empty() ? "" : mission::format_diagnostic(loaded.diagnostics[0]));
+  Outcome out;
+  if (!loaded.mission) return out;
+  mission::Services services;
+  services.provide(flight);
+  mission::RunOptions options;
+  options.seed = 42;
+  options.until = 120'000'000;
+  options.services = &services;
+  mission::MissionRun run(*loaded.mission, options);
+  mission::RecordingSink rec;
+  std::ostringstream jsonl;
+  mission::JsonlSink sink(jsonl);
+  run.add_sink(rec);
+  run.add_sink(sink);
+  out.result = run.run();
+  out.events = rec.events();
+  out.jsonl = jsonl.str();
+  for (const FlownSample& s : flight.flown()) out.flown.push_back(s.pose);
+  out.lights = flight.lights();
+  EXPECT_TRUE(path_free_exact(w.checker(), out.flown, 0.02));
+  return out;
+}
+
+int count(const Outcome& o, std::string_view event) {
+  int n = 0;
+  for (const auto& e : o.events) n += e.event == event ? 1 : 0;
+  return n;
+}
+
+const mission::Event* first(const Outcome& o, std::string_view event) {
+  for (const auto& e : o.events) {
+    if (e.event == event) return &e;
+  }
+  return nullptr;
+}
+
+TEST(Actions, GotoFliesThroughTheDoorAndArrives) {
+  const Outcome o = fly(R"(<MMAN="go">
+  <MAC="goto" X="8" Y="2" Z="1.5" SPEED="2"></MAC>
+  <TTRANS="done" JPM="END">
+  <TTRANS="failed" JPM="ABORT">
+</MMAN>)");
+  EXPECT_EQ(o.result.outcome, mission::RunOutcome::Completed) << o.result.message;
+  EXPECT_EQ(count(o, "plan"), 1);
+  EXPECT_EQ(count(o, "arrived"), 1);
+  EXPECT_EQ(count(o, "collision"), 0);
+  ASSERT_FALSE(o.flown.empty());
+  EXPECT_TRUE(o.flown.back().position.isApprox(Eigen::Vector3d(8, 2, 1.5)));
+}
+
+TEST(Actions, WholeRunIsDeterministic) {
+  const std::string text = R"(<MMAN="go">
+  <MAC="goto" TARGET="far_corner" SPEED="2"></MAC>
+  <TTRANS="done" JPM="back">
+</MMAN>
+<MMAN="back">
+  <MAC="home" SPEED="3"></MAC>
+  <TTRANS="done" JPM="END">
+</MMAN>)";
+  const Outcome a = fly(text);
+  const Outcome b = fly(text);
+  EXPECT_EQ(a.result.outcome, mission::RunOutcome::Completed) << a.result.message;
+  EXPECT_EQ(a.jsonl, b.jsonl);
+  EXPECT_TRUE(a.flown.back().position.isApprox(Eigen::Vector3d(2, 2, 1.5)));
+}
+
+TEST(Actions, GoalInsideTheWallFiresPlanFailed) {
+  const Outcome o = fly(R"(<MMAN="go">
+  <MAC="goto" X="5" Y="2" Z="1.5"></MAC>
+  <TTRANS="plan_failed" JPM="END">
+</MMAN>)");
+  EXPECT_EQ(o.result.outcome, mission::RunOutcome::Completed) << o.result.message;
+  ASSERT_NE(first(o, "plan_failed"), nullptr);
+  EXPECT_NE(first(o, "plan_failed")->message.find("goal"), std::string::npos);
+}
+
+TEST(Actions, UnknownTargetFails) {
+  const Outcome o = fly(R"(<MMAN="go">
+  <MAC="goto" TARGET="nowhere"></MAC>
+  <TTRANS="failed" JPM="END">
+</MMAN>)");
+  ASSERT_NE(first(o, "plan_failed"), nullptr);
+  EXPECT_NE(first(o, "plan_failed")->message.find("nowhere"), std::string::npos);
+}
+
+TEST(Actions, StraightAndCurve) {
+  const Outcome o = fly(R"(<MMAN="leg">
+  <MAC="straight" LENGTH="1" SPEED="1"></MAC>
+  <TTRANS="done" JPM="turn">
+</MMAN>
+<MMAN="turn">
+  <MAC="curve" ANGLE="90" RADIUS="1"></MAC>
+  <TTRANS="done" JPM="END">
+</MMAN>)");
+  EXPECT_EQ(o.result.outcome, mission::RunOutcome::Completed) << o.result.message;
+  EXPECT_EQ(count(o, "arrived"), 2) << o.jsonl;
+  // 1 m ahead of (2,2) then a quarter circle of radius 1 to the left: (4, 3) heading +y.
+  EXPECT_TRUE(o.flown.back().position.isApprox(Eigen::Vector3d(4, 3, 1.5), 1e-6))
+      << o.flown.back().position.transpose();
+}
+
+TEST(Actions, ObstacleAheadFiresWhenABoxAppears) {
+  WorldEvent box{3'000'000, world::Obstacle::box(Point(7, 2, 1.5), {1.0, 1.0, 1.0}), false};
+  const Outcome o = fly(R"(<MMAN="go">
+  <MAC="goto" X="8.5" Y="2" Z="1.5" SPEED="1"></MAC>
+  <TTRANS="obstacle_ahead" DISTANCE="100" JPM="stop">
+  <TTRANS="done" JPM="END">
+</MMAN>
+<MMAN="stop">
+  <MAC="hover" DURATION="1"></MAC>
+  <TTRANS="done" JPM="END">
+</MMAN>)",
+                        {box});
+  const mission::Event* fired = nullptr;
+  for (const auto& e : o.events) {
+    if (e.event == "transition" && e.transition == "obstacle_ahead") fired = &e;
+  }
+  ASSERT_NE(fired, nullptr);
+  EXPECT_EQ(fired->t, 3'000'000);
+}
+
+TEST(Actions, BlockedPathIsReplannedAndTheGoalReached) {
+  WorldEvent box{2'000'000, world::Obstacle::box(Point(7, 2, 1.5), {1.0, 1.6, 3.0}), false};
+  const Outcome o = fly(R"(<MMAN="go">
+  <MAC="goto" X="8.5" Y="2" Z="1.5" SPEED="1" REPLAN="1"></MAC>
+  <TTRANS="done" JPM="END">
+  <TTRANS="failed" JPM="ABORT">
+</MMAN>)",
+                        {box});
+  EXPECT_EQ(o.result.outcome, mission::RunOutcome::Completed) << o.result.message;
+  EXPECT_GE(count(o, "replan"), 1);
+  EXPECT_EQ(count(o, "arrived"), 1);
+  EXPECT_EQ(count(o, "collision"), 0);
+}
+
+TEST(Actions, LowLightSwitchesTheLightsOnUnderTheRoof) {
+  const Outcome o = fly(R"(<MMAN="wait">
+  <MAC="hover" DURATION="1"></MAC>
+  <TTRANS="low_light" EXEC="1" TIME="0.5">
+  <TTRANS="done" JPM="END">
+</MMAN>)");
+  EXPECT_TRUE(o.lights);
+  EXPECT_EQ(count(o, "lights"), 1);
+}
+
+TEST(Actions, WithoutAWorldActionsFailAndSayWhy) {
+  mission::Registry registry;
+  mission::register_builtins(registry);
+  ASSERT_EQ(register_planning(registry), mission::RegisterStatus::Ok);
+  auto loaded = mission::load_mission_text(
+      "<MMAN=\"go\">\n<MAC=\"goto\" X=\"1\"></MAC>\n<TTRANS=\"failed\" JPM=\"END\">\n</MMAN>\n",
+      registry);
+  ASSERT_EQ(loaded.status, mission::LoadStatus::Ok);
+  mission::MissionRun run(*loaded.mission);
+  mission::RecordingSink rec;
+  run.add_sink(rec);
+  EXPECT_EQ(run.run().outcome, mission::RunOutcome::Completed);
+  bool said = false;
+  for (const auto& e : rec.events()) said |= e.message.find("--map") != std::string::npos;
+  EXPECT_TRUE(said);
+}
+
+TEST(Actions, UnknownPlannerIsALoadError) {
+  mission::Registry registry;
+  mission::register_builtins(registry);
+  ASSERT_EQ(register_planning(registry), mission::RegisterStatus::Ok);
+  auto loaded = mission::load_mission_text(
+      "<MMAN=\"go\">\n<MAC=\"goto\" X=\"1\" PLANNER=\"RRTfast\"></MAC>\n</MMAN>\n", registry);
+  ASSERT_EQ(loaded.status, mission::LoadStatus::Failed);
+  EXPECT_NE(mission::format_diagnostic(loaded.diagnostics.at(0)).find("RRTfast"),
+            std::string::npos);
+}
+
+TEST(Actions, RegisteringTwiceIsRefused) {
+  mission::Registry registry;
+  ASSERT_EQ(register_planning(registry), mission::RegisterStatus::Ok);
+  EXPECT_EQ(register_planning(registry), mission::RegisterStatus::DuplicateName);
+  EXPECT_TRUE(registry.find_action("túnel"));
+  EXPECT_TRUE(registry.find_action("recta"));
+  EXPECT_TRUE(registry.find_transition("low_light")->execute);
+}
+
+}  // namespace
+}  // namespace manobra::planning
