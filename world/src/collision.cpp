@@ -75,6 +75,12 @@ CollisionChecker::CollisionChecker(std::shared_ptr<const Snapshot> snapshot, con
   radius_ = shape_.boundingRadius();
   freeAbove_ =
       static_cast<int>(std::floor((radius_ * base.grid.inv + kSqrt3) * kUnitsPerCell + 1e-6));
+  // An occupied voxel centre lies within (v + 1) / 8 voxel of the cell centre, so within
+  // (v + 1) / 8 + sqrt(3) / 2 voxels of any point of the cell: inside the inscribed ball, the
+  // shape contains a point of that voxel.
+  const double inside =
+      (shape_.inscribedRadius() * base.grid.inv - kSqrt3 / 2.0) * kUnitsPerCell - 1.0;
+  hitAtMost_ = std::max(0, static_cast<int>(std::floor(inside - 1e-6)));
   bandStep_ = base.grid.res / 4.0;
   fclShape_ = std::make_shared<FclShape>(makeShape(shape_));
 }
@@ -141,7 +147,7 @@ Validity CollisionChecker::check(const Pose& pose, CheckCounters* c) const {
   } else if (v > freeAbove_) {
     if (c != nullptr) ++c->fastFree;
     return Validity::free;
-  } else if (v == 0) {
+  } else if (v <= hitAtMost_) {
     if (c != nullptr) ++c->fastCollision;
     return Validity::collision;
   }
@@ -176,7 +182,7 @@ SegmentResult CollisionChecker::checkSegment(const Pose& a, const Pose& b, Check
         return SegmentResult{Validity::collision, lastFree, r.poses};
       }
       exact = true;
-    } else if (v == 0) {
+    } else if (v <= hitAtMost_) {
       if (c != nullptr) ++c->fastCollision;
       return SegmentResult{Validity::collision, lastFree, r.poses};
     } else {

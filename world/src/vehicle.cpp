@@ -26,6 +26,20 @@ double Shape::boundingRadius() const {
   return radius;
 }
 
+double Shape::inscribedRadius() const {
+  switch (type) {
+    case ShapeType::sphere:
+      return radius;
+    case ShapeType::box:
+      return size.minCoeff() / 2.0;
+    case ShapeType::cylinder:
+      return std::min(radius, length / 2.0);
+    case ShapeType::capsule:
+      return radius;
+  }
+  return radius;
+}
+
 Shape Shape::inflated(double margin) const {
   Shape s = *this;
   s.radius += margin;

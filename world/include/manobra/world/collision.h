@@ -113,6 +113,7 @@ class CollisionChecker {
   Shape shape_;
   double radius_ = 0.0;  ///< bounding radius of shape_
   int freeAbove_ = 0;    ///< field values above this are clearly free
+  int hitAtMost_ = 0;    ///< field values up to this are clearly in collision
   double bandStep_ = 0.0;
   std::shared_ptr<const void> fclShape_;  ///< fcl::CollisionGeometry, kept opaque
 };

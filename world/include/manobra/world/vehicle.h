@@ -39,6 +39,8 @@ struct Shape {
 
   /// Radius of the smallest ball about the centre that holds the shape at any orientation.
   double boundingRadius() const;
+  /// Radius of the largest ball about the centre that the shape contains.
+  double inscribedRadius() const;
   /// The shape grown by `margin` on every side (a superset of the Minkowski sum with a ball).
   Shape inflated(double margin) const;
 };
