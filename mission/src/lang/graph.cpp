@@ -3,15 +3,27 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 namespace manobra::mission {
 namespace {
+
+/// A value as written, quoted when it is not a plain word or number (OP="==").
+std::string shown_value(const std::string& v) {
+  const bool plain = !v.empty() && std::all_of(v.begin(), v.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '.' || c == '-' || c == '+' || static_cast<unsigned char>(c) >= 0x80;
+  });
+  return plain ? v : "\"" + v + "\"";
+}
 
 std::string params_text(const std::vector<ParamBinding>& params, const MissionModel& m) {
   std::string s;
   for (const auto& p : params) {
     if (p.defaulted) continue;
-    s += fmt::format(" {}={}", p.name,
-                     p.variable != kNone ? "$" + m.variables[p.variable].name : p.literal);
+    s += fmt::format(
+        " {}={}", p.name,
+        p.variable != kNone ? "$" + m.variables[p.variable].name : shown_value(p.literal));
   }
   return s;
 }

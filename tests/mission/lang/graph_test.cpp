@@ -84,6 +84,15 @@ TEST(Graph, EscapesQuotesAndIsDeterministic) {
             std::string::npos);
 }
 
+TEST(Graph, ValuesAreQuotedWhenNotPlain) {
+  const auto m =
+      ok("<VAR>{N=\"x\" TYPE=\"int\" VAL=\"0\"}</VAR><MMAN=\"a\">"
+         "<TTRANS=\"var\" VAR=\"x\" OP=\"<=\" VALUE=\"-2.5\" JPM=\"END\"></MMAN>");
+  EXPECT_NE(mission_graph(m, GraphFormat::Dot).find(R"(label="var VAR=x OP=\"<=\" VALUE=-2.5")"),
+            std::string::npos)
+      << mission_graph(m, GraphFormat::Dot);
+}
+
 TEST(Graph, SecondsText) {
   EXPECT_EQ(seconds_text(1'500'000), "1.5");
   EXPECT_EQ(seconds_text(2'000'000), "2");
