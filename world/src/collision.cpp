@@ -73,14 +73,13 @@ CollisionChecker::CollisionChecker(std::shared_ptr<const Snapshot> snapshot, con
     : snap_(std::move(snapshot)), vehicle_(vehicle), shape_(vehicle.collisionShape()) {
   const detail::Base& base = *snap_->base;
   radius_ = shape_.boundingRadius();
-  freeAbove_ =
-      static_cast<int>(std::floor((radius_ * base.grid.inv + kSqrt3) * kUnitsPerCell + 1e-6));
-  // An occupied voxel centre lies within (v + 1) / 8 voxel of the cell centre, so within
-  // (v + 1) / 8 + sqrt(3) / 2 voxels of any point of the cell: inside the inscribed ball, the
-  // shape contains a point of that voxel.
-  const double inside =
-      (shape_.inscribedRadius() * base.grid.inv - kSqrt3 / 2.0) * kUnitsPerCell - 1.0;
-  hitAtMost_ = std::max(0, static_cast<int>(std::floor(inside - 1e-6)));
+  // Thresholds in field units (1/8 cell) for a position at its cell's centre; a position e
+  // cells from the centre shifts both by 8 e (see check()).
+  // Free: the nearest occupied voxel is at least v / 8 - sqrt(3) / 2 - e cells away.
+  freeAt_ = (radius_ * base.grid.inv + kSqrt3 / 2.0) * kUnitsPerCell + 1e-6;
+  // Collision: an occupied voxel centre lies within (v + 1) / 8 + e cells, inside the shape's
+  // inscribed ball, so the shape contains a point of that voxel.
+  hitAt_ = shape_.inscribedRadius() * base.grid.inv * kUnitsPerCell - 1.0 - 1e-6;
   bandStep_ = base.grid.res / 4.0;
   fclShape_ = std::make_shared<FclShape>(makeShape(shape_));
 }
@@ -101,15 +100,23 @@ std::size_t CollisionChecker::obstacleCount() const {
   return snap_->obstacles.size();
 }
 
-bool CollisionChecker::fastLookup(const Point& p, int& value) const {
+bool CollisionChecker::fastLookup(const Point& p, int& value, double& offset) const {
   const detail::Grid& g = snap_->base->grid;
   const double fx = (p.x() - g.origin.x()) * g.inv;
   const double fy = (p.y() - g.origin.y()) * g.inv;
   const double fz = (p.z() - g.origin.z()) * g.inv;
   if (!(fx >= 0.0 && fy >= 0.0 && fz >= 0.0 && fx < g.n.x() && fy < g.n.y() && fz < g.n.z()))
     return false;
-  value = snap_->field->at(g, static_cast<int>(fx), static_cast<int>(fy), static_cast<int>(fz));
+  const int x = static_cast<int>(fx), y = static_cast<int>(fy), z = static_cast<int>(fz);
+  value = snap_->field->at(g, x, y, z);
+  const double dx = fx - x - 0.5, dy = fy - y - 0.5, dz = fz - z - 0.5;
+  offset = std::sqrt(dx * dx + dy * dy + dz * dz);  // |p - cell centre| in cells
   return true;
+}
+
+bool CollisionChecker::fastLookup(const Point& p, int& value) const {
+  double offset = 0.0;
+  return fastLookup(p, value, offset);
 }
 
 Validity CollisionChecker::exactAt(const Pose& pose) const {
@@ -139,15 +146,16 @@ Validity CollisionChecker::exactAt(const Pose& pose) const {
 Validity CollisionChecker::check(const Pose& pose, CheckCounters* c) const {
   if (c != nullptr) ++c->checks;
   int v = 0;
-  if (!fastLookup(pose.position, v)) {
+  double e = 0.0;
+  if (!fastLookup(pose.position, v, e)) {
     if (snap_->base->policy == UnknownSpace::occupied || !pose.position.allFinite()) {
       if (c != nullptr) ++c->fastCollision;
       return Validity::collision;
     }
-  } else if (v > freeAbove_) {
+  } else if (v > freeAt_ + e * kUnitsPerCell) {
     if (c != nullptr) ++c->fastFree;
     return Validity::free;
-  } else if (v <= hitAtMost_) {
+  } else if (v == 0 || v <= hitAt_ - e * kUnitsPerCell) {
     if (c != nullptr) ++c->fastCollision;
     return Validity::collision;
   }
@@ -174,21 +182,22 @@ SegmentResult CollisionChecker::checkSegment(const Pose& a, const Pose& b, Check
     ++r.poses;
     if (c != nullptr) ++c->checks;
     int v = 0;
+    double e = 0.0;
     double advance = bandStep_;
     bool exact = false;
-    if (!fastLookup(p.position, v)) {
+    if (!fastLookup(p.position, v, e)) {
       if (snap_->base->policy == UnknownSpace::occupied || !p.position.allFinite()) {
         if (c != nullptr) ++c->fastCollision;
         return SegmentResult{Validity::collision, lastFree, r.poses};
       }
       exact = true;
-    } else if (v <= hitAtMost_) {
+    } else if (v == 0 || v <= hitAt_ - e * kUnitsPerCell) {
       if (c != nullptr) ++c->fastCollision;
       return SegmentResult{Validity::collision, lastFree, r.poses};
     } else {
       // Slack: how far every point of the shape may move and stay clear of obstacles.
-      const double slack = v * unit - kSqrt3 * resolution() - radius_;
-      if (v > freeAbove_ && slack >= bandStep_) {
+      const double slack = (v - freeAt_ - e * kUnitsPerCell) * unit;
+      if (slack > 0.0 && slack >= bandStep_) {
         advance = slack;
         if (c != nullptr) ++c->fastFree;
       } else {

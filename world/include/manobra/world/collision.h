@@ -106,14 +106,15 @@ class CollisionChecker {
 
  private:
   bool fastLookup(const Point& p, int& value) const;
+  bool fastLookup(const Point& p, int& value, double& offset) const;
   Validity exactAt(const Pose& pose) const;
 
   std::shared_ptr<const Snapshot> snap_;
   Vehicle vehicle_;
   Shape shape_;
   double radius_ = 0.0;  ///< bounding radius of shape_
-  int freeAbove_ = 0;    ///< field values above this are clearly free
-  int hitAtMost_ = 0;    ///< field values up to this are clearly in collision
+  double freeAt_ = 0.0;  ///< field values above this (+ 8 x offset) are clearly free
+  double hitAt_ = 0.0;   ///< field values up to this (- 8 x offset) are clearly in collision
   double bandStep_ = 0.0;
   std::shared_ptr<const void> fclShape_;  ///< fcl::CollisionGeometry, kept opaque
 };
