@@ -24,6 +24,7 @@ struct Case {
   std::shared_ptr<mw::Map> map;
   std::shared_ptr<mw::World> world;
   std::vector<mw::Pose> poses;
+  std::vector<mw::Pose> fieldPoses;  // the poses the distance field decides alone
   std::vector<std::pair<mw::Pose, mw::Pose>> segments;
 };
 
@@ -51,8 +52,14 @@ Case& prepare(Case& c) {
     return mw::Pose::fromYaw(b.min + b.size().cwiseProduct(u), uniform(rng) * 2 * M_PI);
   };
   for (int i = 0; i < 8192; ++i) c.poses.push_back(draw());
-  // Short motions (planner edges up to 2 m) starting from free poses.
   const mw::CollisionChecker checker = c.world->checker();
+  for (const auto& p : c.poses) {
+    mw::CheckCounters n;
+    checker.check(p, &n);
+    if (n.exact == 0) c.fieldPoses.push_back(p);
+  }
+  while (c.fieldPoses.size() & (c.fieldPoses.size() - 1)) c.fieldPoses.pop_back();  // power of 2
+  // Short motions (planner edges up to 2 m) starting from free poses.
   while (c.segments.size() < 512) {
     const mw::Pose a = draw();
     if (checker.check(a) != mw::Validity::free) continue;
@@ -63,13 +70,14 @@ Case& prepare(Case& c) {
   return c;
 }
 
-void checks(benchmark::State& state, Case* c, bool fast) {
+void checks(benchmark::State& state, Case* c, bool fast, bool fieldOnly) {
   prepare(*c);
+  const std::vector<mw::Pose>& poses = fieldOnly ? c->fieldPoses : c->poses;
   const mw::CollisionChecker checker = c->world->checker();
   mw::CheckCounters n;
   std::size_t i = 0, freeCount = 0;
   for (auto _ : state) {
-    const mw::Pose& p = c->poses[i++ & (c->poses.size() - 1)];
+    const mw::Pose& p = poses[i++ & (poses.size() - 1)];
     const mw::Validity v = fast ? checker.check(p, &n) : checker.checkExact(p, &n);
     freeCount += v == mw::Validity::free;
     benchmark::DoNotOptimize(v);
@@ -162,14 +170,18 @@ int main(int argc, char** argv) {
   const fs::path root = MANOBRA_SOURCE_DIR;
   for (const char* shared : {"geb079", "mbzirc_challenge3"}) {
     const fs::path p = root / ".." / "shared" / "maps" / (std::string(shared) + ".bt");
-    if (fs::exists(p)) cases.push_back(Case{shared, p, {}, {}, {}, {}});
+    if (fs::exists(p)) cases.push_back(Case{shared, p, {}, {}, {}, {}, {}});
   }
   for (const char* kind : {"tunnel", "warehouse", "forest", "urban", "cave", "maze"})
-    cases.push_back(Case{kind, root / "maps" / (std::string(kind) + ".bt"), {}, {}, {}, {}});
+    cases.push_back(Case{kind, root / "maps" / (std::string(kind) + ".bt"), {}, {}, {}, {}, {}});
   cases.reserve(cases.size());
   for (auto& c : cases) {
-    benchmark::RegisterBenchmark(("check/fast/" + c.name).c_str(), checks, &c, true);
-    benchmark::RegisterBenchmark(("check/fcl/" + c.name).c_str(), checks, &c, false);
+    benchmark::RegisterBenchmark(("check/fast/" + c.name).c_str(), checks, &c, true, false);
+    benchmark::RegisterBenchmark(("check/fcl/" + c.name).c_str(), checks, &c, false, false);
+    benchmark::RegisterBenchmark(("check/field_decided/fast/" + c.name).c_str(), checks, &c, true,
+                                 true);
+    benchmark::RegisterBenchmark(("check/field_decided/fcl/" + c.name).c_str(), checks, &c, false,
+                                 true);
     benchmark::RegisterBenchmark(("segment/fast/" + c.name).c_str(), segments, &c, true);
     benchmark::RegisterBenchmark(("segment/fcl/" + c.name).c_str(), segments, &c, false);
     benchmark::RegisterBenchmark(("update/box/" + c.name).c_str(), update, &c);
