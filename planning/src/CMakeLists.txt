@@ -9,6 +9,7 @@ if(TARGET manobra_world)
   target_sources(manobra_planning PRIVATE
     world_space.cpp
     flight.cpp
+    binding.cpp
     register.cpp
     actions/fly.cpp
     actions/straight.cpp

@@ -1,0 +1,58 @@
+// Binding a mission run to a world: what `manobra run MISSION --map FILE [--vehicle KIND|FILE]
+// [--start x,y,z,yaw] [--event "t=12 box=x,y,z,sx,sy,sz"]…` sets up before the run starts.
+//
+// The start pose comes from --start, else from the mission's variables start_x, start_y,
+// start_z, start_yaw (degrees) when declared, else from the map's named point "home". Named
+// points are read from the map's sidecar FILE.points.json ({"points": {"name": [x, y, z]}}).
+//
+// Thread-safety: build and use on one thread; the Flight it owns is the run's (engine thread).
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <tl/expected.hpp>
+#include <vector>
+
+#include "manobra/mission/model.h"
+#include "manobra/mission/services.h"
+#include "manobra/planning/flight.h"
+
+namespace manobra::planning {
+
+struct BindingOptions {
+  std::filesystem::path map;
+  std::string vehicle = "multirotor";  ///< a kind (multirotor, auv, fixed_wing, ground) or a file
+  std::optional<std::string> start;    ///< "x,y,z" or "x,y,z,yaw" (yaw in degrees)
+  std::vector<std::string> events;     ///< "t=12 box=x,y,z,sx,sy,sz" or "t=20 remove box=…"
+};
+
+/// Parses one --event text; the error names what is wrong.
+tl::expected<WorldEvent, std::string> parse_event(const std::string& text);
+/// Parses "x,y,z" or "x,y,z,yaw" (degrees).
+tl::expected<Pose, std::string> parse_pose(const std::string& text);
+
+class Binding {
+ public:
+  /// Loads the map, vehicle and sidecar; checks the start pose is free.
+  static tl::expected<std::unique_ptr<Binding>, std::string> create(
+      const BindingOptions& options, const mission::MissionModel& mission);
+  ~Binding();
+
+  /// Makes the Flight available to the run's actions and transitions.
+  void provide(mission::Services& services);
+  Flight& flight() { return *flight_; }
+  const world::World& world() const { return *world_; }
+
+  /// Writes the flown path as CSV (t,x,y,z,yaw,maneuver) and PLY (vertices and edges).
+  tl::expected<void, std::string> write_flown(const std::filesystem::path& csv,
+                                              const std::filesystem::path& ply) const;
+
+ private:
+  Binding() = default;
+  std::unique_ptr<world::World> world_;
+  std::unique_ptr<Flight> flight_;
+};
+
+}  // namespace manobra::planning

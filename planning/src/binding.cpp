@@ -1,0 +1,181 @@
+#include "manobra/planning/binding.h"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <sstream>
+
+#include "manobra/mission/trace.h"
+#include "manobra/mission/value.h"
+
+namespace manobra::planning {
+namespace {
+
+tl::expected<std::vector<double>, std::string> numbers(const std::string& text) {
+  std::vector<double> out;
+  std::size_t pos = 0;
+  while (pos <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', pos), text.size());
+    const std::string item = text.substr(pos, comma - pos);
+    double v = 0;
+    const auto [end, ec] = std::from_chars(item.data(), item.data() + item.size(), v);
+    if (item.empty() || ec != std::errc() || end != item.data() + item.size() ||
+        !std::isfinite(v)) {
+      return tl::unexpected("\"" + item + "\" is not a number");
+    }
+    out.push_back(v);
+    pos = comma + 1;
+  }
+  return out;
+}
+
+std::optional<double> variable(const mission::MissionModel& m, std::string_view name) {
+  const auto i = m.find_variable(name);
+  if (!i) return std::nullopt;
+  return mission::to_double(m.variables[*i].initial);
+}
+
+}  // namespace
+
+tl::expected<Pose, std::string> parse_pose(const std::string& text) {
+  auto v = numbers(text);
+  if (!v) return tl::unexpected("bad pose \"" + text + "\": " + v.error());
+  if (v->size() != 3 && v->size() != 4) {
+    return tl::unexpected("bad pose \"" + text + "\": give x,y,z or x,y,z,yaw");
+  }
+  Pose p{{(*v)[0], (*v)[1], (*v)[2]}, 0.0};
+  if (v->size() == 4) p.yaw = (*v)[3] * std::numbers::pi / 180.0;
+  return p;
+}
+
+tl::expected<WorldEvent, std::string> parse_event(const std::string& text) {
+  std::istringstream in(text);
+  std::string word;
+  WorldEvent e;
+  bool have_t = false, have_box = false;
+  while (in >> word) {
+    if (word.rfind("t=", 0) == 0) {
+      auto t = numbers(word.substr(2));
+      if (!t || t->size() != 1 || (*t)[0] < 0) {
+        return tl::unexpected("bad event \"" + text + "\": t= needs seconds ≥ 0");
+      }
+      e.t = static_cast<mission::Micros>(std::llround((*t)[0] * 1e6));
+      have_t = true;
+    } else if (word.rfind("box=", 0) == 0) {
+      auto b = numbers(word.substr(4));
+      if (!b || b->size() != 6 || (*b)[3] <= 0 || (*b)[4] <= 0 || (*b)[5] <= 0) {
+        return tl::unexpected("bad event \"" + text +
+                              "\": box= needs x,y,z,sx,sy,sz with positive sizes");
+      }
+      e.obstacle = world::Obstacle::box({(*b)[0], (*b)[1], (*b)[2]}, {(*b)[3], (*b)[4], (*b)[5]});
+      have_box = true;
+    } else if (word == "remove") {
+      e.remove = true;
+    } else {
+      return tl::unexpected("bad event \"" + text + "\": unknown word \"" + word + "\"");
+    }
+  }
+  if (!have_t || !have_box) {
+    return tl::unexpected("bad event \"" + text + "\": give t=SECONDS and box=x,y,z,sx,sy,sz");
+  }
+  return e;
+}
+
+Binding::~Binding() = default;
+
+tl::expected<std::unique_ptr<Binding>, std::string> Binding::create(
+    const BindingOptions& options, const mission::MissionModel& mission) {
+  auto map = world::Map::load(options.map);
+  if (!map) return tl::unexpected(map.error().text());
+  world::Vehicle vehicle;
+  if (auto kind = world::parseVehicleKind(options.vehicle)) {
+    vehicle = world::Vehicle::defaults(*kind);
+  } else {
+    auto loaded = world::loadVehicle(options.vehicle);
+    if (!loaded) return tl::unexpected(loaded.error().text());
+    vehicle = *loaded;
+  }
+  std::map<std::string, Eigen::Vector3d> points;
+  std::filesystem::path sidecar = options.map;
+  sidecar.replace_extension(".points.json");
+  if (std::ifstream in(sidecar); in) {
+    try {
+      const auto j = nlohmann::json::parse(in);
+      for (const auto& [name, xyz] : j.at("points").items()) {
+        points[name] = {xyz.at(0).get<double>(), xyz.at(1).get<double>(), xyz.at(2).get<double>()};
+      }
+    } catch (const std::exception& e) {
+      return tl::unexpected(sidecar.string() + ": " + e.what());
+    }
+  }
+  std::vector<WorldEvent> events;
+  for (const auto& text : options.events) {
+    auto e = parse_event(text);
+    if (!e) return tl::unexpected(e.error());
+    events.push_back(*e);
+  }
+  Pose start;
+  if (options.start) {
+    auto p = parse_pose(*options.start);
+    if (!p) return tl::unexpected("--start: " + p.error());
+    start = *p;
+  } else if (auto x = variable(mission, "start_x")) {
+    start.position = {*x, variable(mission, "start_y").value_or(0.0),
+                      variable(mission, "start_z").value_or(0.0)};
+    start.yaw = variable(mission, "start_yaw").value_or(0.0) * std::numbers::pi / 180.0;
+  } else if (auto home = points.find("home"); home != points.end()) {
+    start.position = home->second;
+  } else {
+    return tl::unexpected(
+        "no start pose: give --start x,y,z[,yaw], declare start_x/start_y/start_z, or add a "
+        "\"home\" point to " +
+        sidecar.string());
+  }
+  auto w = world::World::create(std::make_shared<world::Map>(std::move(*map)), vehicle);
+  if (!w) return tl::unexpected(options.map.string() + ": " + w.error());
+  std::unique_ptr<Binding> b(new Binding());
+  b->world_ = std::make_unique<world::World>(std::move(*w));
+  if (!WorldSpace(b->world_->checker()).pose_free(start)) {
+    const auto& p = start.position;
+    return tl::unexpected("the start pose (" + std::to_string(p.x()) + ", " +
+                          std::to_string(p.y()) + ", " + std::to_string(p.z()) +
+                          ") is in collision for this vehicle");
+  }
+  b->flight_ = std::make_unique<Flight>(*b->world_, start, std::move(points), std::move(events));
+  return b;
+}
+
+void Binding::provide(mission::Services& services) {
+  services.provide(*flight_);
+}
+
+tl::expected<void, std::string> Binding::write_flown(const std::filesystem::path& csv,
+                                                     const std::filesystem::path& ply) const {
+  const auto& flown = flight_->flown();
+  std::ofstream c(csv, std::ios::binary | std::ios::trunc);
+  if (!c) return tl::unexpected("cannot write " + csv.string());
+  c << "t,x,y,z,yaw,maneuver\n";
+  char buf[160];
+  for (const auto& s : flown) {
+    std::snprintf(buf, sizeof buf, "%s,%.4f,%.4f,%.4f,%.4f,", mission::format_seconds(s.t).c_str(),
+                  s.pose.position.x(), s.pose.position.y(), s.pose.position.z(), s.pose.yaw);
+    c << buf << s.maneuver << '\n';
+  }
+  std::ofstream p(ply, std::ios::binary | std::ios::trunc);
+  if (!p) return tl::unexpected("cannot write " + ply.string());
+  p << "ply\nformat ascii 1.0\nelement vertex " << flown.size()
+    << "\nproperty float x\nproperty float y\nproperty float z\nelement edge "
+    << (flown.empty() ? 0 : flown.size() - 1)
+    << "\nproperty int vertex1\nproperty int vertex2\nend_header\n";
+  for (const auto& s : flown) {
+    std::snprintf(buf, sizeof buf, "%.4f %.4f %.4f\n", s.pose.position.x(), s.pose.position.y(),
+                  s.pose.position.z());
+    p << buf;
+  }
+  for (std::size_t i = 1; i < flown.size(); ++i) p << i - 1 << ' ' << i << '\n';
+  return {};
+}
+
+}  // namespace manobra::planning

@@ -1,0 +1,144 @@
+// Binding a mission to a world: parsing of --start / --event, and every error path.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "manobra/mission/loader.h"
+#include "manobra/planning/binding.h"
+#include "manobra/planning/register.h"
+
+namespace manobra::planning {
+namespace {
+
+namespace fs = std::filesystem;
+using world::Aabb;
+using world::Occupancy;
+using world::Point;
+
+TEST(Binding, ParsesPosesAndEvents) {
+  auto p = parse_pose("1,2,3,90");
+  ASSERT_TRUE(p);
+  EXPECT_TRUE(p->position.isApprox(Eigen::Vector3d(1, 2, 3)));
+  EXPECT_NEAR(p->yaw, M_PI / 2, 1e-12);
+  EXPECT_TRUE(parse_pose("1,2,3"));
+  EXPECT_FALSE(parse_pose("1,2"));
+  EXPECT_FALSE(parse_pose("1,x,3"));
+  EXPECT_FALSE(parse_pose("1,2,3,4,5"));
+  auto e = parse_event("t=12.5 box=1,2,3,0.5,0.5,2");
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->t, 12'500'000);
+  EXPECT_FALSE(e->remove);
+  EXPECT_TRUE(parse_event("t=20 remove box=1,2,3,0.5,0.5,2")->remove);
+  EXPECT_FALSE(parse_event("box=1,2,3,1,1,1"));
+  EXPECT_FALSE(parse_event("t=1"));
+  EXPECT_FALSE(parse_event("t=-1 box=1,2,3,1,1,1"));
+  EXPECT_FALSE(parse_event("t=1 box=1,2,3,1,0,1"));
+  const auto bad = parse_event("t=1 sphere=1,2,3");
+  ASSERT_FALSE(bad);
+  EXPECT_NE(bad.error().find("sphere"), std::string::npos);
+}
+
+class BindingFiles : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("manobra_binding_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+    world::Map map(0.1);
+    map.setBox(Aabb{Point(-0.5, -0.5, -0.5), Point(6.5, 4.5, 3.5)}, Occupancy::occupied);
+    map.setBox(Aabb{Point(0, 0, 0), Point(6, 4, 3)}, Occupancy::free);
+    map.prune();
+    ASSERT_TRUE(map.save(dir_ / "room.bt"));
+    mission::Registry registry;
+    mission::register_builtins(registry);
+    ASSERT_EQ(register_planning(registry), mission::RegisterStatus::Ok);
+    auto loaded = mission::load_mission_text(
+        "<VAR>\n{N=\"start_x\" TYPE=\"double\" VAL=\"1\"}\n{N=\"start_y\" TYPE=\"double\" "
+        "VAL=\"2\"}\n{N=\"start_z\" TYPE=\"double\" VAL=\"1.5\"}\n</VAR>\n"
+        "<MMAN=\"go\">\n<MAC=\"hover\" DURATION=\"1\"></MAC>\n</MMAN>\n",
+        registry);
+    ASSERT_EQ(loaded.status, mission::LoadStatus::Ok)
+        << mission::format_diagnostic(loaded.diagnostics.at(0));
+    with_start_ = *loaded.mission;
+    auto plain = mission::load_mission_text(
+        "<MMAN=\"go\">\n<MAC=\"hover\" DURATION=\"1\"></MAC>\n</MMAN>\n", registry);
+    ASSERT_EQ(plain.status, mission::LoadStatus::Ok);
+    plain_ = *plain.mission;
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  BindingOptions options() const {
+    BindingOptions o;
+    o.map = dir_ / "room.bt";
+    return o;
+  }
+  fs::path dir_;
+  mission::MissionModel with_start_;
+  mission::MissionModel plain_;
+};
+
+TEST_F(BindingFiles, StartFromTheMissionVariables) {
+  auto b = Binding::create(options(), with_start_);
+  ASSERT_TRUE(b) << b.error();
+  EXPECT_TRUE((*b)->flight().pose().position.isApprox(Eigen::Vector3d(1, 2, 1.5)));
+}
+
+TEST_F(BindingFiles, StartFromTheSidecarsHomeThenFromTheCommandLine) {
+  std::ofstream(dir_ / "room.points.json")
+      << R"({"points": {"home": [3, 2, 1], "dock": [5, 1, 1]}})";
+  auto b = Binding::create(options(), plain_);
+  ASSERT_TRUE(b) << b.error();
+  EXPECT_TRUE((*b)->flight().pose().position.isApprox(Eigen::Vector3d(3, 2, 1)));
+  EXPECT_TRUE((*b)->flight().point("dock"));
+  BindingOptions o = options();
+  o.start = "2,2,2,45";
+  auto c = Binding::create(o, with_start_);
+  ASSERT_TRUE(c) << c.error();
+  EXPECT_TRUE((*c)->flight().pose().position.isApprox(Eigen::Vector3d(2, 2, 2)));
+}
+
+TEST_F(BindingFiles, Errors) {
+  BindingOptions missing = options();
+  missing.map = dir_ / "nope.bt";
+  auto a = Binding::create(missing, with_start_);
+  ASSERT_FALSE(a);
+  EXPECT_NE(a.error().find("nope.bt"), std::string::npos);
+  auto b = Binding::create(options(), plain_);
+  ASSERT_FALSE(b);
+  EXPECT_NE(b.error().find("no start pose"), std::string::npos);
+  BindingOptions wall = options();
+  wall.start = "-0.2,2,1";
+  auto c = Binding::create(wall, with_start_);
+  ASSERT_FALSE(c);
+  EXPECT_NE(c.error().find("collision"), std::string::npos);
+  BindingOptions vehicle = options();
+  vehicle.vehicle = (dir_ / "no_such_vehicle.yaml").string();
+  EXPECT_FALSE(Binding::create(vehicle, with_start_));
+  BindingOptions event = options();
+  event.events = {"t=1 box=1,1"};
+  EXPECT_FALSE(Binding::create(event, with_start_));
+  std::ofstream(dir_ / "room.points.json") << "{ not json";
+  auto d = Binding::create(options(), with_start_);
+  ASSERT_FALSE(d);
+  EXPECT_NE(d.error().find("points.json"), std::string::npos);
+}
+
+TEST_F(BindingFiles, WritesTheFlownPath) {
+  auto b = Binding::create(options(), with_start_);
+  ASSERT_TRUE(b) << b.error();
+  (*b)->flight().move_to({{2, 2, 1.5}, 0}, 1'000'000, "go");
+  ASSERT_TRUE((*b)->write_flown(dir_ / "flown.csv", dir_ / "flown.ply"));
+  std::ifstream csv(dir_ / "flown.csv");
+  std::string header, first, second;
+  std::getline(csv, header);
+  std::getline(csv, first);
+  std::getline(csv, second);
+  EXPECT_EQ(header, "t,x,y,z,yaw,maneuver");
+  EXPECT_EQ(first, "0,1.0000,2.0000,1.5000,0.0000,");
+  EXPECT_EQ(second, "1,2.0000,2.0000,1.5000,0.0000,go");
+  EXPECT_FALSE((*b)->write_flown(dir_ / "no" / "such" / "dir.csv", dir_ / "x.ply"));
+}
+
+}  // namespace
+}  // namespace manobra::planning
