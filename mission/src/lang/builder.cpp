@@ -87,7 +87,7 @@ void Builder::adopt_parse_diagnostics(std::size_t from, const Location* included
 
 const syntax::File* Builder::read_file(const std::string& path, const std::string& name,
                                        const Location* included_at) {
-  if (auto it = parsed_.find(path); it != parsed_.end()) return it->second.get();
+  if (auto it = parsed_.find(path); it != parsed_.end()) return &it->second->file;
   const Location where = included_at ? *included_at : Location{name, 1, 1};
   const std::size_t room =
       limits_.max_total_bytes - std::min(total_bytes_, limits_.max_total_bytes);
@@ -127,10 +127,12 @@ const syntax::File* Builder::read_file(const std::string& path, const std::strin
   pl.max_elements = limits_.max_elements - std::min(total_elements_, limits_.max_elements);
   pl.max_diagnostics = capped_ ? 0 : limits_.max_diagnostics;
   const std::size_t before = diags_.size();
-  auto file = std::make_unique<syntax::File>(syntax::parse(r.text, name, pl, diags_));
+  auto loaded = std::make_unique<Loaded>();
+  loaded->text = std::move(r.text);  // the parsed file's views point into it: kept until the end
+  loaded->file = syntax::parse(loaded->text, name, pl, diags_);
   adopt_parse_diagnostics(before, included_at);
-  total_elements_ += file->elements.size();
-  return parsed_.emplace(path, std::move(file)).first->second.get();
+  total_elements_ += loaded->file.elements.size();
+  return &parsed_.emplace(path, std::move(loaded)).first->second->file;
 }
 
 void Builder::walk(const syntax::File& f, syntax::Siblings items, const Ctx& ctx) {
@@ -225,8 +227,8 @@ void Builder::variable(const syntax::File& f, const syntax::Element& e) {
                        missing));
     return;
   }
-  const std::string& name = n->value;
-  if (name.empty() || name[0] == '$' || name.find_first_of(" \t") != std::string::npos) {
+  const std::string_view name = n->value;
+  if (name.empty() || name[0] == '$' || name.find_first_of(" \t") != std::string_view::npos) {
     report(Code::LF, at(f, n->value_at),
            fmt::format("invalid variable name \"{}\": not empty, no blanks, no leading $", name));
     return;
@@ -260,7 +262,7 @@ void Builder::variable(const syntax::File& f, const syntax::Element& e) {
     return;
   }
   variable_index_.emplace(name, static_cast<Index>(model_.variables.size()));
-  model_.variables.push_back({name, *vt, *pv.value, at(f, e.where)});
+  model_.variables.push_back({std::string(name), *vt, *pv.value, at(f, e.where)});
 }
 
 void Builder::only_head(const syntax::File& f, const syntax::Element& e, std::string_view what) {
@@ -277,7 +279,7 @@ void Builder::maneuver(const syntax::File& f, const syntax::Element& e, const Ct
     ++depth_cuts_;
     return;
   }
-  if (e.name.empty() || e.name.find('/') != std::string::npos)
+  if (e.name.empty() || e.name.find('/') != std::string_view::npos)
     report(Code::LF, at(f, e.name_at),
            fmt::format("invalid maneuver name \"{}\": not empty and without '/'", e.name));
   else if (e.name == "END" || e.name == "ABORT")
@@ -302,7 +304,7 @@ void Builder::maneuver(const syntax::File& f, const syntax::Element& e, const Ct
     man.parent_action = ctx.action;
     const Maneuver& owner = model_.maneuvers[model_.actions[ctx.action].maneuver];
     man.depth = owner.depth + 1;
-    man.path = owner.path + "/" + e.name;
+    man.path = owner.path + "/" + std::string(e.name);
     model_.actions[ctx.action].sub_maneuvers.push_back(m);
   } else {
     man.path = e.name;
@@ -315,7 +317,7 @@ void Builder::maneuver(const syntax::File& f, const syntax::Element& e, const Ct
 
 void Builder::sequence(const syntax::File& f, const syntax::Element& e) {
   const auto s = static_cast<Index>(model_.sequences.size());
-  model_.sequences.push_back({e.name, {}, kNone, at(f, e.where)});
+  model_.sequences.push_back({std::string(e.name), {}, kNone, at(f, e.where)});
   sequence_origin_.push_back(origin());
   if (e.name.empty()) report(Code::LF, at(f, e.name_at), "a sequence needs a name: <MSEQ=\"…\">");
   for (const auto& a : f.attributes_of(e)) {
@@ -332,7 +334,7 @@ void Builder::sequence(const syntax::File& f, const syntax::Element& e) {
 void Builder::include(const syntax::File& f, const syntax::Element& e, const Ctx& ctx) {
   only_head(f, e, "it takes only the file's path");
   const Location here = at(f, e.where);
-  const std::string& rel = e.name;
+  const std::string_view rel = e.name;
   if (rel.empty()) {
     report(Code::LF, here, "LFILE needs a file's path: <LFILE=\"file.mis\">");
     return;

@@ -56,13 +56,13 @@ class Builder {
   };
   struct PendingJump {
     Index transition;
-    std::string target;
+    std::string_view target;  ///< into a loaded file's text
     Location where;
     Origin origin;
   };
   struct PendingInit {
     Index sequence;
-    std::string target;
+    std::string_view target;  ///< into a loaded file's text
     Location where;
     Origin origin;
   };
@@ -88,8 +88,8 @@ class Builder {
                                  std::initializer_list<std::string_view> reserved);
   bool check_literal(const syntax::File& f, const syntax::Attribute& a, const ParamSpec& spec,
                      const Owner& owner);
-  const ActionEntry* find_action(const std::string& name);
-  const TransitionEntry* find_transition(const std::string& name);
+  const ActionEntry* find_action(std::string_view name);
+  const TransitionEntry* find_transition(std::string_view name);
 
   // resolve.cpp: names, starts and jumps, once every maneuver is known.
   void resolve();
@@ -116,16 +116,22 @@ class Builder {
   std::vector<std::vector<Location>> chains_{{}};  ///< included_from lists seen, innermost first
   std::uint32_t chain_id_ = 0;                     ///< chains_ entry of chain_
   std::vector<std::string> open_files_;            ///< root-relative paths being read, top first
-  std::map<std::string, std::unique_ptr<syntax::File>> parsed_;
+  /// A file read and parsed; its elements are views into `text`, kept for the whole load.
+  struct Loaded {
+    std::string text;
+    syntax::File file;
+  };
+  std::map<std::string, std::unique_ptr<Loaded>, std::less<>> parsed_;
   std::size_t total_bytes_ = 0;
   std::size_t total_elements_ = 0;
   std::size_t depth_cuts_ = 0;  ///< elements left out for nesting too deep
 
   bool maneuver_created_ = false;
   Index implicit_sequence_ = kNone;
-  std::unordered_map<std::string, Index> variable_index_;
-  std::unordered_map<std::string, std::unique_ptr<ActionEntry>> action_cache_;
-  std::unordered_map<std::string, std::unique_ptr<TransitionEntry>> transition_cache_;
+  std::unordered_map<std::string_view, Index> variable_index_;  ///< keys view file texts
+  /// Registry lookups by name as written; a mission names few kinds, so a flat list suffices.
+  std::vector<std::pair<std::string, std::unique_ptr<ActionEntry>>> action_cache_;
+  std::vector<std::pair<std::string, std::unique_ptr<TransitionEntry>>> transition_cache_;
 
   std::vector<Origin> maneuver_origin_;
   std::vector<Origin> sequence_origin_;

@@ -200,7 +200,7 @@ std::string_view Lexer::read_word() {
   return text_.substr(start, pos_ - start);
 }
 
-bool Lexer::read_value(std::string_view key, std::string& value, syntax::Pos& value_at) {
+bool Lexer::read_value(std::string_view key, std::string_view& value, syntax::Pos& value_at) {
   std::string_view close;
   if (peek() == '"')
     close = "\"";
@@ -228,7 +228,7 @@ bool Lexer::read_value(std::string_view key, std::string& value, syntax::Pos& va
     if (looking_at(close)) break;
     bump();
   }
-  value.assign(text_.substr(start, pos_ - start));
+  value = text_.substr(start, pos_ - start);
   bump(close.size());
   return true;
 }
@@ -264,7 +264,7 @@ bool Lexer::read_attributes(Token& tok, char end) {
     skip_blanks();
     syntax::Attribute attr;
     if (!read_value(key, attr.value, attr.value_at)) return false;
-    attr.key.assign(key);
+    attr.key = key;
     attr.key_at = key_at;
     const bool dup = (tok.type != Token::Type::Entry && key == syntax::kind_tag(tok.kind)) ||
                      std::any_of(tok.attributes.begin(), tok.attributes.end(),
@@ -276,7 +276,7 @@ bool Lexer::read_attributes(Token& tok, char end) {
         error(Code::CM, key_at, fmt::format("more than {} attributes in one tag", max_attributes_));
       tok.too_many_attributes = true;
     } else {
-      tok.attributes.push_back(std::move(attr));
+      tok.attributes.push_back(attr);
     }
   }
 }
@@ -285,7 +285,7 @@ void Lexer::next(Token& tok) {
   while (true) {
     tok.attributes.clear();
     tok.named = false;
-    tok.name.clear();
+    tok.name = {};
     tok.too_many_attributes = false;
     tok.broken = false;
     skip_blanks();

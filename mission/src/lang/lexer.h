@@ -15,8 +15,8 @@ struct Token {
   Type type = Type::End;
   syntax::Kind kind = syntax::Kind::Maneuver;  ///< for Open and Close
   syntax::Pos where;
-  bool named = false;  ///< the tag carried its head value: <MMAN="…">
-  std::string name;
+  bool named = false;     ///< the tag carried its head value: <MMAN="…">
+  std::string_view name;  ///< into the text
   syntax::Pos name_at;
   std::vector<syntax::Attribute> attributes;
   bool too_many_attributes = false;
@@ -57,7 +57,7 @@ class Lexer {
   bool skip_comment();
   void skip_text();
   std::string_view read_word();
-  bool read_value(std::string_view key, std::string& value, syntax::Pos& value_at);
+  bool read_value(std::string_view key, std::string_view& value, syntax::Pos& value_at);
   bool read_attributes(Token& tok, char end);
 
   std::string_view text_;

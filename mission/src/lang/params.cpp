@@ -61,25 +61,22 @@ std::string suggestion(std::string_view name, const std::vector<std::string_view
   return std::string(best);
 }
 
-const ActionEntry* Builder::find_action(const std::string& name) {
-  auto it = action_cache_.find(name);
-  if (it == action_cache_.end()) {
-    auto e = registry_.find_action(name);
-    it = action_cache_.emplace(name, e ? std::make_unique<ActionEntry>(std::move(*e)) : nullptr)
-             .first;
-  }
-  return it->second.get();
+const ActionEntry* Builder::find_action(std::string_view name) {
+  for (const auto& [written, entry] : action_cache_)
+    if (written == name) return entry.get();
+  auto e = registry_.find_action(name);
+  action_cache_.emplace_back(std::string(name),
+                             e ? std::make_unique<ActionEntry>(std::move(*e)) : nullptr);
+  return action_cache_.back().second.get();
 }
 
-const TransitionEntry* Builder::find_transition(const std::string& name) {
-  auto it = transition_cache_.find(name);
-  if (it == transition_cache_.end()) {
-    auto e = registry_.find_transition(name);
-    it = transition_cache_
-             .emplace(name, e ? std::make_unique<TransitionEntry>(std::move(*e)) : nullptr)
-             .first;
-  }
-  return it->second.get();
+const TransitionEntry* Builder::find_transition(std::string_view name) {
+  for (const auto& [written, entry] : transition_cache_)
+    if (written == name) return entry.get();
+  auto e = registry_.find_transition(name);
+  transition_cache_.emplace_back(std::string(name),
+                                 e ? std::make_unique<TransitionEntry>(std::move(*e)) : nullptr);
+  return transition_cache_.back().second.get();
 }
 
 bool Builder::check_literal(const syntax::File& f, const syntax::Attribute& a,
@@ -237,7 +234,7 @@ void Builder::action(const syntax::File& f, const syntax::Element& e, const Ctx&
   const auto ai = static_cast<Index>(model_.actions.size());
   {
     ActionNode a;
-    a.name = entry ? entry->name : e.name;
+    a.name = entry ? entry->name : std::string(e.name);
     a.written_as = e.name;
     if (entry) a.factory = entry->factory;
     a.maneuver = ctx.maneuver;
@@ -298,7 +295,7 @@ void Builder::transition(const syntax::File& f, const syntax::Element& e, const 
            fmt::format("unknown transition \"{}\"{}", e.name, hint(e.name, names)));
   }
   TransitionNode t;
-  t.name = entry ? entry->name : e.name;
+  t.name = entry ? entry->name : std::string(e.name);
   t.written_as = e.name;
   if (entry) {
     t.factory = entry->factory;

@@ -128,11 +128,11 @@ class Parser {
     Element e;
     e.kind = kind;
     e.where = tok.where;
-    e.name = std::move(tok.name);
+    e.name = tok.name;
     e.name_at = tok.name_at;
     e.first_attribute = static_cast<std::uint32_t>(f_.attributes.size());
     e.attribute_count = static_cast<std::uint32_t>(tok.attributes.size());
-    for (auto& a : tok.attributes) f_.attributes.push_back(std::move(a));
+    f_.attributes.insert(f_.attributes.end(), tok.attributes.begin(), tok.attributes.end());
     if (tok.broken || (top() && top()->misplaced)) {
       e.misplaced = true;  // reported already: by the lexer, or as its parent
     } else if (const auto why = misplacement(top(), kind); !why.empty()) {

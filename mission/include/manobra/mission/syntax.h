@@ -2,6 +2,8 @@
 // name is resolved against a registry. Files are parsed alone, so a file holding only an action or
 // only transitions (an LFILE fragment) parses too; where its elements may stand is the loader's
 // business. The parser never recurses: any nesting depth is read with bounded stack.
+// Names, keys and values are views into the text given to parse(): keep it alive (and unmoved)
+// as long as the File is used.
 //
 // Thread-safety: parse() is reentrant; it touches only its arguments.
 #pragma once
@@ -39,8 +41,8 @@ struct Pos {
 };
 
 struct Attribute {
-  std::string key;
-  std::string value;  ///< between the quotes, as written
+  std::string_view key;    ///< into the parsed text
+  std::string_view value;  ///< between the quotes, as written; into the parsed text
   Pos key_at;
   Pos value_at;  ///< the first character after the opening quote
 };
@@ -53,7 +55,7 @@ struct Element {
   bool misplaced = false;  ///< already reported as standing where it cannot; skip it
   bool truncated = false;  ///< children were left out: a limit was reached (and reported)
   Pos where;               ///< the `<` or `{`
-  std::string name;        ///< the head's value: MMAN="name"; empty for VAR and entries
+  std::string_view name;   ///< the head's value: MMAN="name"; empty for VAR and entries
   Pos name_at;
   std::uint32_t first_attribute = 0;  ///< attributes after the head: File::attributes
   std::uint32_t attribute_count = 0;  ///< in file order, no duplicate keys
@@ -107,8 +109,9 @@ struct ParseLimits {
   std::size_t max_diagnostics = 1000;    ///< reading stops once `out` holds this many
 };
 
-/// Reads `text` as the file `name`, appending <LF> (and <CM> for limits) diagnostics to `out`.
-/// Elements that are malformed are left out; everything else is kept, so one pass finds all.
+/// Reads `text` (which the File's views point into) as the file `name`, appending <LF> (and <CM>
+/// for limits) diagnostics to `out`. Elements that are malformed are left out; everything else is
+/// kept, so one pass finds all.
 File parse(std::string_view text, std::string name, const ParseLimits& limits, Diagnostics& out);
 
 }  // namespace manobra::mission::syntax
