@@ -67,6 +67,14 @@ class Builder {
     Origin origin;
   };
 
+  /// ACTION="name" of done/failed: checked once the maneuver's actions are all known.
+  struct PendingAction {
+    Index transition;
+    std::string_view action;  ///< into a loaded file's text
+    Location where;
+    Origin origin;
+  };
+
   // builder.cpp: the walk.
   const syntax::File* read_file(const std::string& path, const std::string& name,
                                 const Location* included_at);
@@ -94,6 +102,7 @@ class Builder {
   // resolve.cpp: names, starts and jumps, once every maneuver is known.
   void resolve();
   void resolve_jump(const PendingJump& p);
+  void resolve_action_refs();
 
   Location at(const syntax::File& f, syntax::Pos p) const { return {f.name, p.line, p.column}; }
   void report(Code code, Location where, std::string message);
@@ -137,6 +146,7 @@ class Builder {
   std::vector<Origin> sequence_origin_;
   std::vector<PendingJump> jumps_;
   std::vector<PendingInit> sequence_inits_;
+  std::vector<PendingAction> action_refs_;
   std::vector<const syntax::Attribute*> given_;  ///< bind()'s scratch
 };
 

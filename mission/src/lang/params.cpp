@@ -349,6 +349,11 @@ void Builder::transition(const syntax::File& f, const syntax::Element& e, const 
     }
   }
   const auto ti = static_cast<Index>(model_.transitions.size());
+  // done/failed name one action of their maneuver: known once the maneuver is complete.
+  if (entry && (entry->name == "done" || entry->name == "failed"))
+    for (const auto& a : f.attributes_of(e))
+      if (a.key == "ACTION" && !a.value.empty() && a.value[0] != '$')
+        action_refs_.push_back({ti, a.value, at(f, a.value_at), origin()});
   if (jpm)
     jumps_.push_back({ti, jpm->value, at(f, jpm->value_at), origin()});
   else if (exec_known && t.exec == ExecMode::Never)

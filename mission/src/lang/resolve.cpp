@@ -1,5 +1,6 @@
 // Once every maneuver is known: unique names per scope, sequence starts, jump targets.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <unordered_map>
 
@@ -30,7 +31,30 @@ std::string place(const Location& l) {
 
 }  // namespace
 
+void Builder::resolve_action_refs() {
+  for (const PendingAction& p : action_refs_) {
+    const TransitionNode& t = model_.transitions[p.transition];
+    const Maneuver& man = model_.maneuvers[t.maneuver];
+    std::vector<std::string_view> names;
+    bool found = false;
+    for (const Index a : man.actions) {
+      const ActionNode& act = model_.actions[a];
+      found = found || act.name == p.action || act.written_as == p.action;
+      names.push_back(act.written_as);
+    }
+    if (found) continue;
+    const std::string close = suggestion(p.action, names);
+    const std::string hint = close.empty() ? "" : fmt::format(" (did you mean \"{}\"?)", close);
+    report_at(p.origin, Code::R, p.where,
+              names.empty() ? fmt::format("no action \"{}\" in maneuver \"{}\": it has no actions",
+                                          p.action, man.path)
+                            : fmt::format("no action \"{}\" in maneuver \"{}\"{}; it has {}",
+                                          p.action, man.path, hint, fmt::join(names, ", ")));
+  }
+}
+
 void Builder::resolve() {
+  resolve_action_refs();
   std::unordered_map<ScopeKey, Index, ScopeHash> scope;
   std::unordered_map<std::string_view, Index> anywhere;
   scope.reserve(model_.maneuvers.size());

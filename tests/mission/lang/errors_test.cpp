@@ -71,6 +71,22 @@ TEST(ErrorsR, ExecWithoutExecuteFunction) {
   one("<MMAN=\"a\"><TTRANS=\"always\" EXEC=\"2\"></MMAN>", Code::R, 1, 34, "EXEC 2");
 }
 
+TEST(ErrorsR, DoneAndFailedNameAnActionOfTheirManeuver) {
+  one("<MMAN=\"a\"><MAC=\"wait\" DURATION=\"1\"></MAC><TTRANS=\"done\" ACTION=\"wiat\" "
+      "JPM=\"END\"></MMAN>",
+      Code::R, 1, 65, "no action \"wiat\" in maneuver \"a\" (did you mean \"wait\"?); it has wait");
+  one("<MMAN=\"a\"><TTRANS=\"failed\" ACTION=\"wait\" JPM=\"ABORT\"></MMAN>", Code::R, 1, 36,
+      "no action \"wait\" in maneuver \"a\": it has no actions");
+  // An action of another maneuver does not count; one written after the transition does.
+  one("<MMAN=\"a\"><MAC=\"wait\" DURATION=\"1\"></MAC>" + std::string(kEnd) +
+          "</MMAN><MMAN=\"b\"><MAC=\"sub\"><MMAN=\"c\"><TTRANS=\"done\" ACTION=\"wait\" "
+          "JPM=\"END\"></MMAN></MAC>" +
+          std::string(kEnd) + "</MMAN>",
+      Code::R, 1, 130, "no action \"wait\" in maneuver \"b/c\"");
+  ok("<MMAN=\"a\"><TTRANS=\"done\" ACTION=\"wait\" JPM=\"END\"><MAC=\"wait\" DURATION=\"1\">"
+     "</MAC><TTRANS=\"failed\" ACTION=\"wait\" JPM=\"ABORT\"></MMAN>");
+}
+
 TEST(ErrorsAV, Variables) {
   one("<VAR>{N=\"x\" TYPE=\"integer\" VAL=\"1\"}</VAR>" + man("a"), Code::AV, 1, 19,
       "unknown TYPE \"integer\"");
