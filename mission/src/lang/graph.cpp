@@ -8,22 +8,15 @@
 namespace manobra::mission {
 namespace {
 
-/// A value as written, quoted when it is not a plain word or number (OP="==").
-std::string shown_value(const std::string& v) {
-  const bool plain = !v.empty() && std::all_of(v.begin(), v.end(), [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
-           c == '.' || c == '-' || c == '+' || static_cast<unsigned char>(c) >= 0x80;
-  });
-  return plain ? v : "\"" + v + "\"";
-}
-
+/// Parameters as KEY="value" (a variable as KEY="$var"), defaults left out.
 std::string params_text(const std::vector<ParamBinding>& params, const MissionModel& m) {
   std::string s;
   for (const auto& p : params) {
     if (p.defaulted) continue;
-    s += fmt::format(
-        " {}={}", p.name,
-        p.variable != kNone ? "$" + m.variables[p.variable].name : shown_value(p.literal));
+    if (p.variable != kNone)
+      s += fmt::format(" {}=\"${}\"", p.name, m.variables[p.variable].name);
+    else
+      s += fmt::format(" {}=\"{}\"", p.name, p.literal);
   }
   return s;
 }
@@ -45,8 +38,7 @@ std::vector<std::string> node_lines(const Maneuver& man, const MissionModel& m) 
   for (const Index t : man.transitions) {
     const TransitionNode& tr = m.transitions[t];
     if (tr.jump.kind != Jump::Kind::None) continue;
-    std::string s = "[" + edge_label(tr, m, ", ") + "]";
-    lines.push_back(std::move(s));
+    lines.push_back(fmt::format("[{}]", edge_label(tr, m, ", ")));
   }
   return lines;
 }

@@ -46,7 +46,7 @@ TEST(Graph, DotIsExact) {
     label="sequence arm";
     style=dashed;
     s1_start [label="", shape=point, width=0.15];
-    m3 [label="pick\nwait DURATION=1"];
+    m3 [label="pick\nwait DURATION=\"1\""];
     s1_end [label="END", shape=doublecircle, fontsize=9];
   }
   abort [label="ABORT", shape=octagon, color=red, fontcolor=red];
@@ -84,12 +84,13 @@ TEST(Graph, EscapesQuotesAndIsDeterministic) {
             std::string::npos);
 }
 
-TEST(Graph, ValuesAreQuotedWhenNotPlain) {
+TEST(Graph, ParametersShowAsKeyQuotedValue) {
   const auto m =
       ok("<VAR>{N=\"x\" TYPE=\"int\" VAL=\"0\"}</VAR><MMAN=\"a\">"
          "<TTRANS=\"var\" VAR=\"x\" OP=\"<=\" VALUE=\"-2.5\" JPM=\"END\"></MMAN>");
-  EXPECT_NE(mission_graph(m, GraphFormat::Dot).find(R"(label="var VAR=x OP=\"<=\" VALUE=-2.5")"),
-            std::string::npos)
+  EXPECT_NE(
+      mission_graph(m, GraphFormat::Dot).find(R"(label="var VAR=\"x\" OP=\"<=\" VALUE=\"-2.5\"")"),
+      std::string::npos)
       << mission_graph(m, GraphFormat::Dot);
 }
 
