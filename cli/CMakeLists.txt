@@ -10,4 +10,5 @@ add_executable(manobra
 )
 target_link_libraries(manobra PRIVATE manobra_warnings manobra_mission manobra_world CLI11::CLI11 fmt::fmt
                                       nlohmann_json::nlohmann_json)
+target_link_libraries(manobra PRIVATE manobra_planning)
 install(TARGETS manobra RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,6 +1,7 @@
 #include "plugins.h"
 
 #include "manobra/mission/plugin.h"
+#include "manobra/planning/register.h"
 
 namespace manobra::cli {
 
@@ -13,6 +14,7 @@ void add_plugin_option(CLI::App* sub, std::vector<std::string>& paths) {
 bool make_registry(const std::vector<std::string>& paths, mission::Registry& registry,
                    std::ostream& err) {
   mission::register_builtins(registry);
+  planning::register_planning(registry);
   bool ok = true;
   for (const auto& path : paths) {
     const auto loaded = mission::load_plugin(path, registry);

@@ -13,6 +13,7 @@
 #include "commands.h"
 #include "manobra/mission/engine.h"
 #include "manobra/mission/loader.h"
+#include "manobra/planning/binding.h"
 #include "plugins.h"
 
 namespace manobra::cli {
@@ -34,6 +35,8 @@ struct RunArgs {
   std::vector<std::string> plugins;
   bool quiet = false;
   bool verbose = false;
+  planning::BindingOptions world;  ///< used when --map is given
+  std::string start;
 };
 
 int exit_code(RunOutcome r) {
@@ -113,6 +116,20 @@ int run_mission(const RunArgs& a) {
   options.seed = a.seed;
   RealTimeClock realtime;
   if (a.realtime) options.clock = &realtime;
+  Services services;
+  std::unique_ptr<planning::Binding> binding;
+  if (!a.world.map.empty()) {
+    planning::BindingOptions world = a.world;
+    if (!a.start.empty()) world.start = a.start;
+    auto bound = planning::Binding::create(world, *loaded.mission);
+    if (!bound) {
+      std::cerr << "manobra: " << bound.error() << '\n';
+      return 2;
+    }
+    binding = std::move(*bound);
+    binding->provide(services);
+    options.services = &services;
+  }
 
   std::ofstream trace_file;
   std::unique_ptr<JsonlSink> trace;
@@ -140,6 +157,16 @@ int run_mission(const RunArgs& a) {
   for (const auto& m : result.visited) std::cout << ' ' << m;
   std::cout << fmt::format("\nerrors: {}\n", result.errors);
   if (!a.trace.empty()) std::cout << "trace: " << a.trace << '\n';
+  if (binding) {
+    const fs::path base = a.trace.empty() ? fs::path(a.mission) : fs::path(a.trace);
+    const fs::path csv = fs::path(base).replace_extension(".flown.csv");
+    const fs::path ply = fs::path(base).replace_extension(".flown.ply");
+    if (auto w = binding->write_flown(csv, ply); !w) {
+      std::cerr << "manobra: " << w.error() << '\n';
+      return 1;
+    }
+    std::cout << "flown path: " << csv.string() << ", " << ply.string() << '\n';
+  }
   return exit_code(result.outcome);
 }
 
@@ -167,6 +194,16 @@ Runner setup_run(CLI::App& app) {
   sub->add_flag("--quiet,-q", args->quiet, "no live timeline");
   sub->add_flag("--verbose,-v", args->verbose, "every event on the live timeline");
   add_plugin_option(sub, args->plugins);
+  sub->add_option("--map", args->world.map, "bind the mission to this OctoMap (.bt/.ot)")
+      ->type_name("FILE")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--vehicle", args->world.vehicle, "vehicle kind or vehicle file (with --map)")
+      ->type_name("KIND|FILE")
+      ->capture_default_str();
+  sub->add_option("--start", args->start, "start pose x,y,z[,yaw degrees] (with --map)")
+      ->type_name("X,Y,Z[,YAW]");
+  sub->add_option("--event", args->world.events,
+                  "obstacle event \"t=12 box=x,y,z,sx,sy,sz\" (repeatable; with --map)");
   return [args] { return run_mission(*args); };
 }
 
