@@ -125,7 +125,14 @@ std::vector<ParamBinding> Builder::bind(const syntax::File& f, const syntax::Ele
   std::vector<ParamBinding> out;
   std::vector<const syntax::Attribute*>& given = given_;
   given.assign(specs ? specs->size() : 0, nullptr);
-  if (specs) out.reserve(specs->size());
+  if (specs) {
+    // Exactly the room bindings can take: written parameters plus defaults (often none at all).
+    std::size_t room = 0;
+    for (const auto& a : f.attributes_of(e))
+      room += std::find(reserved.begin(), reserved.end(), a.key) == reserved.end();
+    for (const auto& s : *specs) room += s.default_value.has_value();
+    if (room > 0) out.reserve(std::min(room, specs->size()));
+  }
   for (const auto& a : f.attributes_of(e)) {
     if (std::find(reserved.begin(), reserved.end(), a.key) != reserved.end()) continue;
     const ParamSpec* spec = nullptr;
