@@ -16,6 +16,7 @@ if(TARGET manobra_world)
     actions/curve.cpp
     actions/tunnel.cpp
     actions/goto.cpp
+    actions/waypoints.cpp
     actions/home.cpp
     actions/hover.cpp
     transitions/progress.cpp

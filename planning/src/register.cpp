@@ -9,7 +9,8 @@ mission::RegisterStatus register_planning(mission::Registry& registry) {
   using namespace actions;
   using namespace transitions;
   for (auto make :
-       {straight_entry, curve_entry, tunnel_entry, goto_entry, home_entry, hover_entry}) {
+       {straight_entry, curve_entry, tunnel_entry, goto_entry, waypoints_entry, home_entry,
+        hover_entry}) {
     if (auto s = registry.add_action(make()); s != mission::RegisterStatus::Ok) return s;
   }
   for (auto make :

@@ -1,0 +1,151 @@
+// The waypoints action run by the real engine over a real in-memory world, in simulated time.
+#include <gtest/gtest.h>
+
+#include "manobra/mission/engine.h"
+#include "manobra/mission/loader.h"
+#include "manobra/mission/services.h"
+#include "manobra/mission/trace.h"
+#include "manobra/planning/flight.h"
+#include "manobra/planning/register.h"
+
+namespace manobra::planning {
+namespace {
+
+using world::Aabb;
+using world::Occupancy;
+using world::Point;
+
+/// A 10 × 6 × 3 m room with a roof, split at x = 5 by a wall with a door at y ∈ [4, 5.2].
+world::World room() {
+  world::Map map(0.1);
+  map.setBox(Aabb{Point(-0.5, -0.5, -0.5), Point(10.5, 6.5, 3.5)}, Occupancy::occupied);
+  map.setBox(Aabb{Point(0, 0, 0), Point(10, 6, 3)}, Occupancy::free);
+  map.setBox(Aabb{Point(4.8, 0, 0), Point(5.2, 4, 3)}, Occupancy::occupied);
+  map.setBox(Aabb{Point(4.8, 5.2, 0), Point(5.2, 6, 3)}, Occupancy::occupied);
+  map.prune();
+  world::Vehicle v = world::Vehicle::defaults(world::VehicleKind::multirotor);
+  v.shape = world::Shape::sphere(0.2);
+  v.safetyMargin = 0.05;
+  v.maxSpeed = 3.0;
+  auto w = world::World::create(std::make_shared<world::Map>(std::move(map)), v);
+  EXPECT_TRUE(w) << w.error();
+  return std::move(*w);
+}
+
+struct Outcome {
+  mission::RunResult result;
+  std::vector<mission::Event> events;
+  Path flown;
+};
+
+Outcome fly(const std::string& points) {
+  world::World w = room();
+  Flight flight(w, Pose{{2, 2, 1.5}, 0}, {{"far_corner", {9, 1, 1}}, {"near_door", {3, 4.6, 1.5}}},
+                {});
+  mission::Registry registry;
+  mission::register_builtins(registry);
+  EXPECT_EQ(register_planning(registry), mission::RegisterStatus::Ok);
+  const std::string text = "<MMAN=\"go\">\n  <MAC=\"waypoints\" POINTS=\"" + points +
+                           "\" SPEED=\"2\"></MAC>\n  <TTRANS=\"failed\" JPM=\"ABORT\">\n"
+                           "  <TTRANS=\"done\" JPM=\"END\">\n</MMAN>\n";
+  auto loaded = mission::load_mission_text(text, registry);
+  EXPECT_EQ(loaded.status, mission::LoadStatus::Ok)
+      << (loaded.diagnostics.empty() ? "" : mission::format_diagnostic(loaded.diagnostics[0]));
+  Outcome out;
+  if (!loaded.mission) return out;
+  mission::Services services;
+  services.provide(flight);
+  mission::RunOptions options;
+  options.seed = 7;
+  options.until = 120'000'000;
+  options.services = &services;
+  mission::MissionRun run(*loaded.mission, options);
+  mission::RecordingSink rec;
+  run.add_sink(rec);
+  out.result = run.run();
+  out.events = rec.events();
+  for (const FlownSample& s : flight.flown()) out.flown.push_back(s.pose);
+  EXPECT_TRUE(path_free_exact(w.checker(), out.flown, 0.02));
+  return out;
+}
+
+std::vector<const mission::Event*> all(const Outcome& o, std::string_view event) {
+  std::vector<const mission::Event*> out;
+  for (const auto& e : o.events) {
+    if (e.event == event) out.push_back(&e);
+  }
+  return out;
+}
+
+double field(const mission::Event& e, std::string_view key) {
+  for (const auto& f : e.fields) {
+    if (f.key == key) return std::get<double>(f.value);
+  }
+  ADD_FAILURE() << "no field " << key;
+  return 0;
+}
+
+TEST(Waypoints, ReachesEveryWaypointInOrderThroughTheDoor) {
+  const Outcome o = fly("3,4.6,1.5; 8,2,1.5 ; far_corner; 2, 2, 1.5;");
+  EXPECT_EQ(o.result.outcome, mission::RunOutcome::Completed) << o.result.message;
+  const auto arrived = all(o, "arrived");
+  ASSERT_EQ(arrived.size(), 4U);
+  const Eigen::Vector3d expected[4] = {{3, 4.6, 1.5}, {8, 2, 1.5}, {9, 1, 1}, {2, 2, 1.5}};
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Vector3d at(field(*arrived[i], "x"), field(*arrived[i], "y"),
+                             field(*arrived[i], "z"));
+    EXPECT_TRUE(at.isApprox(expected[i], 1e-6)) << i << ": " << at.transpose();
+  }
+  EXPECT_EQ(all(o, "plan").size(), 4U);
+  EXPECT_EQ(all(o, "waypoint").size(), 4U);
+  EXPECT_TRUE(all(o, "collision").empty());
+  ASSERT_FALSE(o.flown.empty());
+  EXPECT_TRUE(o.flown.back().position.isApprox(Eigen::Vector3d(2, 2, 1.5)));
+}
+
+TEST(Waypoints, BadItemsFailTheActionNamingTheItem) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"1,2,3; 8,2", "item 2 \"8,2\": expected three numbers"},
+      {"1,2,3; 8,2,1,4", "item 2 \"8,2,1,4\": expected three numbers"},
+      {"1,x,3", "item 1 \"1,x,3\": \"x\" is not a number"},
+      {"nowhere", "item 1 \"nowhere\": unknown named point"},
+      {"1,2,3;; 4,5,1", "item 2 \"\": empty item"},
+      {"", "item 1 \"\": empty item"},
+      {"a b", "item 1 \"a b\": not x,y,z nor a point name"},
+  };
+  for (const auto& [points, message] : cases) {
+    const Outcome o = fly(points);
+    EXPECT_EQ(o.result.outcome, mission::RunOutcome::Aborted) << points;
+    const auto failed = all(o, "plan_failed");
+    ASSERT_EQ(failed.size(), 1U) << points;
+    EXPECT_NE(failed[0]->message.find(message), std::string::npos)
+        << points << " → " << failed[0]->message;
+    EXPECT_EQ(o.flown.size(), 1U) << points;  // the start pose only
+  }
+}
+
+TEST(Waypoints, UnreachableWaypointFailsThatLeg) {
+  const Outcome o = fly("3,2,1.5; 5,2,1.5; 8,2,1.5");
+  EXPECT_EQ(o.result.outcome, mission::RunOutcome::Aborted);
+  EXPECT_EQ(all(o, "arrived").size(), 1U);
+  ASSERT_EQ(all(o, "plan_failed").size(), 1U);
+}
+
+TEST(Waypoints, MissingPointsIsALoadError) {
+  mission::Registry registry;
+  mission::register_builtins(registry);
+  ASSERT_EQ(register_planning(registry), mission::RegisterStatus::Ok);
+  ASSERT_TRUE(registry.find_action("waypoints").has_value());
+  auto loaded = mission::load_mission_text(R"(<MMAN="go">
+  <MAC="waypoints" SPEED="2"></MAC>
+  <TTRANS="done" JPM="END">
+</MMAN>)",
+                                           registry);
+  EXPECT_NE(loaded.status, mission::LoadStatus::Ok);
+  ASSERT_FALSE(loaded.diagnostics.empty());
+  EXPECT_NE(mission::format_diagnostic(loaded.diagnostics[0]).find("POINTS"), std::string::npos)
+      << mission::format_diagnostic(loaded.diagnostics[0]);
+}
+
+}  // namespace
+}  // namespace manobra::planning
