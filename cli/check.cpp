@@ -1,12 +1,15 @@
 // `manobra check FILE… [--log PATH] [--root DIR] [--json] [--plugin LIB…]`
 // Loads and validates each mission; writes its .log (the seed's error lines) beside it, prints
-// the same lines to stderr, or the diagnostics as JSON on stdout.
+// the same lines to stderr, or the diagnostics as JSON on stdout. A clean file gets one line on
+// stdout: `FILE: ok (N maneuvers, M sequences)` (N counts sub-maneuvers too).
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <string>
+#include <string_view>
 
 #include "commands.h"
 #include "manobra/mission/loader.h"
@@ -76,6 +79,13 @@ int run_check(const CheckArgs& a) {
       }
     }
     if (!a.json) std::cerr << lines;
+    if (!a.json && r.status == LoadStatus::Ok) {
+      const auto count = [](std::size_t n, std::string_view what) {
+        return std::to_string(n) + " " + std::string(what) + (n == 1 ? "" : "s");
+      };
+      std::cout << file << ": ok (" << count(r.mission->maneuvers.size(), "maneuver") << ", "
+                << count(r.mission->sequences.size(), "sequence") << ")\n";
+    }
     errors |= r.status != LoadStatus::Ok;
     nlohmann::json entry = {{"file", file},
                             {"status", r.status == LoadStatus::Ok ? "ok" : "errors"},

@@ -13,7 +13,7 @@ TEST_F(CheckCli, CleanMissionExitsZeroWithAnEmptyLog) {
   const auto r = run("check ok.mis");
   EXPECT_EQ(r.exit, 0) << r.err;
   EXPECT_EQ(r.err, "");
-  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(r.out, "ok.mis: ok (2 maneuvers, 1 sequence)\n");
   ASSERT_TRUE(fs::exists(dir_ / "ok.log"));
   EXPECT_EQ(slurp(dir_ / "ok.log"), "");
 }
@@ -33,8 +33,22 @@ TEST_F(CheckCli, LogOptionAndSeveralFiles) {
   EXPECT_EQ(r.exit, 1);
   EXPECT_EQ(slurp(dir_ / "all.log"), kBrokenLog);
   EXPECT_FALSE(fs::exists(dir_ / "bad.log"));
+  // One line per clean file on stdout; none for the broken one.
+  EXPECT_EQ(r.out, "ok.mis: ok (2 maneuvers, 1 sequence)\n");
   const auto two = run("check ok.mis ok.mis");
   EXPECT_EQ(two.exit, 0);
+  EXPECT_EQ(two.out,
+            "ok.mis: ok (2 maneuvers, 1 sequence)\nok.mis: ok (2 maneuvers, 1 sequence)\n");
+}
+
+TEST_F(CheckCli, OkLineCountsSubManeuversAndSequences) {
+  write("two.mis",
+        "<MSEQ=\"s\"><MMAN=\"a\"><MAC=\"sub\"><MMAN=\"x\"><TTRANS=\"always\" JPM=\"END\">"
+        "</MMAN></MAC><TTRANS=\"done\" JPM=\"END\"></MMAN></MSEQ>"
+        "<MSEQ=\"t\"><MMAN=\"b\"><TTRANS=\"always\" JPM=\"END\"></MMAN></MSEQ>");
+  const auto r = run("check two.mis");
+  EXPECT_EQ(r.exit, 0) << r.err;
+  EXPECT_EQ(r.out, "two.mis: ok (3 maneuvers, 2 sequences)\n");
 }
 
 TEST_F(CheckCli, RootOptionConfinesLfile) {
@@ -66,6 +80,15 @@ TEST_F(CheckCli, JsonReport) {
   EXPECT_EQ(d["message"], "JPM \"zz\": no such maneuver (nor END or ABORT)");
   EXPECT_TRUE(d["included_from"].empty());
   EXPECT_EQ(slurp(dir_ / "bad.log"), kBrokenLog);  // the .log is written with --json too
+}
+
+TEST_F(CheckCli, JsonHasNoOkLine) {
+  write("ok.mis", kClean);
+  const auto r = run("check ok.mis --json");
+  EXPECT_EQ(r.exit, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);  // nothing but the JSON on stdout
+  ASSERT_EQ(j.size(), 1u);
+  EXPECT_EQ(j[0]["status"], "ok");
 }
 
 TEST_F(CheckCli, MissingFileIsAnError) {
