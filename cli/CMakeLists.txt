@@ -1,5 +1,6 @@
 # The manobra executable: one small file per subcommand; no logic of its own.
 add_executable(manobra
+  batch.cpp
   check.cpp
   graph.cpp
   list.cpp
@@ -10,5 +11,6 @@ add_executable(manobra
 )
 target_link_libraries(manobra PRIVATE manobra_warnings manobra_mission manobra_world CLI11::CLI11 fmt::fmt
                                       nlohmann_json::nlohmann_json)
+target_link_libraries(manobra PRIVATE manobra_batch)
 target_link_libraries(manobra PRIVATE manobra_planning)
 install(TARGETS manobra RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -28,4 +28,8 @@ Runner setup_graph(CLI::App& sub);
 Runner setup_list_actions(CLI::App& sub);
 Runner setup_list_transitions(CLI::App& sub);
 
+/// `batch SPEC […]`, `batch merge RESULTS…`: exit 0 all passed, 1 some did not, 2 usage or
+/// spec errors, 3 interrupted.
+Runner setup_batch(CLI::App& sub);
+
 }  // namespace manobra::cli

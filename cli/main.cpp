@@ -40,6 +40,11 @@ int main(int argc, char** argv) {
     add(sub, manobra::cli::setup_list_transitions(*sub));
   }
 
+  {
+    auto* sub = app.add_subcommand("batch", "run batch mission tests (cases x seeds) in children");
+    add(sub, manobra::cli::setup_batch(*sub));
+  }
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -9,12 +9,14 @@ packages=(
   # planning: OMPL, plus the Boost libraries Debian's libompl-dev links but does not pull in
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libboost-program-options-dev
-  # world: OctoMap, its distance transform, FCL, Eigen
-  liboctomap-dev libdynamicedt3d-dev libfcl-dev libeigen3-dev libccd-dev
+  # world: OctoMap, FCL, Eigen
+  liboctomap-dev libfcl-dev libeigen3-dev libccd-dev
   # libraries: CLI, JSON, formatting, YAML specs, SQLite (bench database)
   libcli11-dev nlohmann-json3-dev libfmt-dev libyaml-cpp-dev libsqlite3-dev libexpected-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
+  # batch: a local Slurm cluster for the Slurm test (slurmctld, slurmd, munge)
+  slurm-wlm munge
   # pictures: SVG rendering of mission graphs
   graphviz
 )

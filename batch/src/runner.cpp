@@ -1,0 +1,290 @@
+// Child processes: fork/exec of `manobra run`, limits, reaping, judging.
+#include "manobra/batch/runner.h"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "manobra/batch/verdict.h"
+
+namespace manobra::batch {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::vector<std::string> last_lines(std::string_view text, std::size_t n) {
+  std::vector<std::string> lines;
+  std::size_t from = 0;
+  while (from < text.size()) {
+    auto nl = text.find('\n', from);
+    if (nl == std::string_view::npos) nl = text.size();
+    lines.emplace_back(text.substr(from, nl - from));
+    from = nl + 1;
+  }
+  if (lines.size() > n) lines.erase(lines.begin(), lines.end() - static_cast<std::ptrdiff_t>(n));
+  return lines;
+}
+
+bool mentions_oom(std::string_view text) {
+  return text.find("bad_alloc") != std::string_view::npos ||
+         text.find("Cannot allocate memory") != std::string_view::npos ||
+         text.find("out of memory") != std::string_view::npos;
+}
+
+std::string seconds(double s) {
+  return fmt::format("{:g}", s);
+}
+
+struct Running {
+  std::size_t slot = 0;  ///< index into jobs
+  pid_t pid = -1;
+  Clock::time_point started;
+  Clock::time_point term_sent;
+  bool killed_for_time = false;
+  bool term = false;
+  bool killed = false;
+};
+
+struct Paths {
+  fs::path trace, output, load_log;
+};
+
+Paths paths_of(const fs::path& out_dir, const Job& job) {
+  const fs::path dir = out_dir / job.case_name;
+  const std::string stem = fmt::format("seed-{}", job.seed);
+  return {dir / (stem + ".jsonl"), dir / (stem + ".out"), dir / (stem + ".load.log")};
+}
+
+/// fork + exec; in the child only async-signal-safe calls. -1 when fork fails.
+pid_t spawn(const std::vector<std::string>& args, const fs::path& output, std::uint64_t mem_mib) {
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const int in = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
+  const int out = ::open(output.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (in < 0 || out < 0) {
+    if (in >= 0) ::close(in);
+    if (out >= 0) ::close(out);
+    return -1;
+  }
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::setpgid(0, 0);
+    sigset_t none;
+    sigemptyset(&none);
+    ::sigprocmask(SIG_SETMASK, &none, nullptr);
+    for (const int s : {SIGINT, SIGTERM, SIGPIPE, SIGCHLD}) ::signal(s, SIG_DFL);
+    if (::dup2(in, 0) < 0 || ::dup2(out, 1) < 0 || ::dup2(out, 2) < 0) ::_exit(126);
+    ::syscall(SYS_close_range, 3u, ~0u, 0u);  // nothing else leaks into the child
+    if (mem_mib > 0) {
+      const rlimit lim{static_cast<rlim_t>(mem_mib) << 20, static_cast<rlim_t>(mem_mib) << 20};
+      ::setrlimit(RLIMIT_AS, &lim);
+    }
+    ::execv(argv[0], argv.data());
+    const char msg[] = "manobra batch: cannot execute the runner\n";
+    [[maybe_unused]] const auto w = ::write(2, msg, sizeof msg - 1);
+    ::_exit(127);
+  }
+  ::close(in);
+  ::close(out);
+  if (pid > 0) ::setpgid(pid, pid);  // also here: no race with the first kill
+  return pid;
+}
+
+}  // namespace
+
+std::string signal_name(int sig) {
+  if (const char* abbrev = ::sigabbrev_np(sig)) return std::string("SIG") + abbrev;
+  return fmt::format("signal {}", sig);
+}
+
+std::vector<std::string> child_arguments(const Case& c, std::uint64_t seed,
+                                         const std::string& executable, const fs::path& trace,
+                                         const fs::path& load_log) {
+  std::vector<std::string> a{executable,
+                             "run",
+                             c.mission,
+                             "--seed",
+                             std::to_string(seed),
+                             "--until",
+                             seconds(c.time_limit),
+                             "--step",
+                             seconds(c.step),
+                             "--trace",
+                             trace.string(),
+                             "--log",
+                             load_log.string(),
+                             "-q"};
+  if (!c.map.empty()) a.insert(a.end(), {"--map", c.map});
+  if (!c.vehicle.empty()) a.insert(a.end(), {"--vehicle", c.vehicle});
+  if (!c.start.empty()) a.insert(a.end(), {"--start", c.start});
+  for (const auto& e : c.events) a.insert(a.end(), {"--event", e});
+  for (const auto& p : c.plugins) a.insert(a.end(), {"--plugin", p});
+  a.insert(a.end(), c.args.begin(), c.args.end());
+  return a;
+}
+
+JobResult judge(const Case& c, const Job& job, int status, bool killed_for_time,
+                std::string_view trace, std::string_view output, std::size_t tail_lines) {
+  JobResult r;
+  r.job = job;
+  r.trace_tail = last_lines(trace, tail_lines);
+  r.output_tail = last_lines(output, tail_lines);
+  r.trace_hash = hex64(fnv1a(trace));
+  r.trace_bytes = trace.size();
+  const auto facts = read_trace(trace);
+  if (facts) {
+    r.result = facts->result;
+    r.mission_time = facts->mission_time;
+  }
+  bool oom_in_trace = false;
+  if (facts)
+    for (const auto& e : facts->errors) oom_in_trace = oom_in_trace || mentions_oom(e);
+  const bool oom = c.memory_limit_mib > 0 && (mentions_oom(output) || oom_in_trace);
+  if (WIFSIGNALED(status)) r.signal = signal_name(WTERMSIG(status));
+  if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
+
+  if (killed_for_time) {
+    r.verdict = Verdict::TimedOut;
+    r.failures.push_back(fmt::format("wall limit of {} s exceeded; stopped by {}",
+                                     seconds(c.wall_limit),
+                                     r.signal.empty() ? "SIGTERM" : r.signal));
+    return r;
+  }
+  if (oom && (WIFSIGNALED(status) || r.exit_code != 0)) {
+    r.verdict = Verdict::OutOfMemory;
+    r.failures.push_back(fmt::format("out of memory (limit {} MiB){}", c.memory_limit_mib,
+                                     r.signal.empty() ? "" : "; killed by " + r.signal));
+    return r;
+  }
+  if (WIFSIGNALED(status)) {
+    r.verdict = Verdict::Crashed;
+    r.failures.push_back(fmt::format("crashed: {} ({})", r.signal, ::strsignal(WTERMSIG(status))));
+    return r;
+  }
+  // manobra run: 0 completed, 1 load errors or failed, 2 usage, 3 aborted, 4 timeout.
+  const bool known = r.exit_code == 0 || r.exit_code == 1 || r.exit_code == 3 || r.exit_code == 4;
+  if (!known || !facts || !facts->ended) {
+    r.verdict = Verdict::Error;
+    std::string why = !facts ? facts.error() : "the trace has no mission_end";
+    r.failures.push_back(fmt::format("manobra run exited {} ({})", r.exit_code, why));
+    for (const auto& line : last_lines(output, 3))
+      if (!line.empty()) r.failures.push_back(line);
+    return r;
+  }
+  r.failures = check(c.expect, *facts);
+  r.verdict = r.failures.empty() ? Verdict::Passed : Verdict::Failed;
+  return r;
+}
+
+std::vector<JobResult> run_jobs(const Spec& spec, const std::vector<Job>& jobs,
+                                const RunnerOptions& o, const Progress& progress,
+                                const std::atomic<bool>* stop) {
+  std::vector<std::optional<JobResult>> results(jobs.size());
+  std::vector<Running> running;
+  std::size_t next = 0, done = 0;
+  const unsigned workers = o.workers == 0 ? 1 : o.workers;
+  const auto grace = std::chrono::duration<double>(o.grace);
+
+  const auto finish = [&](std::size_t slot, JobResult r) {
+    const Paths p = paths_of(o.out_dir, jobs[slot]);
+    std::error_code ec;
+    if (r.verdict == Verdict::Passed && !o.keep_all) {
+      fs::remove(p.trace, ec);
+      fs::remove(p.output, ec);
+      fs::remove(p.load_log, ec);
+    } else {
+      r.trace_file = fs::relative(p.trace, o.out_dir, ec).generic_string();
+    }
+    results[slot] = std::move(r);
+    ++done;
+    if (progress) progress(*results[slot], done);
+  };
+
+  while (next < jobs.size() || !running.empty()) {
+    const bool stopping = stop && stop->load();
+    while (!stopping && next < jobs.size() && running.size() < workers) {
+      const std::size_t slot = next++;
+      const Job& job = jobs[slot];
+      const Case& c = spec.cases.at(job.case_index);
+      const Paths p = paths_of(o.out_dir, job);
+      std::error_code ec;
+      fs::create_directories(p.trace.parent_path(), ec);
+      fs::remove(p.trace, ec);
+      const auto args = child_arguments(c, job.seed, o.executable, p.trace, p.load_log);
+      const pid_t pid = spawn(args, p.output, c.memory_limit_mib);
+      if (pid < 0) {
+        JobResult r;
+        r.job = job;
+        r.verdict = Verdict::Error;
+        r.failures.push_back(
+            fmt::format("cannot start {}: {}", o.executable, std::strerror(errno)));
+        finish(slot, std::move(r));
+        continue;
+      }
+      running.push_back({slot, pid, Clock::now(), {}, false, false, false});
+    }
+    const auto now = Clock::now();
+    for (auto it = running.begin(); it != running.end();) {
+      int status = 0;
+      const pid_t got = ::waitpid(it->pid, &status, WNOHANG);
+      if (got == it->pid || (got < 0 && errno == ECHILD)) {
+        if (got < 0) status = 0;
+        const double wall = std::chrono::duration<double>(now - it->started).count();
+        if (it->killed_for_time || WIFSIGNALED(status)) ::kill(-it->pid, SIGKILL);  // leftovers
+        const Job& job = jobs[it->slot];
+        const Paths p = paths_of(o.out_dir, job);
+        JobResult r = judge(spec.cases.at(job.case_index), job, status, it->killed_for_time,
+                            slurp(p.trace), slurp(p.output), o.tail_lines);
+        r.wall_time = wall;
+        const std::size_t slot = it->slot;
+        it = running.erase(it);
+        finish(slot, std::move(r));
+        continue;
+      }
+      const Case& c = spec.cases.at(jobs[it->slot].case_index);
+      const bool over = now - it->started > std::chrono::duration<double>(c.wall_limit);
+      if (!it->term && (over || stopping)) {
+        it->killed_for_time = over;
+        it->term = true;
+        it->term_sent = now;
+        ::kill(-it->pid, SIGTERM);
+      } else if (it->term && !it->killed && now - it->term_sent > grace) {
+        it->killed = true;
+        ::kill(-it->pid, SIGKILL);
+      }
+      ++it;
+    }
+    if (stopping && running.empty()) break;
+    if (!running.empty()) {
+      const timespec tick{0, 1'000'000};
+      ::nanosleep(&tick, nullptr);
+    }
+  }
+  std::vector<JobResult> out;
+  for (auto& r : results)
+    if (r) out.push_back(std::move(*r));
+  return out;
+}
+
+}  // namespace manobra::batch
