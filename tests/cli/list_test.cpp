@@ -1,5 +1,7 @@
 // `manobra list-actions` / `list-transitions`: the registries and their parameters.
 #include <nlohmann/json.hpp>
+#include <set>
+#include <string>
 
 #include "cli_test_util.h"
 
@@ -29,18 +31,27 @@ TEST_F(ListCli, TransitionsAsText) {
 }
 
 TEST_F(ListCli, Json) {
+  // mission/'s built-ins come first, then the planning module's actions and transitions.
   const auto a = nlohmann::json::parse(run("list-actions --json").out);
-  ASSERT_EQ(a.size(), 3u);
+  ASSERT_GE(a.size(), 3u);
   EXPECT_EQ(a[0]["name"], "sub");
   EXPECT_EQ(a[0]["holds_sub_maneuvers"], true);
   EXPECT_EQ(a[1]["params"][0]["name"], "DURATION");
   EXPECT_EQ(a[1]["params"][0]["unit"], "s");
   EXPECT_EQ(a[1]["params"][0]["min"], 0.0);
+  std::set<std::string> actions;
+  for (const auto& e : a) actions.insert(e["name"].get<std::string>());
+  for (const char* name : {"wait", "set", "straight", "curve", "tunnel", "goto", "home", "hover"})
+    EXPECT_TRUE(actions.count(name)) << name;
   const auto t = nlohmann::json::parse(run("list-transitions --json").out);
-  ASSERT_EQ(t.size(), 5u);
+  ASSERT_GE(t.size(), 5u);
   EXPECT_EQ(t[4]["name"], "var");
   EXPECT_EQ(t[4]["params"][1]["choices"].size(), 6u);
   EXPECT_EQ(t[4]["has_execute"], false);
+  bool low_light_executes = false;
+  for (const auto& e : t)
+    if (e["name"] == "low_light") low_light_executes = e["has_execute"].get<bool>();
+  EXPECT_TRUE(low_light_executes);
 }
 
 TEST_F(ListCli, Usage) {
