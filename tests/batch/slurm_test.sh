@@ -25,7 +25,7 @@ cleanup() {
 trap cleanup EXIT
 
 rm -rf "$work" && mkdir -p "$work"/{munge,state,spool,out} || fail "cannot make $work"
-chmod 700 "$work/munge"
+chmod 711 "$work/munge"
 # Free ports (the test may run beside another cluster).
 port=$((20000 + RANDOM % 20000))
 
