@@ -6,7 +6,8 @@ add_executable(manobra_planning_tests
   test_planners.cpp)
 if(TARGET manobra_world)
   target_sources(manobra_planning_tests PRIVATE test_world_space.cpp test_actions.cpp test_binding.cpp
-    waypoints_test.cpp)
+    waypoints_test.cpp shipped_missions_test.cpp)
 endif()
 target_link_libraries(manobra_planning_tests PRIVATE manobra_planning manobra_warnings GTest::gtest_main)
+target_compile_definitions(manobra_planning_tests PRIVATE MANOBRA_SOURCE_DIR="${MANOBRA_SOURCE_DIR}")
 gtest_discover_tests(manobra_planning_tests DISCOVERY_TIMEOUT 60)

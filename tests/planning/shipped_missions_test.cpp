@@ -1,0 +1,165 @@
+// The shipped missions of missions/planning/ loaded with the real registries and run over the
+// shipped maps of maps/, in simulated time, to their expected ends. Flown paths are re-checked
+// with FCL alone.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <sstream>
+
+#include "manobra/mission/engine.h"
+#include "manobra/mission/loader.h"
+#include "manobra/mission/services.h"
+#include "manobra/mission/trace.h"
+#include "manobra/planning/binding.h"
+#include "manobra/planning/register.h"
+#include "manobra/planning/world_space.h"
+
+namespace manobra::planning {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kSource = MANOBRA_SOURCE_DIR;
+
+struct ShippedRun {
+  mission::RunResult result;
+  std::vector<mission::Event> events;
+  std::string jsonl;
+};
+
+ShippedRun run_shipped(const std::string& mission, const std::string& map,
+                       std::vector<std::string> events = {}) {
+  mission::Registry registry;
+  mission::register_builtins(registry);
+  EXPECT_EQ(register_planning(registry), mission::RegisterStatus::Ok);
+  const auto loaded = mission::load_mission_file(kSource / "missions/planning" / mission, registry);
+  EXPECT_EQ(loaded.status, mission::LoadStatus::Ok)
+      << (loaded.diagnostics.empty() ? "" : mission::format_diagnostic(loaded.diagnostics[0]));
+  ShippedRun out;
+  if (!loaded.mission) return out;
+  BindingOptions options;
+  options.map = kSource / "maps" / map;
+  options.events = std::move(events);
+  auto binding = Binding::create(options, *loaded.mission);
+  EXPECT_TRUE(binding) << (binding ? "" : binding.error());
+  if (!binding) return out;
+  mission::Services services;
+  (*binding)->provide(services);
+  mission::RunOptions run_options;  // as `manobra run` by default: 10 ms steps, seed 0
+  run_options.until = 600'000'000;
+  run_options.services = &services;
+  mission::MissionRun run(*loaded.mission, run_options);
+  mission::RecordingSink rec;
+  std::ostringstream jsonl;
+  mission::JsonlSink sink(jsonl);
+  run.add_sink(rec);
+  run.add_sink(sink);
+  out.result = run.run();
+  out.events = rec.events();
+  out.jsonl = jsonl.str();
+  Path flown;
+  for (const FlownSample& s : (*binding)->flight().flown()) flown.push_back(s.pose);
+  EXPECT_GT(flown.size(), 1U);
+  EXPECT_TRUE(path_free_exact((*binding)->world().checker(), flown, 0.05));
+  return out;
+}
+
+int count(const ShippedRun& r, std::string_view event, std::string_view maneuver = {}) {
+  int n = 0;
+  for (const auto& e : r.events) {
+    n += e.event == event && (maneuver.empty() || e.maneuver == maneuver) ? 1 : 0;
+  }
+  return n;
+}
+
+bool visited(const ShippedRun& r, std::string_view maneuver) {
+  for (const auto& m : r.result.visited) {
+    if (m == maneuver) return true;
+  }
+  return false;
+}
+
+/// When `var` was first set to `value` (s), or -1.
+double first_set(const ShippedRun& r, std::string_view var, std::string_view value) {
+  for (const auto& e : r.events) {
+    if (e.event == "var_set" && e.var == var && e.value == value) {
+      return static_cast<double>(e.t) / 1e6;
+    }
+  }
+  return -1;
+}
+
+double arrival(const ShippedRun& r, std::string_view maneuver, int nth = 0) {
+  for (const auto& e : r.events) {
+    if (e.event == "arrived" && e.maneuver == maneuver && nth-- == 0) {
+      return static_cast<double>(e.t) / 1e6;
+    }
+  }
+  return -1;
+}
+
+TEST(ShippedMissions, WarehousePatrolSweepsTwoAislesWithSuctionAndComesHome) {
+  const ShippedRun r = run_shipped("warehouse_patrol.mis", "warehouse.bt");
+  EXPECT_EQ(r.result.outcome, mission::RunOutcome::Completed) << r.result.message;
+  for (const char* m : {"to_aisle", "aisle_1", "aisle_1/suction_on", "turn", "aisle_2",
+                        "aisle_2/suction_on", "out", "home"}) {
+    EXPECT_TRUE(visited(r, m)) << m;
+  }
+  EXPECT_EQ(count(r, "arrived", "to_aisle"), 3);
+  EXPECT_EQ(count(r, "arrived", "aisle_1"), 1);
+  EXPECT_EQ(count(r, "arrived", "turn"), 1);
+  EXPECT_EQ(count(r, "arrived", "home"), 3);
+  EXPECT_EQ(count(r, "plan_failed"), 0);
+  EXPECT_EQ(count(r, "collision"), 0);
+  // Suction runs while sweeping aisle 1: on at 4 s into it.
+  const double on = first_set(r, "suction", "1");
+  EXPECT_GT(on, arrival(r, "to_aisle", 2));
+  EXPECT_LT(on, arrival(r, "aisle_1"));
+}
+
+TEST(ShippedMissions, ForestTransitReplansAndDetoursAroundObstacles) {
+  const std::vector<std::string> events = {"t=8 box=17,10.3,16,2,2,2",
+                                           "t=31 box=38.6,44.7,4.7,2,2,2"};
+  const ShippedRun r = run_shipped("forest_transit.mis", "forest.bt", events);
+  EXPECT_EQ(r.result.outcome, mission::RunOutcome::Completed) << r.result.message;
+  EXPECT_EQ(count(r, "replan", "to_clearing"), 1);
+  EXPECT_TRUE(visited(r, "detour"));
+  EXPECT_EQ(count(r, "arrived", "detour"), 1);
+  EXPECT_EQ(count(r, "collision"), 0);
+  // The same run again gives the same trace, byte for byte.
+  EXPECT_EQ(run_shipped("forest_transit.mis", "forest.bt", events).jsonl, r.jsonl);
+}
+
+TEST(ShippedMissions, ForestTransitWithoutObstaclesFliesStraightOn) {
+  const ShippedRun r = run_shipped("forest_transit.mis", "forest.bt");
+  EXPECT_EQ(r.result.outcome, mission::RunOutcome::Completed) << r.result.message;
+  EXPECT_EQ(count(r, "replan"), 0);
+  EXPECT_FALSE(visited(r, "detour"));
+  EXPECT_EQ(count(r, "arrived", "to_goal"), 1);
+}
+
+TEST(ShippedMissions, UrbanSurveyRunsRouteAndPayloadInParallel) {
+  const ShippedRun r = run_shipped("urban_survey.mis", "urban.bt");
+  EXPECT_EQ(r.result.outcome, mission::RunOutcome::Completed) << r.result.message;
+  for (const char* m : {"out", "back", "standby", "record", "wait_corner", "drop", "rearm"}) {
+    EXPECT_TRUE(visited(r, m)) << m;
+  }
+  EXPECT_EQ(count(r, "collision"), 0);
+  // The camera records on the way into the crossroads, the payload drops on the way to the
+  // north-east crossing, both while the route sequence is still flying its waypoints.
+  const double camera_on = first_set(r, "camera", "1");
+  const double dropped = first_set(r, "payload", "1");
+  EXPECT_GT(camera_on, 0);
+  EXPECT_LT(camera_on, arrival(r, "out", 0));
+  EXPECT_GT(dropped, arrival(r, "out", 1));
+  EXPECT_LT(dropped, arrival(r, "out", 2));
+}
+
+TEST(ShippedMissions, TunnelInspectionCompletes) {
+  const ShippedRun r = run_shipped("tunnel_inspection.mis", "tunnel.bt");
+  EXPECT_EQ(r.result.outcome, mission::RunOutcome::Completed) << r.result.message;
+  EXPECT_EQ(count(r, "collision"), 0);
+}
+
+}  // namespace
+}  // namespace manobra::planning
