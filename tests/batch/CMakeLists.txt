@@ -18,7 +18,7 @@ target_compile_definitions(manobra_batch_tests PRIVATE
   MANOBRA_EXE="$<TARGET_FILE:manobra>"
   TROUBLE_PLUGIN="$<TARGET_FILE:manobra_batch_trouble_plugin>"
   MANOBRA_SOURCE_DIR="${MANOBRA_SOURCE_DIR}")
-gtest_discover_tests(manobra_batch_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(manobra_batch_tests TEST_PREFIX "batch." DISCOVERY_TIMEOUT 60)
 
 # A real single-node Slurm cluster on 127.0.0.1 (skipped, and says so, when it cannot start).
 add_test(NAME batch.slurm
