@@ -38,16 +38,13 @@ struct Outcome {
   Path flown;
 };
 
-Outcome fly(const std::string& points) {
+Outcome fly_text(const std::string& text) {
   world::World w = room();
   Flight flight(w, Pose{{2, 2, 1.5}, 0}, {{"far_corner", {9, 1, 1}}, {"near_door", {3, 4.6, 1.5}}},
                 {});
   mission::Registry registry;
   mission::register_builtins(registry);
   EXPECT_EQ(register_planning(registry), mission::RegisterStatus::Ok);
-  const std::string text = "<MMAN=\"go\">\n  <MAC=\"waypoints\" POINTS=\"" + points +
-                           "\" SPEED=\"2\"></MAC>\n  <TTRANS=\"failed\" JPM=\"ABORT\">\n"
-                           "  <TTRANS=\"done\" JPM=\"END\">\n</MMAN>\n";
   auto loaded = mission::load_mission_text(text, registry);
   EXPECT_EQ(loaded.status, mission::LoadStatus::Ok)
       << (loaded.diagnostics.empty() ? "" : mission::format_diagnostic(loaded.diagnostics[0]));
@@ -67,6 +64,12 @@ Outcome fly(const std::string& points) {
   for (const FlownSample& s : flight.flown()) out.flown.push_back(s.pose);
   EXPECT_TRUE(path_free_exact(w.checker(), out.flown, 0.02));
   return out;
+}
+
+Outcome fly(const std::string& points) {
+  return fly_text("<MMAN=\"go\">\n  <MAC=\"waypoints\" POINTS=\"" + points +
+                  "\" SPEED=\"2\"></MAC>\n  <TTRANS=\"failed\" JPM=\"ABORT\">\n"
+                  "  <TTRANS=\"done\" JPM=\"END\">\n</MMAN>\n");
 }
 
 std::vector<const mission::Event*> all(const Outcome& o, std::string_view event) {
@@ -129,6 +132,29 @@ TEST(Waypoints, UnreachableWaypointFailsThatLeg) {
   EXPECT_EQ(o.result.outcome, mission::RunOutcome::Aborted);
   EXPECT_EQ(all(o, "arrived").size(), 1U);
   ASSERT_EQ(all(o, "plan_failed").size(), 1U);
+}
+
+TEST(Waypoints, LeavingTheManeuverStopsTheRemainingLegs) {
+  // After 3 s the mission leaves for `back`: the waypoints action is halted mid-leg and flies
+  // no further leg; `home` then takes the vehicle back.
+  const Outcome o = fly_text(R"(<MMAN="go">
+  <MAC="waypoints" POINTS="3,4.6,1.5; 8,2,1.5; far_corner" SPEED="1"></MAC>
+  <TTRANS="elapsed" SECONDS="3" JPM="back">
+  <TTRANS="done" JPM="ABORT">
+</MMAN>
+<MMAN="back">
+  <MAC="home" SPEED="2"></MAC>
+  <TTRANS="done" JPM="END">
+</MMAN>)");
+  EXPECT_EQ(o.result.outcome, mission::RunOutcome::Completed) << o.result.message;
+  int legs = 0;
+  for (const auto& e : o.events) legs += e.event == "waypoint" ? 1 : 0;
+  EXPECT_EQ(legs, 2);  // the first leg (2.8 m at 1 m/s) ends before 3 s, the second is halted
+  int arrived_in_go = 0;
+  for (const auto* e : all(o, "arrived")) arrived_in_go += e->maneuver == "go" ? 1 : 0;
+  EXPECT_EQ(arrived_in_go, 1);
+  ASSERT_FALSE(o.flown.empty());
+  EXPECT_TRUE(o.flown.back().position.isApprox(Eigen::Vector3d(2, 2, 1.5)));
 }
 
 TEST(Waypoints, MissingPointsIsALoadError) {
