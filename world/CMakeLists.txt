@@ -1,5 +1,5 @@
-# manobra::world — maps, vehicles, distance field, collision checking. OctoMap, FCL and
-# dynamicEDT3D stay inside src/; public headers speak Eigen and manobra's own types only.
+# manobra::world — maps, vehicles, distance field, collision checking. OctoMap and FCL stay
+# inside src/; public headers speak Eigen and manobra's own types only.
 find_package(yaml-cpp REQUIRED)
 add_library(manobra_world)
 add_library(manobra::world ALIAS manobra_world)
@@ -10,7 +10,6 @@ target_include_directories(manobra_world PUBLIC
 target_link_libraries(manobra_world
   PUBLIC Eigen3::Eigen Threads::Threads tl::expected
   PRIVATE manobra_warnings fmt::fmt nlohmann_json::nlohmann_json yaml-cpp)
-target_include_directories(manobra_world SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS}
-                                                        ${DYNAMICEDT3D_INCLUDE_DIRS})
-target_link_libraries(manobra_world PRIVATE ${OCTOMAP_LIBRARIES} ${DYNAMICEDT3D_LIBRARIES} fcl)
+target_include_directories(manobra_world SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+target_link_libraries(manobra_world PRIVATE ${OCTOMAP_LIBRARIES} fcl)
 add_subdirectory(src)
