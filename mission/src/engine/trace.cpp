@@ -103,8 +103,10 @@ std::string to_json_line(const Event& e) {
 }
 
 void JsonlSink::on_event(const Event& e) {
+  // Each line reaches the file as it happens: a run that crashes or is killed keeps its trace
+  // up to the last event (batch reports quote it).
   out_ << to_json_line(e) << '\n';
-  if (e.event == "mission_end") out_.flush();
+  out_.flush();
 }
 
 void TimelineSink::on_event(const Event& e) {

@@ -45,7 +45,7 @@ class EventSink {
   virtual void on_event(const Event& e) = 0;
 };
 
-/// Writes JSON Lines to a stream (flushed at mission_end).
+/// Writes JSON Lines to a stream, flushed after every event so a crashed run keeps its trace.
 class JsonlSink final : public EventSink {
  public:
   explicit JsonlSink(std::ostream& out) : out_(out) {}
