@@ -104,16 +104,25 @@ ob::StateSpacePtr make_space(const PlanRequest& request) {
   return compound;
 }
 
+namespace {
+/// OMPL's SO(2) holds angles in [-pi, pi): std::remainder alone maps pi to pi, which OMPL's
+/// bounds check refuses, so a vehicle facing exactly -x could not plan.
+double to_ompl_angle(double yaw) {
+  const double a = std::remainder(yaw, 2.0 * M_PI);
+  return a >= M_PI ? a - 2.0 * M_PI : a;
+}
+}  // namespace
+
 void to_state(SpaceKind kind, const Pose& pose, ob::State* state) {
   auto* c = state->as<ob::CompoundState>();
   if (kind == SpaceKind::PositionYaw) {
     auto* r = c->as<ob::RealVectorStateSpace::StateType>(0);
     for (int i = 0; i < 3; ++i) r->values[i] = pose.position[i];
-    c->as<ob::SO2StateSpace::StateType>(1)->value = std::remainder(pose.yaw, 2.0 * M_PI);
+    c->as<ob::SO2StateSpace::StateType>(1)->value = to_ompl_angle(pose.yaw);
   } else {
     auto* se2 = c->as<ob::SE2StateSpace::StateType>(0);
     se2->setXY(pose.position.x(), pose.position.y());
-    se2->setYaw(std::remainder(pose.yaw, 2.0 * M_PI));
+    se2->setYaw(to_ompl_angle(pose.yaw));
     c->as<ob::RealVectorStateSpace::StateType>(1)->values[0] = pose.position.z();
   }
 }

@@ -40,6 +40,23 @@ TEST(Plan, FindsTheGapInAWall) {
   EXPECT_GT(r.iterations, 0u);
 }
 
+TEST(Plan, HeadingOfExactlyHalfATurnIsAValidStart) {
+  // A vehicle facing -x (yaw = pi, e.g. after a 180 degree curve from heading 0) plans like any
+  // other heading, in both state spaces.
+  const SpheresSpace space(wall_with_gap(), 0.2);
+  for (const SpaceKind kind : {SpaceKind::PositionYaw, SpaceKind::DubinsAltitude}) {
+    for (const double yaw : {std::numbers::pi, -std::numbers::pi, 3.0 * std::numbers::pi}) {
+      PlanRequest req = through_wall();
+      req.space = kind;
+      req.turn_radius = 0.5;
+      req.start.yaw = yaw;
+      req.goal.yaw = yaw;
+      const PlanResult r = plan(req, space);
+      EXPECT_EQ(r.status, PlanStatus::Solved) << "yaw " << yaw << ": " << r.message;
+    }
+  }
+}
+
 TEST(Plan, SameSeedSamePathDifferentSeedDifferentPath) {
   const SpheresSpace space(wall_with_gap(), 0.2);
   PlanRequest req = through_wall("RRT");
