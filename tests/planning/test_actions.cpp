@@ -2,78 +2,20 @@
 // time. Flown paths are re-checked with FCL.
 #include <gtest/gtest.h>
 
-#include <sstream>
-
-#include "manobra/mission/engine.h"
-#include "manobra/mission/loader.h"
-#include "manobra/mission/services.h"
-#include "manobra/mission/trace.h"
-#include "manobra/planning/flight.h"
-#include "manobra/planning/register.h"
+#include "room_fixture.h"
 
 namespace manobra::planning {
 namespace {
 
-using world::Aabb;
-using world::Occupancy;
+using testing::Outcome;
 using world::Point;
-
-/// A 10 × 6 × 3 m room with a roof, split at x = 5 by a wall with a door at y ∈ [4, 5.2].
-world::World room() {
-  world::Map map(0.1);
-  map.setBox(Aabb{Point(-0.5, -0.5, -0.5), Point(10.5, 6.5, 3.5)}, Occupancy::occupied);
-  map.setBox(Aabb{Point(0, 0, 0), Point(10, 6, 3)}, Occupancy::free);
-  map.setBox(Aabb{Point(4.8, 0, 0), Point(5.2, 4, 3)}, Occupancy::occupied);
-  map.setBox(Aabb{Point(4.8, 5.2, 0), Point(5.2, 6, 3)}, Occupancy::occupied);
-  map.prune();
-  world::Vehicle v = world::Vehicle::defaults(world::VehicleKind::multirotor);
-  v.shape = world::Shape::sphere(0.2);
-  v.safetyMargin = 0.05;
-  v.maxSpeed = 3.0;
-  auto w = world::World::create(std::make_shared<world::Map>(std::move(map)), v);
-  EXPECT_TRUE(w) << w.error();
-  return std::move(*w);
-}
-
-struct Outcome {
-  mission::RunResult result;
-  std::vector<mission::Event> events;
-  std::string jsonl;
-  Path flown;
-  bool lights = false;
-};
 
 Outcome fly(const std::string& text, std::vector<WorldEvent> events = {},
             Pose start = {{2, 2, 1.5}, 0}) {
-  world::World w = room();
-  Flight flight(w, start, {{"far_corner", {9, 1, 1}}}, std::move(events));
-  mission::Registry registry;
-  mission::register_builtins(registry);
-  EXPECT_EQ(register_planning(registry), mission::RegisterStatus::Ok);
-  auto loaded = mission::load_mission_text(text, registry);
-  EXPECT_EQ(loaded.status, mission::LoadStatus::Ok)
-      << (loaded.diagnostics.empty() ? "" : mission::format_diagnostic(loaded.diagnostics[0]));
-  Outcome out;
-  if (!loaded.mission) return out;
-  mission::Services services;
-  services.provide(flight);
-  mission::RunOptions options;
-  options.seed = 42;
-  options.until = 120'000'000;
-  options.services = &services;
-  mission::MissionRun run(*loaded.mission, options);
-  mission::RecordingSink rec;
-  std::ostringstream jsonl;
-  mission::JsonlSink sink(jsonl);
-  run.add_sink(rec);
-  run.add_sink(sink);
-  out.result = run.run();
-  out.events = rec.events();
-  out.jsonl = jsonl.str();
-  for (const FlownSample& s : flight.flown()) out.flown.push_back(s.pose);
-  out.lights = flight.lights();
-  EXPECT_TRUE(path_free_exact(w.checker(), out.flown, 0.02));
-  return out;
+  testing::FlyOptions o;
+  o.events = std::move(events);
+  o.start = start;
+  return testing::fly_in_room(text, std::move(o));
 }
 
 int count(const Outcome& o, std::string_view event) {

@@ -6,20 +6,6 @@
 
 namespace manobra::mission {
 
-namespace {
-
-std::string exception_message() {
-  try {
-    throw;
-  } catch (const std::exception& e) {
-    return e.what();
-  } catch (...) {
-    return "unknown exception";
-  }
-}
-
-}  // namespace
-
 bool detail::Engine::test(Index ti) {
   auto& ts = tr_[ti];
   ++result.transition_checks;
@@ -28,7 +14,7 @@ bool detail::Engine::test(Index ti) {
     return ts.obj->test(ctx_);
   } catch (...) {
     error(ctx_.maneuver(), "transition " + m_.transitions[ti].name +
-                               " threw (counts as false): " + exception_message());
+                               " threw (counts as false): " + detail::current_exception_message());
     return false;
   }
 }
@@ -48,7 +34,8 @@ void detail::Engine::execute(Index ti, bool test_result) {
     tn.execute(ctx_);
   } catch (...) {
     ctx_.at_transition(tn.maneuver, ti);
-    error(tn.maneuver, "execute function of " + tn.name + " threw: " + exception_message());
+    error(tn.maneuver,
+          "execute function of " + tn.name + " threw: " + detail::current_exception_message());
   }
 }
 

@@ -40,7 +40,9 @@ std::string_view status_name(ActionStatus s) {
   return "failed";
 }
 
-std::string current_exception_message() {
+}  // namespace
+
+std::string detail::current_exception_message() {
   try {
     throw;
   } catch (const std::exception& e) {
@@ -49,8 +51,6 @@ std::string current_exception_message() {
     return "unknown exception";
   }
 }
-
-}  // namespace
 
 detail::Engine::Engine(const MissionModel& model, RunOptions options)
     : m_(model),

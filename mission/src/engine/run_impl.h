@@ -15,6 +15,9 @@ namespace manobra::mission {
 
 namespace detail {
 
+/// The message of the exception being handled (call inside a catch block).
+std::string current_exception_message();
+
 class Engine;
 
 constexpr Index kTopList = kNone - 1;   ///< check result: a top-level list changed
