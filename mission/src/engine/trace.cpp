@@ -120,6 +120,19 @@ void TimelineSink::on_event(const Event& e) {
     line = fmt::format("{}  {}enter {}", t, seq, e.maneuver);
   } else if (k == "transition") {
     line = fmt::format("{}  {}{} --{}--> {}", t, seq, e.maneuver, e.transition, e.target);
+  } else if (k == "exec" && !verbose_) {
+    std::string what =
+        fmt::format("{}{} exec {} (test {})", seq, e.maneuver, e.transition, e.status);
+    if (what == last_exec_) {
+      if (repeats_++ == 0) first_repeat_t_ = e.t;
+      last_repeat_t_ = e.t;
+      return;
+    }
+    flush_repeats();
+    last_exec_ = what;
+    line = fmt::format("{}  {}", t, what);
+    out_ << line << '\n';
+    return;
   } else if (k == "exec") {
     line = fmt::format("{}  {}{} exec {} (test {})", t, seq, e.maneuver, e.transition, e.status);
   } else if (k == "error") {
@@ -140,8 +153,18 @@ void TimelineSink::on_event(const Event& e) {
     line = fmt::format("{}  {}{} {}{}", t, seq, e.maneuver, k,
                        e.message.empty() ? "" : ": " + e.message);
   }
+  flush_repeats();
+  last_exec_.clear();
   out_ << line << '\n';
   if (k == "mission_end") out_.flush();
+}
+
+void TimelineSink::flush_repeats() {
+  if (repeats_ == 0) return;
+  out_ << fmt::format("{:>10}  {}, {} more time{} since {}\n", format_seconds(last_repeat_t_),
+                      last_exec_, repeats_, repeats_ == 1 ? "" : "s",
+                      format_seconds(first_repeat_t_));
+  repeats_ = 0;
 }
 
 }  // namespace manobra::mission

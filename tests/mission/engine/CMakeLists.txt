@@ -8,6 +8,7 @@ add_executable(manobra_engine_tests
   runtime_test.cpp
   schedule_test.cpp
   structure_test.cpp
+  timeline_test.cpp
   workers_test.cpp
 )
 target_link_libraries(manobra_engine_tests PRIVATE manobra_warnings manobra_mission GTest::gtest_main)

@@ -56,15 +56,23 @@ class JsonlSink final : public EventSink {
 };
 
 /// A readable live timeline: maneuver changes, transitions fired, errors, the end.
-/// With `verbose`, every event.
+/// An Execute function that runs again and again with nothing else shown in between is shown
+/// once, then as one line "…, N more times since T" before the next line. With `verbose`, every
+/// event, each on its own line.
 class TimelineSink final : public EventSink {
  public:
   explicit TimelineSink(std::ostream& out, bool verbose = false) : out_(out), verbose_(verbose) {}
   void on_event(const Event& e) override;
 
  private:
+  void flush_repeats();
+
   std::ostream& out_;
   bool verbose_;
+  std::string last_exec_;      ///< the exec line last shown (without its time), empty if none
+  std::uint64_t repeats_ = 0;  ///< execs equal to last_exec_ held back since it was shown
+  Micros first_repeat_t_ = 0;
+  Micros last_repeat_t_ = 0;
 };
 
 /// Keeps every event in memory (for tests and services that replay).
