@@ -98,18 +98,23 @@ tl::expected<Shard, std::string> resolve_shard(std::optional<std::size_t> index_
     }
     return s;
   };
+  // The schedulers' variables, in order of precedence: index, count, offset of the first index.
+  const auto from_any_env = [&]() -> std::optional<tl::expected<Shard, std::string>> {
+    for (const auto& [iv, cv, ov] :
+         {std::tuple{"SLURM_ARRAY_TASK_ID", "SLURM_ARRAY_TASK_COUNT", "SLURM_ARRAY_TASK_MIN"},
+          std::tuple{"JOB_COMPLETION_INDEX", "MANOBRA_SHARD_COUNT", ""},
+          std::tuple{"GTEST_SHARD_INDEX", "GTEST_TOTAL_SHARDS", ""}})
+      if (auto r = from_env(iv, cv, ov)) {
+        if (!*r) return tl::unexpected(r->error());
+        return finish(**r);
+      }
+    return std::nullopt;
+  };
   if (index_option || count_option) {
     if (!index_option || !count_option) {
       // One option alone: the other may come from the environment below.
       if (count_option && !index_option) {
-        for (const auto& [iv, cv, ov] :
-             {std::tuple{"SLURM_ARRAY_TASK_ID", "SLURM_ARRAY_TASK_COUNT", "SLURM_ARRAY_TASK_MIN"},
-              std::tuple{"JOB_COMPLETION_INDEX", "MANOBRA_SHARD_COUNT", ""},
-              std::tuple{"GTEST_SHARD_INDEX", "GTEST_TOTAL_SHARDS", ""}})
-          if (auto r = from_env(iv, cv, ov)) {
-            if (!*r) return tl::unexpected(r->error());
-            return finish(**r);
-          }
+        if (auto r = from_any_env()) return *r;
       }
       return tl::unexpected(std::string("--shard-index and --shard-count go together"));
     }
@@ -118,14 +123,7 @@ tl::expected<Shard, std::string> resolve_shard(std::optional<std::size_t> index_
     s.source = "options";
     return finish(s);
   }
-  for (const auto& [iv, cv, ov] :
-       {std::tuple{"SLURM_ARRAY_TASK_ID", "SLURM_ARRAY_TASK_COUNT", "SLURM_ARRAY_TASK_MIN"},
-        std::tuple{"JOB_COMPLETION_INDEX", "MANOBRA_SHARD_COUNT", ""},
-        std::tuple{"GTEST_SHARD_INDEX", "GTEST_TOTAL_SHARDS", ""}})
-    if (auto r = from_env(iv, cv, ov)) {
-      if (!*r) return tl::unexpected(r->error());
-      return finish(**r);
-    }
+  if (auto r = from_any_env()) return *r;
   s.source = "none";
   return s;
 }
