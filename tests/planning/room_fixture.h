@@ -20,7 +20,7 @@
 namespace manobra::planning::testing {
 
 /// A 10 × 6 × 3 m room with a roof, split at x = 5 by a wall with a door at y ∈ [4, 5.2].
-inline world::World room() {
+inline world::Map room_map() {
   using world::Aabb;
   using world::Occupancy;
   using world::Point;
@@ -30,13 +30,39 @@ inline world::World room() {
   map.setBox(Aabb{Point(4.8, 0, 0), Point(5.2, 4, 3)}, Occupancy::occupied);
   map.setBox(Aabb{Point(4.8, 5.2, 0), Point(5.2, 6, 3)}, Occupancy::occupied);
   map.prune();
+  return map;
+}
+
+/// room_map() for a multirotor of the given sphere radius (safety margin 0.05 m).
+inline world::World room(double vehicle_radius = 0.2, double max_speed = 3.0) {
   world::Vehicle v = world::Vehicle::defaults(world::VehicleKind::multirotor);
-  v.shape = world::Shape::sphere(0.2);
+  v.shape = world::Shape::sphere(vehicle_radius);
   v.safetyMargin = 0.05;
-  v.maxSpeed = 3.0;
-  auto w = world::World::create(std::make_shared<world::Map>(std::move(map)), v);
+  v.maxSpeed = max_speed;
+  auto w = world::World::create(std::make_shared<world::Map>(room_map()), v);
   EXPECT_TRUE(w) << w.error();
   return std::move(*w);
+}
+
+/// What a run left: its result, every event, and the JSONL trace bytes.
+struct Recorded {
+  mission::RunResult result;
+  std::vector<mission::Event> events;
+  std::string jsonl;
+};
+
+inline Recorded record_run(const mission::MissionModel& model, const mission::RunOptions& options) {
+  mission::MissionRun run(model, options);
+  mission::RecordingSink rec;
+  std::ostringstream jsonl;
+  mission::JsonlSink sink(jsonl);
+  run.add_sink(rec);
+  run.add_sink(sink);
+  Recorded out;
+  out.result = run.run();
+  out.events = rec.events();
+  out.jsonl = jsonl.str();
+  return out;
 }
 
 struct Outcome {
@@ -72,15 +98,10 @@ inline Outcome fly_in_room(const std::string& text, FlyOptions o = {}) {
   options.seed = o.seed;
   options.until = 120'000'000;
   options.services = &services;
-  mission::MissionRun run(*loaded.mission, options);
-  mission::RecordingSink rec;
-  std::ostringstream jsonl;
-  mission::JsonlSink sink(jsonl);
-  run.add_sink(rec);
-  run.add_sink(sink);
-  out.result = run.run();
-  out.events = rec.events();
-  out.jsonl = jsonl.str();
+  Recorded rec = record_run(*loaded.mission, options);
+  out.result = rec.result;
+  out.events = std::move(rec.events);
+  out.jsonl = std::move(rec.jsonl);
   for (const FlownSample& s : flight.flown()) out.flown.push_back(s.pose);
   out.lights = flight.lights();
   EXPECT_TRUE(path_free_exact(w.checker(), out.flown, 0.02));

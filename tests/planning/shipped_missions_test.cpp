@@ -13,6 +13,7 @@
 #include "manobra/planning/binding.h"
 #include "manobra/planning/register.h"
 #include "manobra/planning/world_space.h"
+#include "room_fixture.h"
 
 namespace manobra::planning {
 namespace {
@@ -48,15 +49,10 @@ ShippedRun run_shipped(const std::string& mission, const std::string& map,
   mission::RunOptions run_options;  // as `manobra run` by default: 10 ms steps, seed 0
   run_options.until = 600'000'000;
   run_options.services = &services;
-  mission::MissionRun run(*loaded.mission, run_options);
-  mission::RecordingSink rec;
-  std::ostringstream jsonl;
-  mission::JsonlSink sink(jsonl);
-  run.add_sink(rec);
-  run.add_sink(sink);
-  out.result = run.run();
-  out.events = rec.events();
-  out.jsonl = jsonl.str();
+  testing::Recorded rec = testing::record_run(*loaded.mission, run_options);
+  out.result = rec.result;
+  out.events = std::move(rec.events);
+  out.jsonl = std::move(rec.jsonl);
   Path flown;
   for (const FlownSample& s : (*binding)->flight().flown()) flown.push_back(s.pose);
   EXPECT_GT(flown.size(), 1U);

@@ -3,6 +3,7 @@
 
 #include "manobra/planning/plan.h"
 #include "manobra/planning/world_space.h"
+#include "room_fixture.h"
 
 namespace manobra::planning {
 namespace {
@@ -11,21 +12,11 @@ using world::Aabb;
 using world::Occupancy;
 using world::Point;
 
-/// A 10 × 6 × 3 m room, walls all round, split at x = 5 by a wall with a 1.2 m door at y ∈
-/// [4, 5.2].
+/// The planning tests' room (a wall at x = 5 with a 1.2 m door at y ∈ [4, 5.2]) for a sphere
+/// vehicle of the given radius.
 world::World room_with_door(double vehicle_radius) {
-  world::Map map(0.1);
-  map.setBox(Aabb{Point(-0.5, -0.5, -0.5), Point(10.5, 6.5, 3.5)}, Occupancy::occupied);
-  map.setBox(Aabb{Point(0, 0, 0), Point(10, 6, 3)}, Occupancy::free);
-  map.setBox(Aabb{Point(4.8, 0, 0), Point(5.2, 4, 3)}, Occupancy::occupied);
-  map.setBox(Aabb{Point(4.8, 5.2, 0), Point(5.2, 6, 3)}, Occupancy::occupied);
-  map.prune();
-  world::Vehicle v = world::Vehicle::defaults(world::VehicleKind::multirotor);
-  v.shape = world::Shape::sphere(vehicle_radius);
-  v.safetyMargin = 0.05;
-  auto w = world::World::create(std::make_shared<world::Map>(std::move(map)), v);
-  EXPECT_TRUE(w) << w.error();
-  return std::move(*w);
+  return testing::room(vehicle_radius,
+                       world::Vehicle::defaults(world::VehicleKind::multirotor).maxSpeed);
 }
 
 TEST(WorldSpace, PlansThroughTheDoorAndFclAgrees) {
