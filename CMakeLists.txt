@@ -29,6 +29,9 @@ find_package(octomap REQUIRED)
 find_package(fcl REQUIRED)
 find_package(ompl REQUIRED)
 find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+# cairo draws the pictures a run and a benchmark leave behind (PNG and SVG from one drawing)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 include(GNUInstallDirs)
 

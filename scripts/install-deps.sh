@@ -17,8 +17,10 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # batch: a local Slurm cluster for the Slurm test (slurmctld, slurmd, munge)
   slurm-wlm munge
-  # pictures: SVG rendering of mission graphs
-  graphviz
+  # pictures: SVG rendering of mission graphs; cairo draws run pictures and bench plots (PNG, SVG)
+  graphviz libcairo2-dev
+  # bench: OMPL's ompl_benchmark_statistics, the reference for the Planner Arena database schema
+  ompl-demos
 )
 
 missing=()
