@@ -41,7 +41,8 @@ TEST(Collision, SphereInARoomWithAPillar) {
   EXPECT_EQ(n.checks, 3U);
   EXPECT_EQ(n.fastFree, 1U);
   EXPECT_EQ(n.fastCollision, 1U);
-  EXPECT_EQ(n.exact, 1U);
+  EXPECT_EQ(n.voxel, 1U);  // in the field's band, decided by the surface-voxel test
+  EXPECT_EQ(n.exact, 0U);
 }
 
 TEST(Collision, OrientationMatters) {

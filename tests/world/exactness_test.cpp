@@ -41,7 +41,7 @@ Eigen::Quaterniond randomOrientation(std::mt19937_64& rng, bool full) {
 }
 
 struct Tally {
-  int unsafe = 0, fast = 0, band = 0, agreeCollision = 0, safeDisagree = 0;
+  int unsafe = 0, field = 0, voxel = 0, band = 0, agreeCollision = 0, safeDisagree = 0;
 };
 
 void run(const CollisionChecker& c, int poses, std::uint64_t seed, Tally& t) {
@@ -66,7 +66,7 @@ void run(const CollisionChecker& c, int poses, std::uint64_t seed, Tally& t) {
       ++t.band;
       continue;  // decided by FCL itself
     }
-    ++t.fast;
+    ++(n.voxel > 0 ? t.voxel : t.field);
     const Validity truth = c.checkExact(p);
     if (fast == Validity::free && truth == Validity::collision) {
       ++t.unsafe;
@@ -122,12 +122,16 @@ TEST_P(Exactness, FastPathNeverCallsACollisionFree) {
   run(entry.second->checker().forVehicle(v), kPoses / 2, 2000 + static_cast<std::uint64_t>(shape),
       t);
   EXPECT_EQ(t.unsafe, 0);
-  EXPECT_EQ(t.fast + t.band, kPoses);
-  // The property is only meaningful if both paths and both answers occur often.
-  EXPECT_GT(t.fast, kPoses / 4) << "fast answers";
-  EXPECT_GT(t.band, kPoses / 50) << "band answers";
+  EXPECT_EQ(t.field + t.voxel + t.band, kPoses);
+  // The property is only meaningful if every path and both answers occur often.
+  EXPECT_GT(t.field, kPoses / 4) << "field answers";
+  EXPECT_GT(t.voxel, kPoses / 50) << "surface-voxel answers";
   EXPECT_GT(t.agreeCollision, kPoses / 100) << "fast collisions";
-  RecordProperty("fast", t.fast);
+  if (shape != 0) {
+    EXPECT_GT(t.band, kPoses / 200) << "FCL answers";
+  }
+  RecordProperty("field", t.field);
+  RecordProperty("voxel", t.voxel);
   RecordProperty("band", t.band);
   RecordProperty("fast_collision_but_fcl_free", t.safeDisagree);
 }

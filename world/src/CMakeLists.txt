@@ -6,5 +6,6 @@ target_sources(manobra_world PRIVATE
   map.cpp
   octree_reader.cpp
   vehicle.cpp
+  voxels.cpp
   world.cpp)
 target_include_directories(manobra_world PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -15,7 +15,6 @@
 namespace manobra::world {
 namespace {
 
-using detail::kSqrt3;
 using detail::kUnitsPerCell;
 
 struct FclShape {
@@ -63,6 +62,48 @@ Aabb shapeAabb(const Shape& s, const Eigen::Matrix3d& rot, const Point& c) {
   return Aabb{c - e, c + e};
 }
 
+// Positions closer than this (in cells) to the shape's bounding or inscribed sphere go to FCL:
+// the own test and FCL's may round differently there.
+constexpr double kTie = 1e-6;
+// How far beyond the bounding sphere (cells) a segment's band test looks, to advance further.
+constexpr double kSegmentReach = 2.0;
+
+enum class Band { free, collision, undecided };
+
+// Distance from `p` to a dynamic obstacle (0 inside it), in metres.
+double obstacleDistance(const Obstacle& o, const Point& p) {
+  if (o.kind == Obstacle::Kind::sphere) return std::max(0.0, (p - o.center).norm() - o.radius);
+  return ((p - o.center).cwiseAbs() - o.size / 2.0).cwiseMax(0.0).norm();
+}
+
+// The own band test: the exact distance from the position to the nearest occupied point (the
+// map's surface voxels, which carry the unknown-space policy, and the dynamic obstacles as the
+// boxes and spheres they are), against the shape's bounding sphere (nothing that close: free at
+// any orientation) and inscribed sphere (something inside it: collision). `clearCells`
+// receives a lower bound of that distance minus the bounding radius, in cells, when the answer
+// is free (at most `extraCells`).
+Band surfaceTest(const CollisionChecker::Snapshot& s, const Point& p, double outerCells,
+                 double innerCells, double extraCells, double& clearCells) {
+  const detail::Grid& g = s.base->grid;
+  const Eigen::Vector3d f = (p - g.origin) * g.inv;
+  const double outer = outerCells + kTie, inner = innerCells - kTie;
+  const double reach = outer + extraCells;
+  const double stop = inner > 0.0 ? inner * inner : 0.0;
+  double best = detail::nearestSurfaceSq(g, *s.base->field, f, reach, stop);
+  if (best < 0.0) return Band::undecided;
+  for (const auto& e : s.obstacles) {
+    if (best < stop) break;
+    const double d = obstacleDistance(e.obstacle, p) * g.inv;
+    best = std::min(best, d * d);
+  }
+  if (best < stop) return Band::collision;
+  if (best > outer * outer) {
+    clearCells = std::sqrt(std::min(best, reach * reach)) - outer;
+    return Band::free;
+  }
+  return Band::undecided;
+}
+
 Pose interpolate(const Pose& a, const Pose& b, double t) {
   return Pose{a.position + (b.position - a.position) * t, a.orientation.slerp(t, b.orientation)};
 }
@@ -75,9 +116,10 @@ CollisionChecker::CollisionChecker(std::shared_ptr<const Snapshot> snapshot, con
   radius_ = shape_.boundingRadius();
   // Thresholds in field units (1/8 cell) for a position at its cell's centre; a position e
   // cells from the centre shifts both by 8 e (see check()).
-  // Free: the nearest occupied voxel is at least v / 8 - sqrt(3) / 2 - e cells away.
-  freeAt_ = (radius_ * base.grid.inv + kSqrt3 / 2.0) * kUnitsPerCell + 1e-6;
-  // Collision: an occupied voxel centre lies within (v + 1) / 8 + e cells, inside the shape's
+  // Free: the nearest occupied voxel's box is at least v / 8 - e cells away (the field holds
+  // the distance from the cell's centre to it, rounded down; distance is 1-Lipschitz).
+  freeAt_ = radius_ * base.grid.inv * kUnitsPerCell + 1e-6;
+  // Collision: an occupied voxel's box comes within (v + 1) / 8 + e cells, inside the shape's
   // inscribed ball, so the shape contains a point of that voxel.
   hitAt_ = shape_.inscribedRadius() * base.grid.inv * kUnitsPerCell - 1.0 - 1e-6;
   bandStep_ = base.grid.res / 4.0;
@@ -158,6 +200,15 @@ Validity CollisionChecker::check(const Pose& pose, CheckCounters* c) const {
   } else if (v == 0 || v <= hitAt_ - e * kUnitsPerCell) {
     if (c != nullptr) ++c->fastCollision;
     return Validity::collision;
+  } else {
+    const double inv = snap_->base->grid.inv;
+    double clear = 0.0;
+    const Band band = surfaceTest(*snap_, pose.position, radius_ * inv,
+                                  shape_.inscribedRadius() * inv, 0.0, clear);
+    if (band != Band::undecided) {
+      if (c != nullptr) ++c->voxel;
+      return band == Band::free ? Validity::free : Validity::collision;
+    }
   }
   if (c != nullptr) ++c->exact;
   return exactAt(pose);
@@ -201,7 +252,20 @@ SegmentResult CollisionChecker::checkSegment(const Pose& a, const Pose& b, Check
         advance = slack;
         if (c != nullptr) ++c->fastFree;
       } else {
-        exact = true;
+        const double inv = snap_->base->grid.inv;
+        double clear = 0.0;
+        const Band band = surfaceTest(*snap_, p.position, radius_ * inv,
+                                      shape_.inscribedRadius() * inv, kSegmentReach, clear);
+        if (band == Band::collision) {
+          if (c != nullptr) ++c->voxel;
+          return SegmentResult{Validity::collision, lastFree, r.poses};
+        }
+        if (band == Band::free) {
+          if (c != nullptr) ++c->voxel;
+          advance = std::max(bandStep_, clear * resolution());
+        } else {
+          exact = true;
+        }
       }
     }
     if (exact) {
@@ -238,10 +302,11 @@ SegmentResult CollisionChecker::checkSegmentExact(const Pose& a, const Pose& b,
 double CollisionChecker::distance(const Point& p) const {
   const detail::Base& base = *snap_->base;
   int v = 0;
-  if (!fastLookup(p, v))
+  double e = 0.0;
+  if (!fastLookup(p, v, e))
     return base.policy == UnknownSpace::occupied ? 0.0 : base.stats.maxDistance;
   if (v >= base.clampUnits) return base.stats.maxDistance;
-  return std::max(0.0, v * resolution() / kUnitsPerCell - kSqrt3 * resolution());
+  return std::max(0.0, (static_cast<double>(v) / kUnitsPerCell - e) * resolution());
 }
 
 double CollisionChecker::clearance(const Pose& pose) const {

@@ -1,6 +1,7 @@
-// The compact distance field: an exact Euclidean distance transform (Felzenszwalb-Huttenlocher,
-// separable, linear time) of the voxel occupancy, quantised to 1/8 voxel in one byte, truncated,
-// stored in 8x8x8 blocks; uniform blocks (deep in free space or rock) share one copy.
+// The compact distance field: for each cell, the exact Euclidean distance from its centre to the
+// nearest occupied voxel's box (a separable, linear-time transform after Felzenszwalb and
+// Huttenlocher), quantised down to 1/8 voxel in one byte, truncated, stored in 8x8x8 blocks;
+// uniform blocks (deep in free space or rock) share one copy.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -10,7 +11,12 @@
 namespace manobra::world::detail {
 namespace {
 
-// 1-D lower envelope of parabolas over `f` (sites with f < inf), written to `out`.
+// One pass of the box-distance transform along a row, in half-cell units. A site q's cost at
+// cell p is f[q] + H(p - q) with H(0) = 0 and H(d) = (2|d| - 1)^2 otherwise: the squared
+// distance, in half cells, from a cell centre to the nearest face of a voxel |d| cells away. On
+// each side that is the parabola (y - 2q)^2 at y = 2p -+ 1, so one lower envelope of the
+// parabolas centred at 2q (Felzenszwalb-Huttenlocher), evaluated at the odd points, gives
+// out[p] = min(f[p], E(2p - 1), E(2p + 1)) exactly.
 void envelope(const std::int64_t* f, std::int64_t* out, int n, std::int64_t inf, int* v,
               double* z) {
   int k = -1;
@@ -26,9 +32,9 @@ void envelope(const std::int64_t* f, std::int64_t* out, int n, std::int64_t inf,
     double s = 0.0;
     while (true) {
       const int p = v[k];
-      s = (static_cast<double>(f[q] + std::int64_t{q} * q) -
-           static_cast<double>(f[p] + std::int64_t{p} * p)) /
-          (2.0 * (q - p));
+      s = (static_cast<double>(f[q] + 4 * std::int64_t{q} * q) -
+           static_cast<double>(f[p] + 4 * std::int64_t{p} * p)) /
+          (4.0 * (q - p));
       if (s > z[k]) break;
       --k;
     }
@@ -42,10 +48,14 @@ void envelope(const std::int64_t* f, std::int64_t* out, int n, std::int64_t inf,
     return;
   }
   int j = 0;
-  for (int q = 0; q < n; ++q) {
-    while (z[j + 1] < q) ++j;
-    const std::int64_t dq = q - v[j];
-    out[q] = std::min(inf, dq * dq + f[v[j]]);
+  std::int64_t left = inf;  // E(2p - 1)
+  for (int q = 0; q <= n; ++q) {
+    const double y = 2.0 * q - 1.0;
+    while (z[j + 1] < y) ++j;
+    const std::int64_t dy = 2 * std::int64_t{q} - 1 - 2 * std::int64_t{v[j]};
+    const std::int64_t right = std::min(inf, dy * dy + f[v[j]]);  // E(2q - 1)
+    if (q > 0) out[q - 1] = std::min({f[q - 1], left, right});
+    left = right;
   }
 }
 
@@ -76,13 +86,13 @@ void distanceTransform(std::vector<Squared>& d, const Eigen::Vector3i& n, Square
 }
 
 Squared squaredCap(int clampUnits) {
-  const int cells = clampUnits / kUnitsPerCell + 2;
-  return static_cast<Squared>(cells * cells);
+  const int halfCells = 2 * (clampUnits / kUnitsPerCell + 2);
+  return static_cast<Squared>(halfCells * halfCells);
 }
 
 std::uint8_t quantize(Squared sq, int clampUnits) {
   if (sq >= squaredCap(clampUnits)) return static_cast<std::uint8_t>(clampUnits);
-  const double units = std::floor(std::sqrt(static_cast<double>(sq)) * kUnitsPerCell);
+  const double units = std::floor(std::sqrt(static_cast<double>(sq)) * (kUnitsPerCell / 2));
   return static_cast<std::uint8_t>(std::min<double>(units, clampUnits));
 }
 
@@ -118,6 +128,7 @@ std::shared_ptr<const Field> buildField(const Grid& g, std::vector<Squared>& d, 
         field->blocks[bi] = same ? uniform[block[0]] : std::make_shared<const Block>(block);
         field->data[bi] = field->blocks[bi]->data();
       }
+  updateMasks(g, *field, Eigen::Vector3i::Zero(), g.n - Eigen::Vector3i::Ones());
   return field;
 }
 

@@ -47,6 +47,8 @@ std::shared_ptr<const Field> updateField(const Grid& g, const Field& field, Eige
         out->data[bi] = block->data();
         out->blocks[bi] = std::move(block);
       }
+  out->masks.clear();  // surface masks belong to the map's own field only
+  out->surface.clear();
   return out;
 }
 

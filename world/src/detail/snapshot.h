@@ -23,6 +23,9 @@ constexpr int kUnitsPerCell = 8;  // field values are distances in 1/8 of a voxe
 constexpr double kSqrt3 = 1.7320508075688772;
 
 using Block = std::array<std::uint8_t, kBlockCells>;
+/// Surface voxels of a block: occupied cells with a free (or outside the grid) face neighbour,
+/// one 64-bit word per z layer, bit x + 8 y.
+using Mask = std::array<std::uint64_t, kBlockSide>;
 
 /// Cells of the field: the map's voxel-aligned bounds plus one cell of padding on every side.
 struct Grid {
@@ -49,6 +52,10 @@ struct Grid {
 struct Field {
   std::vector<std::shared_ptr<const Block>> blocks;
   std::vector<const std::uint8_t*> data;  // blocks[i]->data(), for the hot path
+  // Surface voxels, for the map's own field only (Base::field; empty in snapshots with
+  // obstacles, which are tested as the primitives they are).
+  std::vector<std::shared_ptr<const Mask>> masks;  // null: no surface voxel in the block
+  std::vector<const std::uint64_t*> surface;       // masks[i]->data() or a shared zero mask
   std::uint8_t at(const Grid& g, int x, int y, int z) const {
     return data[static_cast<std::size_t>(g.blockIndex(
         x >> kBlockBits, y >> kBlockBits, z >> kBlockBits))][Grid::cellInBlock(x, y, z)];
@@ -85,8 +92,9 @@ struct CollisionChecker::Snapshot {
 
 namespace manobra::world::detail {
 
-/// Squared distances in cells^2, truncated: the transform only needs to be exact below the cap
-/// (capping every pass at C gives min(true distance^2, C)), so 16 bits are enough.
+/// Squared distances from cell centres to the nearest occupied box, in half cells squared,
+/// truncated: the transform only needs to be exact below the cap (capping every pass at C gives
+/// min(true distance^2, C)), so 16 bits are enough.
 using Squared = std::uint16_t;
 /// The cap for a field saturating at `clampUnits`.
 Squared squaredCap(int clampUnits);
@@ -102,11 +110,24 @@ template <class Occ>
 std::shared_ptr<const Field> updateField(const Grid& g, const Field& field, Eigen::Vector3i lo,
                                          Eigen::Vector3i hi, int clampUnits, const Occ& occupied);
 
-/// Truncated squared-distance transform (cells^2) of a box of cells, in place: input 0 for
-/// occupied and `inf` (the cap) for free, x fastest; output min(distance^2, inf).
+/// Truncated squared box-distance transform (half cells^2) of a box of cells, in place: input 0
+/// for occupied and `inf` (the cap) for free, x fastest; output min(distance^2, inf), the
+/// distance being from each cell's centre to the nearest occupied cell's box.
 void distanceTransform(std::vector<Squared>& d, const Eigen::Vector3i& n, Squared inf);
 
-/// Field value of a squared distance in cells.
+/// Recomputes the surface masks of every block overlapping the cell box [lo, hi] from the
+/// field's current values (all blocks when the box covers the grid).
+void updateMasks(const Grid& g, Field& field, const Eigen::Vector3i& lo, const Eigen::Vector3i& hi);
+
+/// Squared distance (cells^2) from `f` (a position in cell units from the grid's origin) to the
+/// nearest surface voxel box within `reach` cells; +infinity when there is none. Returns early
+/// with a value below `stopBelow` as soon as one is found; -1 when the window is too large to
+/// enumerate (the caller must then ask FCL). Exact over the surface voxels: for
+/// a position outside every occupied voxel, the nearest occupied point lies on a surface face.
+double nearestSurfaceSq(const Grid& g, const Field& field, const Eigen::Vector3d& f, double reach,
+                        double stopBelow);
+
+/// Field value (1/8 cell, rounded down) of a squared distance in half cells.
 std::uint8_t quantize(Squared sq, int clampUnits);
 
 /// Cells whose voxel touches the obstacle, as an inclusive box (may be empty: lo > hi).

@@ -27,6 +27,7 @@ struct CheckCounters {
   std::uint64_t fastFree = 0;       ///< answered free by the distance field
   std::uint64_t fastCollision = 0;  ///< answered in collision by the distance field
   std::uint64_t exact = 0;          ///< sent to FCL
+  std::uint64_t voxel = 0;          ///< answered by the own shape-vs-surface-voxel test
 };
 
 struct SegmentResult {
