@@ -86,6 +86,7 @@ void checks(benchmark::State& state, Case* c, bool fast, bool fieldOnly) {
   state.counters["free%"] =
       100.0 * static_cast<double>(freeCount) / static_cast<double>(state.iterations());
   state.counters["fcl%"] = 100.0 * static_cast<double>(n.exact) / static_cast<double>(n.checks);
+  state.counters["voxel%"] = 100.0 * static_cast<double>(n.voxel) / static_cast<double>(n.checks);
 }
 
 void segments(benchmark::State& state, Case* c, bool fast) {

@@ -145,6 +145,46 @@ TEST(Collision, DistanceIsALowerBound) {
   EXPECT_NEAR(hit.distance, 1.8, 1e-9);
 }
 
+TEST(Collision, FieldHoldsTheDistanceToTheNearestVoxelBox) {
+  // Scattered voxels in free space: at every cell centre the field's distance is the exact
+  // distance to the nearest occupied voxel's box, rounded down to 1/8 voxel.
+  const double res = 0.1;
+  Map m(res);
+  m.setBox(Aabb{Point(0, 0, 0), Point(1.6, 1.6, 1.6)}, Occupancy::free);
+  std::vector<Eigen::Vector3i> occupied;
+  std::uint64_t state = 7;
+  for (int i = 0; i < 25; ++i) {
+    Eigen::Vector3i k;
+    for (int a = 0; a < 3; ++a) {
+      state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+      k[a] = static_cast<int>((state >> 33) % 16);
+    }
+    occupied.push_back(k);
+    m.setVoxel((k.cast<double>().array() + 0.5) * res, Occupancy::occupied);
+  }
+  const World world = make(std::move(m), sphere(0.2, UnknownSpace::free));
+  const CollisionChecker c = world.checker();
+  int compared = 0;
+  for (int z = 0; z < 16; ++z)
+    for (int y = 0; y < 16; ++y)
+      for (int x = 0; x < 16; ++x) {
+        const Eigen::Vector3d p = (Eigen::Vector3d(x, y, z).array() + 0.5) * res;
+        double truth = INFINITY;
+        for (const auto& k : occupied) {
+          const Eigen::Vector3d gap =
+              ((p - (k.cast<double>().array() + 0.5).matrix() * res).cwiseAbs().array() - res / 2)
+                  .max(0.0);
+          truth = std::min(truth, gap.norm());
+        }
+        if (truth > c.fieldStats().maxDistance - res) continue;
+        const double d = c.distance(Point(p));
+        EXPECT_LE(d, truth + 1e-9) << p.transpose();
+        EXPECT_GT(d, truth - res / 8 - 1e-9) << p.transpose();
+        ++compared;
+      }
+  EXPECT_GT(compared, 3000);
+}
+
 TEST(Collision, FieldStatsAreReported) {
   const World world = make(test::roomMap(), sphere(0.3));
   const FieldStats s = world.checker().fieldStats();

@@ -125,7 +125,7 @@ TEST_P(Exactness, FastPathNeverCallsACollisionFree) {
   EXPECT_EQ(t.field + t.voxel + t.band, kPoses);
   // The property is only meaningful if every path and both answers occur often.
   EXPECT_GT(t.field, kPoses / 4) << "field answers";
-  EXPECT_GT(t.voxel, kPoses / 50) << "surface-voxel answers";
+  EXPECT_GT(t.voxel, kPoses / 200) << "surface-voxel answers";
   EXPECT_GT(t.agreeCollision, kPoses / 100) << "fast collisions";
   if (shape != 0) {
     EXPECT_GT(t.band, kPoses / 200) << "FCL answers";

@@ -65,10 +65,39 @@ Aabb shapeAabb(const Shape& s, const Eigen::Matrix3d& rot, const Point& c) {
 // Positions closer than this (in cells) to the shape's bounding or inscribed sphere go to FCL:
 // the own test and FCL's may round differently there.
 constexpr double kTie = 1e-6;
+// The farthest a position lies from its cell's centre, in field units.
+constexpr double kHalfDiagonalUnits = 1.7320508075688772 / 2.0 * kUnitsPerCell;
 // How far beyond the bounding sphere (cells) a segment's band test looks, to advance further.
 constexpr double kSegmentReach = 2.0;
 
 enum class Band { free, collision, undecided };
+
+// Bounds of the distance (cells) from the position f (cells from the grid's origin) to the
+// nearest occupied voxel box, from the field at the eight cell centres around it: the distance
+// is 1-Lipschitz, so each centre q bounds it by D(q) -+ |f - q| (D(q) in [v / 8, (v + 1) / 8),
+// no upper bound where v saturates). The centre on the far side from an obstacle often bounds
+// it much better than the position's own cell.
+struct Bounds {
+  double lower = 0.0, upper = INFINITY;
+};
+Bounds stencilBounds(const detail::Grid& g, const detail::Field& field, int clampUnits, double fx,
+                     double fy, double fz) {
+  Bounds b;
+  const int x0 = static_cast<int>(std::floor(fx - 0.5));
+  const int y0 = static_cast<int>(std::floor(fy - 0.5));
+  const int z0 = static_cast<int>(std::floor(fz - 0.5));
+  for (int k = 0; k < 8; ++k) {
+    const int x = x0 + (k & 1), y = y0 + ((k >> 1) & 1), z = z0 + (k >> 2);
+    if (x < 0 || y < 0 || z < 0 || x >= g.n.x() || y >= g.n.y() || z >= g.n.z()) continue;
+    const int v = field.at(g, x, y, z);
+    const double dx = fx - x - 0.5, dy = fy - y - 0.5, dz = fz - z - 0.5;
+    const double off = std::sqrt(dx * dx + dy * dy + dz * dz);
+    b.lower = std::max(b.lower, static_cast<double>(v) / kUnitsPerCell - off);
+    if (v < clampUnits)
+      b.upper = std::min(b.upper, static_cast<double>(v + 1) / kUnitsPerCell + off);
+  }
+  return b;
+}
 
 // Distance from `p` to a dynamic obstacle (0 inside it), in metres.
 double obstacleDistance(const Obstacle& o, const Point& p) {
@@ -89,7 +118,7 @@ Band surfaceTest(const CollisionChecker::Snapshot& s, const Point& p, double out
   const double outer = outerCells + kTie, inner = innerCells - kTie;
   const double reach = outer + extraCells;
   const double stop = inner > 0.0 ? inner * inner : 0.0;
-  double best = detail::nearestSurfaceSq(g, *s.base->field, f, reach, stop);
+  double best = detail::nearestSurfaceSq(g, s.base->surface.data(), f, reach, stop);
   if (best < 0.0) return Band::undecided;
   for (const auto& e : s.obstacles) {
     if (best < stop) break;
@@ -187,28 +216,55 @@ Validity CollisionChecker::exactAt(const Pose& pose) const {
 
 Validity CollisionChecker::check(const Pose& pose, CheckCounters* c) const {
   if (c != nullptr) ++c->checks;
-  int v = 0;
-  double e = 0.0;
-  if (!fastLookup(pose.position, v, e)) {
-    if (snap_->base->policy == UnknownSpace::occupied || !pose.position.allFinite()) {
+  const detail::Grid& g = snap_->base->grid;
+  const detail::Field& field = *snap_->field;
+  const Point& p = pose.position;
+  const double fx = (p.x() - g.origin.x()) * g.inv;
+  const double fy = (p.y() - g.origin.y()) * g.inv;
+  const double fz = (p.z() - g.origin.z()) * g.inv;
+  if (!(fx >= 0.0 && fy >= 0.0 && fz >= 0.0 && fx < g.n.x() && fy < g.n.y() && fz < g.n.z())) {
+    if (snap_->base->policy == UnknownSpace::occupied || !p.allFinite()) {
       if (c != nullptr) ++c->fastCollision;
       return Validity::collision;
     }
-  } else if (v > freeAt_ + e * kUnitsPerCell) {
+    if (c != nullptr) ++c->exact;
+    return exactAt(pose);
+  }
+  const int x = static_cast<int>(fx), y = static_cast<int>(fy), z = static_cast<int>(fz);
+  const auto bi = static_cast<std::size_t>(
+      g.blockIndex(x >> detail::kBlockBits, y >> detail::kBlockBits, z >> detail::kBlockBits));
+  // Every cell of the block is far enough, wherever the position lies in its cell: no need to
+  // touch the block's own bytes (the per-block minima stay in cache).
+  if (field.low[bi] > freeAt_ + kHalfDiagonalUnits) {
     if (c != nullptr) ++c->fastFree;
     return Validity::free;
-  } else if (v == 0 || v <= hitAt_ - e * kUnitsPerCell) {
+  }
+  const int v = field.data[bi][detail::Grid::cellInBlock(x, y, z)];
+  const double dx = fx - x - 0.5, dy = fy - y - 0.5, dz = fz - z - 0.5;
+  const double e = std::sqrt(dx * dx + dy * dy + dz * dz);  // |p - cell centre| in cells
+  if (v > freeAt_ + e * kUnitsPerCell) {
+    if (c != nullptr) ++c->fastFree;
+    return Validity::free;
+  }
+  if (v == 0 || v <= hitAt_ - e * kUnitsPerCell) {
     if (c != nullptr) ++c->fastCollision;
     return Validity::collision;
-  } else {
-    const double inv = snap_->base->grid.inv;
-    double clear = 0.0;
-    const Band band = surfaceTest(*snap_, pose.position, radius_ * inv,
-                                  shape_.inscribedRadius() * inv, 0.0, clear);
-    if (band != Band::undecided) {
-      if (c != nullptr) ++c->voxel;
-      return band == Band::free ? Validity::free : Validity::collision;
-    }
+  }
+  const double outer = radius_ * g.inv, inner = shape_.inscribedRadius() * g.inv;
+  const Bounds near = stencilBounds(g, field, snap_->base->clampUnits, fx, fy, fz);
+  if (near.lower > outer + kTie) {
+    if (c != nullptr) ++c->fastFree;
+    return Validity::free;
+  }
+  if (near.upper < inner - kTie) {
+    if (c != nullptr) ++c->fastCollision;
+    return Validity::collision;
+  }
+  double clear = 0.0;
+  const Band band = surfaceTest(*snap_, p, outer, inner, 0.0, clear);
+  if (band != Band::undecided) {
+    if (c != nullptr) ++c->voxel;
+    return band == Band::free ? Validity::free : Validity::collision;
   }
   if (c != nullptr) ++c->exact;
   return exactAt(pose);
@@ -248,14 +304,25 @@ SegmentResult CollisionChecker::checkSegment(const Pose& a, const Pose& b, Check
     } else {
       // Slack: how far every point of the shape may move and stay clear of obstacles.
       const double slack = (v - freeAt_ - e * kUnitsPerCell) * unit;
+      const detail::Grid& g = snap_->base->grid;
+      const double outer = radius_ * g.inv, inner = shape_.inscribedRadius() * g.inv;
+      const Eigen::Vector3d f = (p.position - g.origin) * g.inv;
+      Bounds near;
+      if (!(slack > 0.0 && slack >= bandStep_))
+        near = stencilBounds(g, *snap_->field, snap_->base->clampUnits, f.x(), f.y(), f.z());
+      const double nearSlack = (near.lower - outer - kTie) * g.res;
       if (slack > 0.0 && slack >= bandStep_) {
         advance = slack;
         if (c != nullptr) ++c->fastFree;
+      } else if (nearSlack >= bandStep_) {
+        advance = nearSlack;
+        if (c != nullptr) ++c->fastFree;
+      } else if (near.upper < inner - kTie) {
+        if (c != nullptr) ++c->fastCollision;
+        return SegmentResult{Validity::collision, lastFree, r.poses};
       } else {
-        const double inv = snap_->base->grid.inv;
         double clear = 0.0;
-        const Band band = surfaceTest(*snap_, p.position, radius_ * inv,
-                                      shape_.inscribedRadius() * inv, kSegmentReach, clear);
+        const Band band = surfaceTest(*snap_, p.position, outer, inner, kSegmentReach, clear);
         if (band == Band::collision) {
           if (c != nullptr) ++c->voxel;
           return SegmentResult{Validity::collision, lastFree, r.poses};

@@ -11,17 +11,14 @@
 namespace manobra::world::detail {
 namespace {
 
-const Mask kNoSurface{};
-
-std::shared_ptr<const Mask> blockMask(const Grid& g, const Field& f, int bx, int by, int bz) {
+// Writes the surface bits of block (bx, by, bz) into its eight layer words at `out`.
+void blockMask(const Grid& g, const Field& f, int bx, int by, int bz, std::uint64_t* out) {
   const std::uint8_t* d = f.data[static_cast<std::size_t>(g.blockIndex(bx, by, bz))];
-  if (std::find(d, d + kBlockCells, std::uint8_t{0}) == d + kBlockCells) return nullptr;
+  if (std::find(d, d + kBlockCells, std::uint8_t{0}) == d + kBlockCells) return;
   const auto freeAt = [&](int x, int y, int z) {
     if (x < 0 || y < 0 || z < 0 || x >= g.n.x() || y >= g.n.y() || z >= g.n.z()) return true;
     return f.at(g, x, y, z) != 0;
   };
-  Mask m{};
-  bool any = false;
   for (int lz = 0; lz < kBlockSide; ++lz)
     for (int ly = 0; ly < kBlockSide; ++ly)
       for (int lx = 0; lx < kBlockSide; ++lx) {
@@ -29,12 +26,9 @@ std::shared_ptr<const Mask> blockMask(const Grid& g, const Field& f, int bx, int
         if (x >= g.n.x() || y >= g.n.y() || z >= g.n.z()) continue;  // past the grid's end
         if (d[Grid::cellInBlock(lx, ly, lz)] != 0) continue;
         if (freeAt(x - 1, y, z) || freeAt(x + 1, y, z) || freeAt(x, y - 1, z) ||
-            freeAt(x, y + 1, z) || freeAt(x, y, z - 1) || freeAt(x, y, z + 1)) {
-          m[static_cast<std::size_t>(lz)] |= std::uint64_t{1} << (lx + kBlockSide * ly);
-          any = true;
-        }
+            freeAt(x, y + 1, z) || freeAt(x, y, z - 1) || freeAt(x, y, z + 1))
+          out[lz] |= std::uint64_t{1} << (lx + kBlockSide * ly);
       }
-  return any ? std::make_shared<const Mask>(m) : nullptr;
 }
 
 // Bits of the cells [a, b] (block-local, inclusive) of one row, and of rows [a, b] of a layer.
@@ -50,39 +44,29 @@ std::uint64_t layerBits(int xa, int xb, int ya, int yb) {
 
 }  // namespace
 
-void updateMasks(const Grid& g, Field& field, const Eigen::Vector3i& lo,
-                 const Eigen::Vector3i& hi) {
-  const auto blocks = field.data.size();
-  if (field.masks.size() != blocks) {
-    field.masks.assign(blocks, nullptr);
-    field.surface.assign(blocks, kNoSurface.data());
-  }
-  Eigen::Vector3i blo, bhi;
-  for (int a = 0; a < 3; ++a) {
-    blo[a] = std::max(lo[a], 0) >> kBlockBits;
-    bhi[a] = std::min(std::min(hi[a], g.n[a] - 1) >> kBlockBits, g.nb[a] - 1);
-  }
-  for (int bz = blo.z(); bz <= bhi.z(); ++bz)
-    for (int by = blo.y(); by <= bhi.y(); ++by)
-      for (int bx = blo.x(); bx <= bhi.x(); ++bx) {
-        const auto bi = static_cast<std::size_t>(g.blockIndex(bx, by, bz));
-        field.masks[bi] = blockMask(g, field, bx, by, bz);
-        field.surface[bi] = field.masks[bi] ? field.masks[bi]->data() : kNoSurface.data();
-      }
+std::vector<std::uint64_t> surfaceMasks(const Grid& g, const Field& field) {
+  std::vector<std::uint64_t> out(field.data.size() * kBlockSide, 0);
+  for (int bz = 0; bz < g.nb.z(); ++bz)
+    for (int by = 0; by < g.nb.y(); ++by)
+      for (int bx = 0; bx < g.nb.x(); ++bx)
+        blockMask(g, field, bx, by, bz,
+                  out.data() + static_cast<std::size_t>(g.blockIndex(bx, by, bz)) * kBlockSide);
+  return out;
 }
 
-double nearestSurfaceSq(const Grid& g, const Field& field, const Eigen::Vector3d& f, double reach,
-                        double stopBelow) {
+double nearestSurfaceSq(const Grid& g, const std::uint64_t* surface, const Eigen::Vector3d& f,
+                        double reach, double stopBelow) {
   constexpr int kMaxSpan = 160;
   std::array<int, 3> lo{}, hi{};
   for (int a = 0; a < 3; ++a) {
     const auto s = static_cast<std::size_t>(a);
-    lo[s] = std::max(0, static_cast<int>(std::floor(f[a] - reach)) - 1);
+    // Cell c's box [c, c + 1] comes within `reach` of f[a] along the axis for c in [lo, hi].
+    lo[s] = std::max(0, static_cast<int>(std::ceil(f[a] - reach)) - 1);
     hi[s] = std::min(g.n[a] - 1, static_cast<int>(std::floor(f[a] + reach)));
     if (lo[s] > hi[s]) return std::numeric_limits<double>::infinity();
     if (hi[s] - lo[s] >= kMaxSpan) return -1.0;  // too large to enumerate: the caller asks FCL
   }
-  // Squared distance along each axis from f to the cells of the window.
+  // Squared distance along each axis from f to the cells of the window (falls, then rises).
   std::array<std::array<double, kMaxSpan>, 3> axis;  // only [0, hi - lo] is written and read
   for (std::size_t a = 0; a < 3; ++a)
     for (int c = lo[a]; c <= hi[a]; ++c) {
@@ -90,21 +74,35 @@ double nearestSurfaceSq(const Grid& g, const Field& field, const Eigen::Vector3d
           std::max({0.0, c - f[static_cast<int>(a)], f[static_cast<int>(a)] - c - 1});
       axis[a][static_cast<std::size_t>(c - lo[a])] = gap * gap;
     }
+  // The cells [a, b] of an axis within `room` (squared) of f along it.
+  const auto range = [&](std::size_t a, double room, int& from, int& to) {
+    from = lo[a];
+    to = hi[a];
+    while (from <= to && axis[a][static_cast<std::size_t>(from - lo[a])] > room) ++from;
+    while (to >= from && axis[a][static_cast<std::size_t>(to - lo[a])] > room) --to;
+    return from <= to;
+  };
   double best = std::numeric_limits<double>::infinity();
   const double reachSq = reach * reach;
-  for (int z = lo[2]; z <= hi[2]; ++z) {
+  // Layers from the position's own outwards, so that a collision is usually found early.
+  const int zc = std::clamp(static_cast<int>(std::floor(f.z())), lo[2], hi[2]);
+  for (int k = 0; k <= 2 * (hi[2] - lo[2]) + 1; ++k) {
+    const int z = (k & 1) != 0 ? zc + (k + 1) / 2 : zc - k / 2;
+    if (z < lo[2] || z > hi[2]) continue;
     const double dz = axis[2][static_cast<std::size_t>(z - lo[2])];
-    if (dz > reachSq || dz >= best) continue;
+    const double room = std::min(reachSq, best) - dz;
+    int y0 = 0, y1 = 0, x0 = 0, x1 = 0;
+    if (room < 0.0 || !range(1, room, y0, y1) || !range(0, room, x0, x1)) continue;
     const int bz = z >> kBlockBits, lz = z & (kBlockSide - 1);
-    for (int by = lo[1] >> kBlockBits; by <= hi[1] >> kBlockBits; ++by) {
-      const int ya = std::max(lo[1] - by * kBlockSide, 0);
-      const int yb = std::min(hi[1] - by * kBlockSide, kBlockSide - 1);
-      for (int bx = lo[0] >> kBlockBits; bx <= hi[0] >> kBlockBits; ++bx) {
-        const int xa = std::max(lo[0] - bx * kBlockSide, 0);
-        const int xb = std::min(hi[0] - bx * kBlockSide, kBlockSide - 1);
-        std::uint64_t w = field.surface[static_cast<std::size_t>(g.blockIndex(bx, by, bz))]
-                                       [static_cast<std::size_t>(lz)];
+    for (int by = y0 >> kBlockBits; by <= y1 >> kBlockBits; ++by) {
+      const int ya = std::max(y0 - by * kBlockSide, 0);
+      const int yb = std::min(y1 - by * kBlockSide, kBlockSide - 1);
+      for (int bx = x0 >> kBlockBits; bx <= x1 >> kBlockBits; ++bx) {
+        std::uint64_t w = surface[static_cast<std::size_t>(g.blockIndex(bx, by, bz)) * kBlockSide +
+                                  static_cast<std::size_t>(lz)];
         if (w == 0) continue;
+        const int xa = std::max(x0 - bx * kBlockSide, 0);
+        const int xb = std::min(x1 - bx * kBlockSide, kBlockSide - 1);
         w &= layerBits(xa, xb, ya, yb);
         while (w != 0) {
           const int bit = std::countr_zero(w);

@@ -172,6 +172,7 @@ tl::expected<World, std::string> World::create(std::shared_ptr<const Map> map,
   }
   base->field = detail::buildField(g, occupied, base->clampUnits, base->uniform);
   occupied = {};
+  base->surface = detail::surfaceMasks(g, *base->field);
 
   base->tree = tree;
   auto fclTree = std::make_shared<fcl::OcTreed>(std::shared_ptr<const octomap::OcTree>(tree));
@@ -186,7 +187,8 @@ tl::expected<World, std::string> World::create(std::shared_ptr<const Map> map,
   std::sort(seen.begin(), seen.end());
   st.uniqueBlocks =
       static_cast<std::uint64_t>(std::unique(seen.begin(), seen.end()) - seen.begin());
-  st.fieldBytes = st.uniqueBlocks * sizeof(detail::Block) + st.blocks * (sizeof(void*) * 3);
+  st.fieldBytes = st.uniqueBlocks * sizeof(detail::Block) + st.blocks * (sizeof(void*) * 3 + 1) +
+                  base->surface.size() * sizeof(std::uint64_t);
   st.treeBytes = tree->memoryUsage();
   st.maxDistance = base->clampUnits * g.res / detail::kUnitsPerCell;
   st.buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -45,10 +45,9 @@ std::shared_ptr<const Field> updateField(const Grid& g, const Field& field, Eige
                   quantize(d[w], clampUnits);
             }
         out->data[bi] = block->data();
+        out->low[bi] = *std::min_element(block->begin(), block->end());
         out->blocks[bi] = std::move(block);
       }
-  out->masks.clear();  // surface masks belong to the map's own field only
-  out->surface.clear();
   return out;
 }
 

@@ -23,9 +23,6 @@ constexpr int kUnitsPerCell = 8;  // field values are distances in 1/8 of a voxe
 constexpr double kSqrt3 = 1.7320508075688772;
 
 using Block = std::array<std::uint8_t, kBlockCells>;
-/// Surface voxels of a block: occupied cells with a free (or outside the grid) face neighbour,
-/// one 64-bit word per z layer, bit x + 8 y.
-using Mask = std::array<std::uint64_t, kBlockSide>;
 
 /// Cells of the field: the map's voxel-aligned bounds plus one cell of padding on every side.
 struct Grid {
@@ -52,10 +49,7 @@ struct Grid {
 struct Field {
   std::vector<std::shared_ptr<const Block>> blocks;
   std::vector<const std::uint8_t*> data;  // blocks[i]->data(), for the hot path
-  // Surface voxels, for the map's own field only (Base::field; empty in snapshots with
-  // obstacles, which are tested as the primitives they are).
-  std::vector<std::shared_ptr<const Mask>> masks;  // null: no surface voxel in the block
-  std::vector<const std::uint64_t*> surface;       // masks[i]->data() or a shared zero mask
+  std::vector<std::uint8_t> low;          // per block, its smallest value
   std::uint8_t at(const Grid& g, int x, int y, int z) const {
     return data[static_cast<std::size_t>(g.blockIndex(
         x >> kBlockBits, y >> kBlockBits, z >> kBlockBits))][Grid::cellInBlock(x, y, z)];
@@ -69,7 +63,11 @@ struct Base {
   int clampUnits = 255;                         // field values saturate here
   std::shared_ptr<const octomap::OcTree> tree;  // occupied leaves only, unknown filled per policy
   std::shared_ptr<fcl::CollisionObjectd> treeObject;
-  std::shared_ptr<const Field> field;                 // the map alone
+  std::shared_ptr<const Field> field;  // the map alone
+  // Surface voxels of the map alone (occupied cells with a free or outside-the-grid face
+  // neighbour): eight words per block, one per z layer, bit x + 8 y. Dynamic obstacles are not
+  // in it: the band test takes them as the boxes and spheres they are.
+  std::vector<std::uint64_t> surface;
   std::vector<std::shared_ptr<const Block>> uniform;  // one shared block per value
   FieldStats stats;
 };
@@ -115,17 +113,16 @@ std::shared_ptr<const Field> updateField(const Grid& g, const Field& field, Eige
 /// distance being from each cell's centre to the nearest occupied cell's box.
 void distanceTransform(std::vector<Squared>& d, const Eigen::Vector3i& n, Squared inf);
 
-/// Recomputes the surface masks of every block overlapping the cell box [lo, hi] from the
-/// field's current values (all blocks when the box covers the grid).
-void updateMasks(const Grid& g, Field& field, const Eigen::Vector3i& lo, const Eigen::Vector3i& hi);
+/// The surface masks (Base::surface) of a field.
+std::vector<std::uint64_t> surfaceMasks(const Grid& g, const Field& field);
 
 /// Squared distance (cells^2) from `f` (a position in cell units from the grid's origin) to the
 /// nearest surface voxel box within `reach` cells; +infinity when there is none. Returns early
 /// with a value below `stopBelow` as soon as one is found; -1 when the window is too large to
 /// enumerate (the caller must then ask FCL). Exact over the surface voxels: for
 /// a position outside every occupied voxel, the nearest occupied point lies on a surface face.
-double nearestSurfaceSq(const Grid& g, const Field& field, const Eigen::Vector3d& f, double reach,
-                        double stopBelow);
+double nearestSurfaceSq(const Grid& g, const std::uint64_t* surface, const Eigen::Vector3d& f,
+                        double reach, double stopBelow);
 
 /// Field value (1/8 cell, rounded down) of a squared distance in half cells.
 std::uint8_t quantize(Squared sq, int clampUnits);

@@ -56,7 +56,7 @@ struct FieldStats {
   Eigen::Vector3i cells = Eigen::Vector3i::Zero();
   std::uint64_t blocks = 0;        ///< 8x8x8 blocks in the grid
   std::uint64_t uniqueBlocks = 0;  ///< blocks with their own storage (uniform ones are shared)
-  std::uint64_t fieldBytes = 0;    ///< bytes of distance storage
+  std::uint64_t fieldBytes = 0;    ///< bytes of the field (distances, block tables, surface masks)
   std::uint64_t treeBytes = 0;     ///< bytes of the FCL-side octree (OctoMap's estimate)
   double maxDistance = 0.0;        ///< distances beyond this read as this
   double buildSeconds = 0.0;
