@@ -25,6 +25,7 @@ struct Case {
   std::shared_ptr<mw::World> world;
   std::vector<mw::Pose> poses;
   std::vector<mw::Pose> fieldPoses;  // the poses the distance field decides alone
+  std::vector<mw::Pose> voxelPoses;  // the poses the surface-voxel test decides
   std::vector<std::pair<mw::Pose, mw::Pose>> segments;
 };
 
@@ -56,9 +57,11 @@ Case& prepare(Case& c) {
   for (const auto& p : c.poses) {
     mw::CheckCounters n;
     checker.check(p, &n);
-    if (n.exact == 0) c.fieldPoses.push_back(p);
+    if (n.exact == 0 && n.voxel == 0) c.fieldPoses.push_back(p);
+    if (n.voxel > 0) c.voxelPoses.push_back(p);
   }
-  while (c.fieldPoses.size() & (c.fieldPoses.size() - 1)) c.fieldPoses.pop_back();  // power of 2
+  for (auto* v : {&c.fieldPoses, &c.voxelPoses})
+    while (v->size() & (v->size() - 1)) v->pop_back();  // a power of 2
   // Short motions (planner edges up to 2 m) starting from free poses.
   while (c.segments.size() < 512) {
     const mw::Pose a = draw();
@@ -70,9 +73,17 @@ Case& prepare(Case& c) {
   return c;
 }
 
-void checks(benchmark::State& state, Case* c, bool fast, bool fieldOnly) {
+enum class Subset { uniform, field, voxel };
+
+void checks(benchmark::State& state, Case* c, bool fast, Subset subset) {
   prepare(*c);
-  const std::vector<mw::Pose>& poses = fieldOnly ? c->fieldPoses : c->poses;
+  const std::vector<mw::Pose>& poses = subset == Subset::field   ? c->fieldPoses
+                                       : subset == Subset::voxel ? c->voxelPoses
+                                                                 : c->poses;
+  if (poses.empty()) {
+    state.SkipWithError("no such poses");
+    return;
+  }
   const mw::CollisionChecker checker = c->world->checker();
   mw::CheckCounters n;
   std::size_t i = 0, freeCount = 0;
@@ -171,18 +182,21 @@ int main(int argc, char** argv) {
   const fs::path root = MANOBRA_SOURCE_DIR;
   for (const char* shared : {"geb079", "mbzirc_challenge3"}) {
     const fs::path p = root / ".." / "shared" / "maps" / (std::string(shared) + ".bt");
-    if (fs::exists(p)) cases.push_back(Case{shared, p, {}, {}, {}, {}, {}});
+    if (fs::exists(p)) cases.push_back(Case{shared, p, {}, {}, {}, {}, {}, {}});
   }
   for (const char* kind : {"tunnel", "warehouse", "forest", "urban", "cave", "maze"})
-    cases.push_back(Case{kind, root / "maps" / (std::string(kind) + ".bt"), {}, {}, {}, {}, {}});
+    cases.push_back(
+        Case{kind, root / "maps" / (std::string(kind) + ".bt"), {}, {}, {}, {}, {}, {}});
   cases.reserve(cases.size());
   for (auto& c : cases) {
-    benchmark::RegisterBenchmark(("check/fast/" + c.name).c_str(), checks, &c, true, false);
-    benchmark::RegisterBenchmark(("check/fcl/" + c.name).c_str(), checks, &c, false, false);
-    benchmark::RegisterBenchmark(("check/field_decided/fast/" + c.name).c_str(), checks, &c, true,
-                                 true);
-    benchmark::RegisterBenchmark(("check/field_decided/fcl/" + c.name).c_str(), checks, &c, false,
-                                 true);
+    for (const auto& [subset, label] :
+         {std::pair{Subset::uniform, ""}, std::pair{Subset::field, "field_decided/"},
+          std::pair{Subset::voxel, "voxel_decided/"}}) {
+      benchmark::RegisterBenchmark(("check/" + std::string(label) + "fast/" + c.name).c_str(),
+                                   checks, &c, true, subset);
+      benchmark::RegisterBenchmark(("check/" + std::string(label) + "fcl/" + c.name).c_str(),
+                                   checks, &c, false, subset);
+    }
     benchmark::RegisterBenchmark(("segment/fast/" + c.name).c_str(), segments, &c, true);
     benchmark::RegisterBenchmark(("segment/fcl/" + c.name).c_str(), segments, &c, false);
     benchmark::RegisterBenchmark(("update/box/" + c.name).c_str(), update, &c);

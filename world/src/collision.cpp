@@ -233,9 +233,9 @@ Validity CollisionChecker::check(const Pose& pose, CheckCounters* c) const {
   const int x = static_cast<int>(fx), y = static_cast<int>(fy), z = static_cast<int>(fz);
   const auto bi = static_cast<std::size_t>(
       g.blockIndex(x >> detail::kBlockBits, y >> detail::kBlockBits, z >> detail::kBlockBits));
-  // Every cell of the block is far enough, wherever the position lies in its cell: no need to
-  // touch the block's own bytes (the per-block minima stay in cache).
-  if (field.low[bi] > freeAt_ + kHalfDiagonalUnits) {
+  // Every cell of the block's quarter is far enough, wherever the position lies in its cell: no
+  // need to touch the block's own bytes (the minima, 8 bytes a block, stay in cache).
+  if (field.low[detail::Field::lowIndex(bi, x, y, z)] > freeAt_ + kHalfDiagonalUnits) {
     if (c != nullptr) ++c->fastFree;
     return Validity::free;
   }

@@ -103,7 +103,7 @@ std::shared_ptr<const Field> buildField(const Grid& g, std::vector<Squared>& d, 
   const auto blocks = static_cast<std::size_t>(g.nb.x()) * g.nb.y() * g.nb.z();
   field->blocks.resize(blocks);
   field->data.resize(blocks);
-  field->low.resize(blocks);
+  field->low.resize(blocks * 8);
   Block block;
   for (int bz = 0; bz < g.nb.z(); ++bz)
     for (int by = 0; by < g.nb.y(); ++by)
@@ -128,7 +128,7 @@ std::shared_ptr<const Field> buildField(const Grid& g, std::vector<Squared>& d, 
             std::all_of(block.begin(), block.end(), [&](std::uint8_t x) { return x == block[0]; });
         field->blocks[bi] = same ? uniform[block[0]] : std::make_shared<const Block>(block);
         field->data[bi] = field->blocks[bi]->data();
-        field->low[bi] = *std::min_element(block.begin(), block.end());
+        field->setLow(bi, block);
       }
   return field;
 }

@@ -187,7 +187,7 @@ tl::expected<World, std::string> World::create(std::shared_ptr<const Map> map,
   std::sort(seen.begin(), seen.end());
   st.uniqueBlocks =
       static_cast<std::uint64_t>(std::unique(seen.begin(), seen.end()) - seen.begin());
-  st.fieldBytes = st.uniqueBlocks * sizeof(detail::Block) + st.blocks * (sizeof(void*) * 3 + 1) +
+  st.fieldBytes = st.uniqueBlocks * sizeof(detail::Block) + st.blocks * (sizeof(void*) * 3 + 8) +
                   base->surface.size() * sizeof(std::uint64_t);
   st.treeBytes = tree->memoryUsage();
   st.maxDistance = base->clampUnits * g.res / detail::kUnitsPerCell;

@@ -45,7 +45,7 @@ std::shared_ptr<const Field> updateField(const Grid& g, const Field& field, Eige
                   quantize(d[w], clampUnits);
             }
         out->data[bi] = block->data();
-        out->low[bi] = *std::min_element(block->begin(), block->end());
+        out->setLow(bi, *block);
         out->blocks[bi] = std::move(block);
       }
   return out;

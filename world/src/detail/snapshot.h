@@ -7,6 +7,7 @@
 #include <octomap/OcTree.h>
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -49,7 +50,22 @@ struct Grid {
 struct Field {
   std::vector<std::shared_ptr<const Block>> blocks;
   std::vector<const std::uint8_t*> data;  // blocks[i]->data(), for the hot path
-  std::vector<std::uint8_t> low;          // per block, its smallest value
+  std::vector<std::uint8_t> low;          // smallest value of each 4x4x4 quarter: 8 per block
+  static std::size_t lowIndex(std::size_t block, int x, int y, int z) {
+    return block * 8 +
+           static_cast<std::size_t>(((x >> 2) & 1) | (((y >> 2) & 1) << 1) | (((z >> 2) & 1) << 2));
+  }
+  void setLow(std::size_t block, const Block& b) {
+    for (int k = 0; k < 8; ++k) {
+      std::uint8_t m = 255;
+      for (int z = 0; z < 4; ++z)
+        for (int y = 0; y < 4; ++y)
+          for (int x = 0; x < 4; ++x)
+            m = std::min(m, b[static_cast<std::size_t>(Grid::cellInBlock(
+                                x + 4 * (k & 1), y + 4 * ((k >> 1) & 1), z + 4 * (k >> 2)))]);
+      low[block * 8 + static_cast<std::size_t>(k)] = m;
+    }
+  }
   std::uint8_t at(const Grid& g, int x, int y, int z) const {
     return data[static_cast<std::size_t>(g.blockIndex(
         x >> kBlockBits, y >> kBlockBits, z >> kBlockBits))][Grid::cellInBlock(x, y, z)];
