@@ -1,7 +1,8 @@
 // Load + validate of generated missions with 1k, 10k and 100k maneuvers (not a test).
 // Each maneuver holds an action and two transitions; every tenth also holds an action with two
 // sub-maneuvers. peak_rss_MiB is the process's peak resident set (getrusage): run one size per
-// process (--benchmark_filter=Load/100000) to read it for that size alone.
+// process (--benchmark_filter='Load/100000$') to read it for that size alone. It includes the
+// generated text and the MemorySource's copy of it (2 x file_MiB), which the load itself lends.
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
@@ -19,15 +20,19 @@ std::string generate(int maneuvers) {
       "</VAR>\n";
   s.reserve(static_cast<std::size_t>(maneuvers) * 220);
   for (int i = 0; i < maneuvers; ++i) {
-    const std::string next = i + 1 < maneuvers ? "m" + std::to_string(i + 1) : "END";
-    s += "<MMAN=\"m" + std::to_string(i) + "\">\n  <MAC=\"wait\" DURATION=\"1.5\"></MAC>\n";
+    // Appended piece by piece: GCC 12 at -O3 warns (-Wrestrict) on `"m" + std::to_string(i)`.
+    std::string next = "END";
+    if (i + 1 < maneuvers) next.assign("m").append(std::to_string(i + 1));
+    s.append("<MMAN=\"m").append(std::to_string(i));
+    s += "\">\n  <MAC=\"wait\" DURATION=\"1.5\"></MAC>\n";
     if (i % 10 == 0)
       s += "  <MAC=\"sub\" INIT=\"1\">\n"
            "    <MMAN=\"a\"><MAC=\"set\" VAR=\"x\" VAL=\"1\"></MAC><TTRANS=\"done\" JPM=\"b\">"
            "</MMAN>\n"
            "    <MMAN=\"b\"><TTRANS=\"elapsed\" SECONDS=\"$y\" JPM=\"END\"></MMAN>\n  </MAC>\n";
-    s += "  <TTRANS=\"done\" JPM=\"" + next + "\" TIME=\"0.5\">\n" +
-         "  <TTRANS=\"var\" VAR=\"x\" OP=\">=\" VALUE=\"$y\" JPM=\"ABORT\">\n</MMAN>\n";
+    s.append("  <TTRANS=\"done\" JPM=\"").append(next);
+    s += "\" TIME=\"0.5\">\n  <TTRANS=\"var\" VAR=\"x\" OP=\">=\" VALUE=\"$y\" "
+         "JPM=\"ABORT\">\n</MMAN>\n";
   }
   return s;
 }
