@@ -13,7 +13,7 @@ bool detail::Engine::test(Index ti) {
   try {
     return ts.obj->test(ctx_);
   } catch (...) {
-    error(ctx_.maneuver(), "transition " + m_.transitions[ti].name +
+    error(ctx_.maneuver(), "transition " + std::string(m_.transitions[ti].name) +
                                " threw (counts as false): " + detail::current_exception_message());
     return false;
   }
@@ -23,7 +23,8 @@ void detail::Engine::execute(Index ti, bool test_result) {
   const auto& tn = m_.transitions[ti];
   const bool run = (tn.exec == ExecMode::WhenTrue && test_result) ||
                    (tn.exec == ExecMode::WhenFalse && !test_result);
-  if (!run || !tn.execute) return;
+  const ExecuteFunction& fn = m_.execute_of(tn);
+  if (!run || !fn) return;
   if (!sinks.empty()) {
     auto e = event("exec", tn.maneuver);
     e.transition = tn.name;
@@ -31,17 +32,17 @@ void detail::Engine::execute(Index ti, bool test_result) {
     emit(std::move(e));
   }
   try {
-    tn.execute(ctx_);
+    fn(ctx_);
   } catch (...) {
     ctx_.at_transition(tn.maneuver, ti);
-    error(tn.maneuver,
-          "execute function of " + tn.name + " threw: " + detail::current_exception_message());
+    error(tn.maneuver, "execute function of " + std::string(tn.name) +
+                           " threw: " + detail::current_exception_message());
   }
 }
 
 Index detail::Engine::check_maneuver(Index mi, bool is_step) {
   const auto& mm = m_.maneuvers[mi];
-  for (Index ti : mm.transitions) {
+  for (Index ti : m_.transitions_of(mm)) {
     const auto& tn = m_.transitions[ti];
     bool due = is_step;
     if (tn.period) {
@@ -57,7 +58,7 @@ Index detail::Engine::check_maneuver(Index mi, bool is_step) {
     if (tn.exec != ExecMode::Never) execute(ti, ok);
     if (ok && tn.jump.kind != Jump::Kind::None) return fire(ti);
   }
-  for (Index ai : mm.actions) {
+  for (Index ai : m_.actions_of(mm)) {
     const Index sub = act_[ai].active_sub;
     if (sub == kNone) continue;
     const Index changed = check_maneuver(sub, is_step);
@@ -88,7 +89,7 @@ Index detail::Engine::fire(Index ti) {
     emit(std::move(e));
   }
   if (tn.jump.kind == Jump::Kind::Abort) {
-    finish(RunOutcome::Aborted, "ABORT by " + tn.name + " in " + fm.path);
+    finish(RunOutcome::Aborted, "ABORT by " + std::string(tn.name) + " in " + std::string(fm.path));
     return detail::kAbortAll;
   }
   // The list the jump acts on: the target's (same or enclosing list), or this one for END.

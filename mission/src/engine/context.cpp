@@ -28,13 +28,12 @@ std::string_view RunContext::maneuver_path() const {
 
 const ParamBinding* RunContext::binding(std::string_view name) const {
   const auto& m = run_.model();
-  const std::vector<ParamBinding>* params = nullptr;
+  std::span<const ParamBinding> params;
   if (action_ != kNone)
-    params = &m.actions[action_].params;
+    params = m.params_of(m.actions[action_]);
   else if (transition_ != kNone)
-    params = &m.transitions[transition_].params;
-  if (!params) return nullptr;
-  for (const auto& p : *params)
+    params = m.params_of(m.transitions[transition_]);
+  for (const auto& p : params)
     if (p.name == name) return &p;
   return nullptr;
 }
@@ -48,7 +47,7 @@ std::optional<std::string> RunContext::param_text(std::string_view name) const {
   if (!b) return std::nullopt;
   if (b->variable != kNone && b->variable < run_.model().variables.size())
     return scalar_to_string(run_.value(b->variable));
-  return b->literal;
+  return std::string(b->literal);
 }
 
 std::optional<double> RunContext::param_number(std::string_view name) const {
@@ -56,7 +55,7 @@ std::optional<double> RunContext::param_number(std::string_view name) const {
   if (!b) return std::nullopt;
   if (b->variable != kNone && b->variable < run_.model().variables.size())
     return to_double(run_.value(b->variable));
-  const std::string& text = b->literal;
+  const std::string_view text = b->literal;
   double v = 0;
   const char* first = text.data();
   const char* last = first + text.size();
@@ -79,7 +78,7 @@ SetStatus RunContext::set_variable(std::string_view name, const Scalar& value) {
 std::optional<ActionStatus> RunContext::action_status(std::string_view action) const {
   if (maneuver_ == kNone) return std::nullopt;
   const auto& m = run_.model();
-  for (Index ai : m.maneuvers[maneuver_].actions) {
+  for (Index ai : m.actions_of(m.maneuvers[maneuver_])) {
     const auto& an = m.actions[ai];
     if (an.name != action && an.written_as != action) continue;
     const auto& as = run_.action_state(ai);
@@ -90,14 +89,14 @@ std::optional<ActionStatus> RunContext::action_status(std::string_view action) c
 
 bool RunContext::all_actions_finished() const {
   if (maneuver_ == kNone) return true;
-  for (Index ai : run_.model().maneuvers[maneuver_].actions)
+  for (Index ai : run_.model().actions_of(run_.model().maneuvers[maneuver_]))
     if (run_.action_state(ai).running) return false;
   return true;
 }
 
 bool RunContext::any_action_failed() const {
   if (maneuver_ == kNone) return false;
-  for (Index ai : run_.model().maneuvers[maneuver_].actions) {
+  for (Index ai : run_.model().actions_of(run_.model().maneuvers[maneuver_])) {
     const auto& as = run_.action_state(ai);
     if (!as.running && as.status == ActionStatus::Failed) return true;
   }

@@ -220,20 +220,23 @@ void detail::Engine::enter(Index mi) {
   ms.entered_at = now_;
   if (!ms.visited) {
     ms.visited = true;
-    result.visited.push_back(mm.path);
+    result.visited.emplace_back(mm.path);
   }
   if (!sinks.empty()) emit(event("maneuver_enter", mi));
-  for (Index ti : mm.transitions) {
+  for (Index ti : m_.transitions_of(mm)) {
     const auto& tn = m_.transitions[ti];
     auto& ts = tr_[ti];
     ctx_.at_transition(mi, ti);
     try {
-      ts.obj = tn.factory ? tn.factory() : nullptr;
+      const ConditionFactory& make = m_.factory_of(tn);
+      ts.obj = make ? make() : nullptr;
       if (!ts.obj)
-        error(mi, "transition " + tn.name + ": its factory made no test; it counts as false");
+        error(mi, "transition " + std::string(tn.name) +
+                      ": its factory made no test; it counts as false");
     } catch (...) {
       ts.obj.reset();
-      error(mi, "transition " + tn.name + " could not be created: " + current_exception_message());
+      error(mi, "transition " + std::string(tn.name) +
+                    " could not be created: " + current_exception_message());
     }
     if (tn.period) {
       ts.next_due = now_ + *tn.period;
@@ -241,7 +244,7 @@ void detail::Engine::enter(Index mi) {
     }
   }
   active_transitions_ += static_cast<std::int64_t>(mm.transitions.size());
-  for (Index ai : mm.actions) start_action(mi, ai);
+  for (Index ai : m_.actions_of(mm)) start_action(mi, ai);
 }
 
 void detail::Engine::start_action(Index mi, Index ai) {
@@ -259,12 +262,14 @@ void detail::Engine::start_action(Index mi, Index ai) {
   }
   ctx_.at_action(mi, ai);
   try {
-    as.obj = an.factory ? an.factory() : nullptr;
+    const ActionFactory& make = m_.factory_of(an);
+    as.obj = make ? make() : nullptr;
     if (!as.obj) throw std::runtime_error("its factory made no action");
     as.obj->start(ctx_);
   } catch (...) {
     ctx_.at_action(mi, ai);
-    error(mi, "action " + an.name + " failed to start: " + current_exception_message());
+    error(mi,
+          "action " + std::string(an.name) + " failed to start: " + current_exception_message());
     end_action(ai, ActionStatus::Failed);
     return;
   }
@@ -273,7 +278,7 @@ void detail::Engine::start_action(Index mi, Index ai) {
     return;
   }
   const Index pos = an.init < an.sub_maneuvers.size() ? an.init : 0;
-  as.active_sub = an.sub_maneuvers[pos];
+  as.active_sub = m_.sub_maneuvers_of(an)[pos];
   enter(as.active_sub);
 }
 
@@ -304,8 +309,8 @@ void detail::Engine::halt_action(Index ai) {
   try {
     if (as.obj) as.obj->halt(ctx_);
   } catch (...) {
-    error(mi,
-          "action " + m_.actions[ai].name + " threw while halted: " + current_exception_message());
+    error(mi, "action " + std::string(m_.actions[ai].name) +
+                  " threw while halted: " + current_exception_message());
   }
   as.running = false;
   --running_actions_;
@@ -319,7 +324,7 @@ void detail::Engine::halt_action(Index ai) {
 
 void detail::Engine::leave(Index mi) {
   const auto& mm = m_.maneuvers[mi];
-  for (Index ai : mm.actions) {
+  for (Index ai : m_.actions_of(mm)) {
     auto& as = act_[ai];
     if (as.active_sub != kNone) {
       const Index sub = as.active_sub;
@@ -327,17 +332,17 @@ void detail::Engine::leave(Index mi) {
       leave(sub);
     }
   }
-  for (Index ai : mm.actions)
+  for (Index ai : m_.actions_of(mm))
     if (act_[ai].running) halt_action(ai);
   if (!sinks.empty()) emit(event("maneuver_exit", mi));
   man_[mi].active = false;
   active_transitions_ -= static_cast<std::int64_t>(mm.transitions.size());
-  for (Index ai : mm.actions) act_[ai].obj.reset();
-  for (Index ti : mm.transitions) tr_[ti].obj.reset();
+  for (Index ai : m_.actions_of(mm)) act_[ai].obj.reset();
+  for (Index ti : m_.transitions_of(mm)) tr_[ti].obj.reset();
 }
 
 void detail::Engine::step_maneuver(Index mi) {
-  for (Index ai : m_.maneuvers[mi].actions) {
+  for (Index ai : m_.actions_of(m_.maneuvers[mi])) {
     auto& as = act_[ai];
     if (as.running) {
       ctx_.at_action(mi, ai);
@@ -346,7 +351,8 @@ void detail::Engine::step_maneuver(Index mi) {
       try {
         st = as.obj->step(ctx_);
       } catch (...) {
-        error(mi, "action " + m_.actions[ai].name + " threw: " + current_exception_message());
+        error(mi, "action " + std::string(m_.actions[ai].name) +
+                      " threw: " + current_exception_message());
         st = ActionStatus::Failed;
       }
       if (st != ActionStatus::Running) end_action(ai, st);

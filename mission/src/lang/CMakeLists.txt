@@ -2,8 +2,10 @@
 target_sources(manobra_mission PRIVATE
   builder.cpp
   diagnostics.cpp
+  files.cpp
   graph.cpp
   lexer.cpp
+  model.cpp
   loader.cpp
   params.cpp
   parser.cpp

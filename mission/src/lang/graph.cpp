@@ -9,7 +9,7 @@ namespace manobra::mission {
 namespace {
 
 /// Parameters as KEY="value" (a variable as KEY="$var"), defaults left out.
-std::string params_text(const std::vector<ParamBinding>& params, const MissionModel& m) {
+std::string params_text(std::span<const ParamBinding> params, const MissionModel& m) {
   std::string s;
   for (const auto& p : params) {
     if (p.defaulted) continue;
@@ -22,7 +22,7 @@ std::string params_text(const std::vector<ParamBinding>& params, const MissionMo
 }
 
 std::string edge_label(const TransitionNode& t, const MissionModel& m, std::string_view nl) {
-  std::string s = t.written_as + params_text(t.params, m);
+  std::string s = std::string(t.written_as) + params_text(m.params_of(t), m);
   if (t.period) s += fmt::format("{}every {} s", nl, seconds_text(*t.period));
   if (t.exec != ExecMode::Never) s += fmt::format("{}EXEC {}", nl, static_cast<int>(t.exec));
   return s;
@@ -30,12 +30,12 @@ std::string edge_label(const TransitionNode& t, const MissionModel& m, std::stri
 
 /// The lines of a maneuver's node: its name, its actions, its EXEC-only transitions.
 std::vector<std::string> node_lines(const Maneuver& man, const MissionModel& m) {
-  std::vector<std::string> lines{man.name};
-  for (const Index a : man.actions) {
+  std::vector<std::string> lines{std::string(man.name)};
+  for (const Index a : m.actions_of(man)) {
     const ActionNode& act = m.actions[a];
-    lines.push_back(act.written_as + params_text(act.params, m));
+    lines.push_back(std::string(act.written_as) + params_text(m.params_of(act), m));
   }
-  for (const Index t : man.transitions) {
+  for (const Index t : m.transitions_of(man)) {
     const TransitionNode& tr = m.transitions[t];
     if (tr.jump.kind != Jump::Kind::None) continue;
     lines.push_back(fmt::format("[{}]", edge_label(tr, m, ", ")));
@@ -134,7 +134,7 @@ class Writer {
   }
 
   /// One maneuver list: its start, its maneuvers (clusters for those with sub-maneuvers), END.
-  void list(const std::vector<Index>& maneuvers, Index init, const std::string& id, int depth) {
+  void list(std::span<const Index> maneuvers, Index init, const std::string& id, int depth) {
     const std::string start = id + "_start";
     const std::string end = id + "_end";
     point(start, "start", depth);
@@ -143,22 +143,23 @@ class Writer {
     for (const Index mi : maneuvers) {
       const Maneuver& man = m_.maneuvers[mi];
       bool nested = false;
-      for (const Index a : man.actions) nested |= !m_.actions[a].sub_maneuvers.empty();
-      if (nested) open_cluster(fmt::format("c{}", mi), man.name, depth, "solid");
+      for (const Index a : m_.actions_of(man)) nested |= !m_.actions[a].sub_maneuvers.empty();
+      if (nested) open_cluster(fmt::format("c{}", mi), std::string(man.name), depth, "solid");
       const int d = nested ? depth + 1 : depth;
       indent(d);
       out_ += dot_ ? fmt::format("m{} [label=\"{}\"];\n", mi, label(node_lines(man, m_)))
                    : fmt::format("m{}[\"{}\"]\n", mi, label(node_lines(man, m_)));
-      for (const Index a : man.actions) {
+      for (const Index a : m_.actions_of(man)) {
         const ActionNode& act = m_.actions[a];
         if (act.sub_maneuvers.empty()) continue;
         const std::string aid = fmt::format("a{}", a);
-        open_cluster(aid, act.written_as, d, "dotted");
-        list(act.sub_maneuvers, act.sub_maneuvers[act.init], aid, d + 1);
+        open_cluster(aid, std::string(act.written_as), d, "dotted");
+        const auto subs = m_.sub_maneuvers_of(act);
+        list(subs, subs[act.init], aid, d + 1);
         close_cluster(d);
       }
       if (nested) close_cluster(depth);
-      for (const Index ti : man.transitions) {
+      for (const Index ti : m_.transitions_of(man)) {
         const TransitionNode& t = m_.transitions[ti];
         const std::string from = fmt::format("m{}", mi);
         switch (t.jump.kind) {

@@ -93,6 +93,9 @@ void check_characters(std::string_view text, const std::string& file, Diagnostic
     out.push_back({Code::LF, {file, line, col}, std::move(message), {}});
   };
   for (std::size_t i = bom_length(text); i < text.size() && reported < cap;) {
+    // Most bytes are printable ASCII: skip them in a tight loop.
+    while (i < text.size() && text[i] >= 0x20 && text[i] < 0x7F) ++i, ++col;
+    if (i == text.size()) break;
     const auto c = static_cast<unsigned char>(text[i]);
     if (c == '\n') {
       ++line, col = 1, ++i;
@@ -133,16 +136,6 @@ Lexer::Lexer(std::string_view text, const std::string& file, std::uint32_t max_a
       max_diagnostics_(max_diagnostics),
       out_(out) {
   pos_ = bom_length(text);
-}
-
-void Lexer::bump() {
-  const auto c = static_cast<unsigned char>(text_[pos_++]);
-  if (c == '\n') {
-    ++line_;
-    col_ = 1;
-  } else if (!is_continuation(c) && c != '\r') {
-    ++col_;
-  }
 }
 
 void Lexer::skip_blanks() {
@@ -225,7 +218,7 @@ bool Lexer::read_value(std::string_view key, std::string_view& value, syntax::Po
       resync('>');
       return false;
     }
-    if (looking_at(close)) break;
+    if (close.size() == 1 ? peek() == '"' : looking_at(close)) break;
     bump();
   }
   value = text_.substr(start, pos_ - start);

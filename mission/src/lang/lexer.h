@@ -2,8 +2,10 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "manobra/mission/diagnostics.h"
 #include "manobra/mission/syntax.h"
@@ -46,7 +48,16 @@ class Lexer {
     return pos_ + ahead < text_.size() ? static_cast<unsigned char>(text_[pos_ + ahead]) : 0;
   }
   bool looking_at(std::string_view s) const { return text_.substr(pos_).starts_with(s); }
-  void bump();
+  /// One byte on: lines count '\n', columns count code points (not '\r').
+  void bump() {
+    const auto c = static_cast<unsigned char>(text_[pos_++]);
+    if (c == '\n') {
+      ++line_;
+      col_ = 1;
+    } else if ((c & 0xC0) != 0x80 && c != '\r') {
+      ++col_;
+    }
+  }
   void bump(std::size_t n) {
     for (std::size_t i = 0; i < n; ++i) bump();
   }
@@ -70,5 +81,31 @@ class Lexer {
   std::uint32_t line_ = 1;
   std::uint32_t col_ = 1;
 };
+
+}  // namespace manobra::mission::lang
+
+namespace manobra::mission::lang {
+
+/// Receives one file's elements in document order, as the parser reads them: no tree is built.
+/// Every container (VAR, MMAN, MAC, MSEQ) that is opened is closed exactly once, innermost
+/// first, even when its closing tag is missing (the parser reports that).
+class ElementSink {
+ public:
+  /// `e` carries no links or attribute indices; `attributes` lives until the call returns.
+  virtual void open(const syntax::Element& e, std::span<const syntax::Attribute> attributes) = 0;
+  virtual void close() = 0;
+  /// The innermost open container lost children to a limit (reported).
+  virtual void truncated() = 0;
+
+ protected:
+  ~ElementSink() = default;
+};
+
+bool is_container(syntax::Kind k);
+
+/// Reads `text` as the file `name` into `sink`, appending <LF> (and <CM> for limits) to `out`.
+/// Returns the number of elements given to the sink.
+std::size_t stream(std::string_view text, const std::string& name,
+                   const syntax::ParseLimits& limits, Diagnostics& out, ElementSink& sink);
 
 }  // namespace manobra::mission::lang

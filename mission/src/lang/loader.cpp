@@ -82,7 +82,7 @@ ReadResult MemorySource::read(const std::string& path, std::size_t max_bytes) co
     r.status = ReadStatus::TooLarge;
   } else {
     r.status = ReadStatus::Ok;
-    r.text = it->second;
+    r.lent = std::string_view(it->second);
   }
   return r;
 }

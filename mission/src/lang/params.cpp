@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "builder.h"
 #include "numbers.h"
@@ -61,28 +62,55 @@ std::string suggestion(std::string_view name, const std::vector<std::string_view
   return std::string(best);
 }
 
-const ActionEntry* Builder::find_action(std::string_view name) {
-  for (const auto& [written, entry] : action_cache_)
-    if (written == name) return entry.get();
-  auto e = registry_.find_action(name);
-  action_cache_.emplace_back(std::string(name),
-                             e ? std::make_unique<ActionEntry>(std::move(*e)) : nullptr);
-  return action_cache_.back().second.get();
+template <class Entry, class Kind>
+void Builder::adopt(Looked<Entry>& l, std::vector<Kind>& kinds) {
+  l.written_view = texts_->add(l.written);
+  if (!l.entry) return;
+  const Entry& e = *l.entry;
+  // Aliases share one kind and one copy of the names.
+  for (Index k = 0; k < kinds.size(); ++k)
+    if (kinds[k].name == e.name) l.kind = k;
+  if (l.kind == kNone) {
+    l.kind = static_cast<Index>(kinds.size());
+    if constexpr (std::is_same_v<Entry, TransitionEntry>)
+      kinds.push_back({e.name, e.factory, e.execute});
+    else
+      kinds.push_back({e.name, e.factory});
+  }
+  l.name_view = l.written == e.name ? l.written_view : texts_->add(e.name);
+  for (const ParamSpec& p : e.params) {
+    l.param_names.push_back(texts_->add(p.name));
+    l.param_defaults.push_back(p.default_value ? texts_->add(*p.default_value)
+                                               : std::string_view());
+  }
 }
 
-const TransitionEntry* Builder::find_transition(std::string_view name) {
-  for (const auto& [written, entry] : transition_cache_)
-    if (written == name) return entry.get();
-  auto e = registry_.find_transition(name);
-  transition_cache_.emplace_back(std::string(name),
-                                 e ? std::make_unique<TransitionEntry>(std::move(*e)) : nullptr);
-  return transition_cache_.back().second.get();
+const Builder::Looked<ActionEntry>& Builder::find_action(std::string_view name) {
+  for (const auto& l : action_cache_)
+    if (l->written == name) return *l;
+  auto l = std::make_unique<Looked<ActionEntry>>();
+  l->written = name;
+  if (auto e = registry_.find_action(name)) l->entry = std::make_unique<ActionEntry>(std::move(*e));
+  adopt(*l, model_.action_kinds);
+  action_cache_.push_back(std::move(l));
+  return *action_cache_.back();
 }
 
-bool Builder::check_literal(const syntax::File& f, const syntax::Attribute& a,
-                            const ParamSpec& spec, const Owner& owner) {
+const Builder::Looked<TransitionEntry>& Builder::find_transition(std::string_view name) {
+  for (const auto& l : transition_cache_)
+    if (l->written == name) return *l;
+  auto l = std::make_unique<Looked<TransitionEntry>>();
+  l->written = name;
+  if (auto e = registry_.find_transition(name))
+    l->entry = std::make_unique<TransitionEntry>(std::move(*e));
+  adopt(*l, model_.transition_kinds);
+  transition_cache_.push_back(std::move(l));
+  return *transition_cache_.back();
+}
+
+bool Builder::check_literal(const syntax::Attribute& a, const ParamSpec& spec, const Owner& owner) {
   const auto bad = [&](std::string why) {
-    report(Code::AV, at(f, a.value_at),
+    report(Code::AV, at(a.value_at),
            fmt::format("parameter {} of {}: \"{}\" {}", a.key, owner, a.value, why));
     return false;
   };
@@ -119,21 +147,17 @@ bool Builder::check_literal(const syntax::File& f, const syntax::Attribute& a,
   return true;
 }
 
-std::vector<ParamBinding> Builder::bind(const syntax::File& f, const syntax::Element& e,
-                                        const std::vector<ParamSpec>* specs, const Owner& owner,
-                                        std::initializer_list<std::string_view> reserved) {
-  std::vector<ParamBinding> out;
+template <class Entry>
+IndexRange Builder::bind(const Item& it, const Looked<Entry>* looked, const Owner& owner,
+                         std::initializer_list<std::string_view> reserved) {
+  const syntax::Element& e = it.e;
+  const std::vector<ParamSpec>* specs = looked ? &looked->entry->params : nullptr;
+  std::vector<ParamBinding>& out = model_.params;
+  const std::size_t first = out.size();
   std::vector<const syntax::Attribute*>& given = given_;
   given.assign(specs ? specs->size() : 0, nullptr);
-  if (specs) {
-    // Exactly the room bindings can take: written parameters plus defaults (often none at all).
-    std::size_t room = 0;
-    for (const auto& a : f.attributes_of(e))
-      room += std::find(reserved.begin(), reserved.end(), a.key) == reserved.end();
-    for (const auto& s : *specs) room += s.default_value.has_value();
-    if (room > 0) out.reserve(std::min(room, specs->size()));
-  }
-  for (const auto& a : f.attributes_of(e)) {
+  std::size_t k_given = 0;
+  for (const auto& a : it.attrs) {
     if (std::find(reserved.begin(), reserved.end(), a.key) != reserved.end()) continue;
     const ParamSpec* spec = nullptr;
     if (specs) {
@@ -143,21 +167,22 @@ std::vector<ParamBinding> Builder::bind(const syntax::File& f, const syntax::Ele
         std::vector<std::string_view> names;
         for (const auto& s : *specs) names.push_back(s.name);
         std::vector<std::string> shown(names.begin(), names.end());
-        report(Code::R, at(f, a.key_at),
+        report(Code::R, at(a.key_at),
                fmt::format("unknown parameter {} of {}{}; it takes {}", a.key, owner,
                            hint(a.key, names),
                            shown.empty() ? "none" : fmt::format("{}", fmt::join(shown, ", "))));
         continue;
       }
       spec = &*it;
-      given[static_cast<std::size_t>(it - specs->begin())] = &a;
+      k_given = static_cast<std::size_t>(it - specs->begin());
+      given[k_given] = &a;
     }
     const bool is_var = !a.value.empty() && a.value[0] == '$';
     Index var = kNone;
     if (is_var) {
       const auto it = variable_index_.find(a.value.substr(1));
       if (it == variable_index_.end()) {
-        report(Code::AV, at(f, a.value_at),
+        report(Code::AV, at(a.value_at),
                fmt::format("parameter {} of {}: undeclared variable {}", a.key, owner, a.value));
         continue;
       }
@@ -170,7 +195,7 @@ std::vector<ParamBinding> Builder::bind(const syntax::File& f, const syntax::Ele
           spec->type == ParamType::Text || spec->type == ParamType::Number ||
           ((spec->type == ParamType::Integer || spec->type == ParamType::Bool) && is_integral(vt));
       if (!fits) {
-        report(Code::AV, at(f, a.value_at),
+        report(Code::AV, at(a.value_at),
                spec->type == ParamType::VarName
                    ? fmt::format("parameter {} of {} names a variable: write {}=\"{}\" without $",
                                  a.key, owner, a.key, a.value.substr(1))
@@ -178,55 +203,61 @@ std::vector<ParamBinding> Builder::bind(const syntax::File& f, const syntax::Ele
                                  param_type_name(spec->type), a.value, var_type_name(vt)));
         continue;
       }
-    } else if (!check_literal(f, a, *spec, owner)) {
+    } else if (!check_literal(a, *spec, owner)) {
       continue;
     }
     ParamBinding b;
-    b.name = spec->name;
+    b.name = looked->param_names[k_given];
     b.type = spec->type;
-    if (!is_var) b.literal = a.value;
+    if (!is_var) b.literal = texts_->add(a.value);
     b.variable = var;
-    b.where = at(f, a.key_at);
-    out.push_back(std::move(b));
+    b.where = ref(a.key_at);
+    out.push_back(b);
   }
-  if (!specs) return out;
+  const auto range = [&] {
+    return IndexRange{static_cast<Index>(first), static_cast<Index>(out.size() - first)};
+  };
+  if (!specs) return range();
   // Required parameters, and defaults, in manifest order after the written ones.
   for (std::size_t k = 0; k < specs->size(); ++k) {
     const ParamSpec& s = (*specs)[k];
     if (given[k]) continue;
     if (s.required) {
-      report(Code::R, at(f, e.where),
+      report(Code::R, at(e.where),
              fmt::format("{} needs parameter {} ({})", owner, s.name, describe(s)));
     } else if (s.default_value) {
       ParamBinding b;
-      b.name = s.name;
+      b.name = looked->param_names[k];
       b.type = s.type;
-      b.literal = *s.default_value;
+      b.literal = looked->param_defaults[k];
       b.defaulted = true;
-      b.where = at(f, e.where);
-      out.push_back(std::move(b));
+      b.where = ref(e.where);
+      out.push_back(b);
     }
   }
   // Bindings in manifest order: the engine and the graph see them the same way every time.
-  std::stable_sort(out.begin(), out.end(), [&](const ParamBinding& x, const ParamBinding& y) {
-    const auto pos = [&](const std::string& n) {
-      return std::find_if(specs->begin(), specs->end(),
-                          [&](const ParamSpec& s) { return s.name == n; }) -
-             specs->begin();
-    };
-    return pos(x.name) < pos(y.name);
-  });
-  return out;
+  // Names are the manifest's own views, so a binding's position is found by identity.
+  const auto pos = [&](const ParamBinding& b) {
+    return std::find_if(looked->param_names.begin(), looked->param_names.end(),
+                        [&](std::string_view n) { return n.data() == b.name.data(); }) -
+           looked->param_names.begin();
+  };
+  std::stable_sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(),
+                   [&](const ParamBinding& x, const ParamBinding& y) { return pos(x) < pos(y); });
+  return range();
 }
 
-void Builder::action(const syntax::File& f, const syntax::Element& e, const Ctx& ctx) {
+void Builder::action(const Item& it, const Ctx& ctx) {
+  const syntax::Element& e = it.e;
   if (ctx.depth + 1 > limits_.max_depth) {
-    report(Code::CM, at(f, e.where),
+    report(Code::CM, at(e.where),
            fmt::format("elements nested deeper than {} levels", limits_.max_depth));
     ++depth_cuts_;
+    skip();
     return;
   }
-  const ActionEntry* entry = find_action(e.name);
+  const Looked<ActionEntry>& looked = find_action(e.name);
+  const ActionEntry* entry = looked.entry.get();
   const Owner owner{"action", e.name};
   if (!entry) {
     std::vector<std::string_view> names;
@@ -234,53 +265,69 @@ void Builder::action(const syntax::File& f, const syntax::Element& e, const Ctx&
       names.push_back(a.name);
       for (const auto& al : a.aliases) names.push_back(al);
     }
-    report(Code::R, at(f, e.name_at),
+    report(Code::R, at(e.name_at),
            fmt::format("unknown action \"{}\"{}", e.name, hint(e.name, names)));
   }
   const Origin here = origin();
   const auto ai = static_cast<Index>(model_.actions.size());
   {
     ActionNode a;
-    a.name = entry ? entry->name : std::string(e.name);
-    a.written_as = e.name;
-    if (entry) a.factory = entry->factory;
+    a.name = entry ? looked.name_view : looked.written_view;
+    a.written_as = looked.written_view;
+    a.kind = looked.kind;
     a.maneuver = ctx.maneuver;
-    a.where = at(f, e.where);
-    a.params = bind(f, e, entry ? &entry->params : nullptr, owner, {"INIT"});
-    model_.actions.push_back(std::move(a));
+    a.where = ref(e.where);
+    a.params = bind(it, entry ? &looked : nullptr, owner, {"INIT"});
+    model_.actions.push_back(a);
   }
-  model_.maneuvers[ctx.maneuver].actions.push_back(ai);
+  open_actions_.push_back(ai);
 
-  const syntax::Attribute* init = nullptr;
-  for (const auto& a : f.attributes_of(e))
-    if (a.key == "INIT") init = &a;
-  bool init_ok = true;
-  std::int64_t init_value = 0;
-  if (init) {
+  Frame f;
+  f.type = Frame::Type::Action;
+  f.inner = {Where::Action, ctx.sequence, ctx.maneuver, ai, ctx.depth + 1};
+  f.node = ai;
+  f.mark = open_subs_.size();
+  f.cuts = depth_cuts_;
+  f.entry = entry;
+  f.name = e.name;
+  f.where = e.where;
+  f.origin = here;
+  for (const auto& a : it.attrs)
+    if (a.key == "INIT") f.init = a;
+  if (const auto& init = f.init) {
     const auto v = parse_integer(init->value);
-    init_ok = v && *v >= 0 && init->value[0] != '+' && init->value[0] != '-';
-    if (init_ok)
-      init_value = *v;
+    f.init_ok = v && *v >= 0 && init->value[0] != '+' && init->value[0] != '-';
+    if (f.init_ok)
+      f.init_value = *v;
     else
-      report(Code::AV, at(f, init->value_at),
+      report(Code::AV, at(init->value_at),
              fmt::format("INIT \"{}\" of {} is not a non-negative integer (sub-maneuvers count "
                          "from 0)",
                          init->value, owner));
   }
-  const std::size_t cuts = depth_cuts_;
-  walk(f, f.children(e), {Where::Action, ctx.sequence, ctx.maneuver, ai, ctx.depth + 1});
-  if (e.truncated || cuts != depth_cuts_) return;  // its sub-maneuvers were left out: reported
+  push(std::move(f));  // its sub-maneuvers follow; action_closed() ends it
+}
 
-  ActionNode& a = model_.actions[ai];
+void Builder::action_closed(Frame& f) {
+  const Owner owner{"action", f.name};
+  const ActionEntry* entry = f.entry;
+  const Origin here = f.origin;
+  const auto& init = f.init;
+  const std::int64_t init_value = f.init_value;
+  model_.actions[f.node].sub_maneuvers = flush(open_subs_, f.mark);
+  if (f.truncated || f.cuts != depth_cuts_) return;  // its sub-maneuvers were left out: reported
+
+  ActionNode& a = model_.actions[f.node];
   const std::size_t n = a.sub_maneuvers.size();
   if (entry && !entry->holds_sub_maneuvers && n > 0) {
-    report_at(here, Code::LF, model_.maneuvers[a.sub_maneuvers[0]].where,
+    report_at(here, Code::LF,
+              model_.location(model_.maneuvers[model_.lists[a.sub_maneuvers.first]].where),
               fmt::format("{} holds no sub-maneuvers", owner));
     return;
   }
   const bool wants_init = init || (entry && entry->holds_sub_maneuvers);
-  if (init_ok && wants_init && static_cast<std::size_t>(init_value) >= n) {
-    report_at(here, Code::TJPM, init ? at(f, init->value_at) : at(f, e.where),
+  if (f.init_ok && wants_init && static_cast<std::size_t>(init_value) >= n) {
+    report_at(here, Code::TJPM, init ? at(init->value_at) : at(f.where),
               n == 0 ? fmt::format("INIT {}: {} holds no sub-maneuver to start", init_value, owner)
                      : fmt::format("INIT {}: {} has {} sub-maneuver{} (0 to {})", init_value, owner,
                                    n, n == 1 ? "" : "s", n - 1));
@@ -289,8 +336,10 @@ void Builder::action(const syntax::File& f, const syntax::Element& e, const Ctx&
   a.init = static_cast<Index>(init_value);
 }
 
-void Builder::transition(const syntax::File& f, const syntax::Element& e, const Ctx& ctx) {
-  const TransitionEntry* entry = find_transition(e.name);
+void Builder::transition(const Item& it, const Ctx& ctx) {
+  const syntax::Element& e = it.e;
+  const Looked<TransitionEntry>& looked = find_transition(e.name);
+  const TransitionEntry* entry = looked.entry.get();
   const Owner owner{"transition", e.name};
   if (!entry) {
     std::vector<std::string_view> names;
@@ -298,23 +347,20 @@ void Builder::transition(const syntax::File& f, const syntax::Element& e, const 
       names.push_back(t.name);
       for (const auto& al : t.aliases) names.push_back(al);
     }
-    report(Code::R, at(f, e.name_at),
+    report(Code::R, at(e.name_at),
            fmt::format("unknown transition \"{}\"{}", e.name, hint(e.name, names)));
   }
   TransitionNode t;
-  t.name = entry ? entry->name : std::string(e.name);
-  t.written_as = e.name;
-  if (entry) {
-    t.factory = entry->factory;
-    t.execute = entry->execute;
-    t.exec = entry->default_exec;
-  }
+  t.name = entry ? looked.name_view : looked.written_view;
+  t.written_as = looked.written_view;
+  t.kind = looked.kind;
+  if (entry) t.exec = entry->default_exec;
   t.maneuver = ctx.maneuver;
-  t.where = at(f, e.where);
-  t.params = bind(f, e, entry ? &entry->params : nullptr, owner, {"JPM", "TIME", "EXEC"});
+  t.where = ref(e.where);
+  t.params = bind(it, entry ? &looked : nullptr, owner, {"JPM", "TIME", "EXEC"});
   const syntax::Attribute* jpm = nullptr;
   const syntax::Attribute* exec = nullptr;
-  for (const auto& a : f.attributes_of(e)) {
+  for (const auto& a : it.attrs) {
     if (a.key == "JPM") jpm = &a;
     if (a.key == "EXEC") exec = &a;
     if (a.key != "TIME") continue;
@@ -324,18 +370,18 @@ void Builder::transition(const syntax::File& f, const syntax::Element& e, const 
         t.period = micros;
         break;
       case SecondsError::TooFine:
-        report(Code::AV, at(f, a.value_at),
+        report(Code::AV, at(a.value_at),
                fmt::format("TIME \"{}\" has more than 6 decimals: mission time counts "
                            "microseconds",
                            a.value));
         break;
       case SecondsError::TooLarge:
-        report(Code::AV, at(f, a.value_at),
+        report(Code::AV, at(a.value_at),
                fmt::format("TIME \"{}\" is too large (at most {} s)", a.value, kMaxSeconds));
         break;
       case SecondsError::Malformed:
       case SecondsError::NotPositive:
-        report(Code::AV, at(f, a.value_at),
+        report(Code::AV, at(a.value_at),
                fmt::format("TIME \"{}\" is not a positive number of seconds (e.g. TIME=\"0.5\")",
                            a.value));
         break;
@@ -347,29 +393,31 @@ void Builder::transition(const syntax::File& f, const syntax::Element& e, const 
     if (exec->value == "0" || exec->value == "1" || exec->value == "2") {
       t.exec = static_cast<ExecMode>(exec->value[0] - '0');
       if (t.exec != ExecMode::Never && entry && !entry->execute)
-        report(Code::R, at(f, exec->value_at),
+        report(Code::R, at(exec->value_at),
                fmt::format("EXEC {}: {} has no registered execute function", exec->value, owner));
     } else {
       exec_known = false;
-      report(Code::AV, at(f, exec->value_at),
+      report(Code::AV, at(exec->value_at),
              fmt::format("EXEC \"{}\" is not 0, 1 or 2", exec->value));
     }
   }
   const auto ti = static_cast<Index>(model_.transitions.size());
   // done/failed name one action of their maneuver: known once the maneuver is complete.
   if (entry && (entry->name == "done" || entry->name == "failed"))
-    for (const auto& a : f.attributes_of(e))
+    for (const auto& a : it.attrs)
       if (a.key == "ACTION" && !a.value.empty() && a.value[0] != '$')
-        action_refs_.push_back({ti, a.value, at(f, a.value_at), origin()});
-  if (jpm)
-    jumps_.push_back({ti, jpm->value, at(f, jpm->value_at), origin()});
+        action_refs_.push_back({ti, a.value, ref(a.value_at), origin()});
+  if (jpm && (jpm->value == "END" || jpm->value == "ABORT"))  // reserved: nothing to resolve
+    t.jump.kind = jpm->value == "END" ? Jump::Kind::End : Jump::Kind::Abort;
+  else if (jpm)
+    jumps_.push_back({ti, jpm->value, ref(jpm->value_at), origin()});
   else if (exec_known && t.exec == ExecMode::Never)
-    report(Code::TJPM, at(f, e.where),
+    report(Code::TJPM, at(e.where),
            fmt::format("{} has no JPM and executes nothing (EXEC 0): give JPM=\"maneuver\", END "
                        "or ABORT",
                        owner));
-  model_.transitions.push_back(std::move(t));
-  model_.maneuvers[ctx.maneuver].transitions.push_back(ti);
+  model_.transitions.push_back(t);
+  open_transitions_.push_back(ti);
 }
 
 }  // namespace manobra::mission::lang

@@ -1,4 +1,5 @@
-// The parser: tokens to elements, with an explicit stack (no recursion at any depth).
+// The parser: tokens to elements, with an explicit stack (no recursion at any depth). It hands
+// elements to a sink as it reads them; syntax::parse() is the sink that keeps them as a tree.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -6,14 +7,20 @@
 #include "lexer.h"
 #include "manobra/mission/syntax.h"
 
+namespace manobra::mission::lang {
+
+bool is_container(syntax::Kind k) {
+  using syntax::Kind;
+  return k == Kind::Var || k == Kind::Maneuver || k == Kind::Action || k == Kind::Sequence;
+}
+
+}  // namespace manobra::mission::lang
+
 namespace manobra::mission::syntax {
 namespace {
 
+using lang::is_container;
 using lang::Token;
-
-bool is_container(Kind k) {
-  return k == Kind::Var || k == Kind::Maneuver || k == Kind::Action || k == Kind::Sequence;
-}
 
 bool needs_name(Kind k) {
   return k != Kind::Var && k != Kind::VarEntry;
@@ -57,10 +64,23 @@ std::string opening(const Element& e) {
 
 class Parser {
  public:
-  Parser(File& file, const ParseLimits& limits, Diagnostics& out)
-      : f_(file), limits_(limits), out_(out) {}
+  Parser(const std::string& name, const ParseLimits& limits, Diagnostics& out,
+         lang::ElementSink& sink)
+      : name_(name), limits_(limits), out_(out), sink_(sink) {}
+
+  std::size_t count() const { return count_; }
 
   void run(lang::Lexer& lexer) {
+    read(lexer);
+    // Whatever stopped the reading, every open element is closed for the sink.
+    while (!stack_.empty()) {
+      stack_.pop_back();
+      sink_.close();
+    }
+  }
+
+ private:
+  void read(lang::Lexer& lexer) {
     Token tok;
     while (true) {
       lexer.next(tok);
@@ -83,7 +103,7 @@ class Parser {
         close(tok);
         continue;
       }
-      if (f_.elements.size() >= limits_.max_elements) {
+      if (count_ >= limits_.max_elements) {
         error(Code::CM, tok.where,
               fmt::format("more than {} elements in one file", limits_.max_elements));
         return;  // the open elements are not reported: reading stopped here
@@ -92,18 +112,17 @@ class Parser {
     }
     for (auto it = stack_.rbegin(); it != stack_.rend(); ++it) {
       if (it->broken) continue;  // its tag was reported already
-      const Element& e = f_.elements[it->index];
+      const Element& e = it->e;
       error(Code::LF, e.where,
             fmt::format("{} is not closed: expected </{}>", opening(e), kind_tag(e.kind)));
     }
   }
 
- private:
   void error(Code code, Pos at, std::string message) {
-    out_.push_back({code, {f_.name, at.line, at.column}, std::move(message), {}});
+    out_.push_back({code, {name_, at.line, at.column}, std::move(message), {}});
   }
 
-  Element* top() { return stack_.empty() ? nullptr : &f_.elements[stack_.back().index]; }
+  Element* top() { return stack_.empty() ? nullptr : &stack_.back().e; }
 
   void open(Token& tok) {
     if (top() && top()->kind == Kind::Var && tok.type == Token::Type::Open) {
@@ -112,6 +131,7 @@ class Parser {
                         "VAL=…}} entries",
                         kind_tag(tok.kind)));
       stack_.pop_back();
+      sink_.close();
     }
     const Kind kind = tok.type == Token::Type::Entry ? Kind::VarEntry : tok.kind;
     if (kind == Kind::VarEntry && (!top() || top()->kind != Kind::Var)) {
@@ -122,7 +142,7 @@ class Parser {
       error(Code::CM, tok.where,
             fmt::format("elements nested deeper than {} levels", limits_.max_depth));
       skip_ = 1;
-      if (top()) top()->truncated = true;
+      if (top()) sink_.truncated();
       return;
     }
     Element e;
@@ -130,9 +150,7 @@ class Parser {
     e.where = tok.where;
     e.name = tok.name;
     e.name_at = tok.name_at;
-    e.first_attribute = static_cast<std::uint32_t>(f_.attributes.size());
     e.attribute_count = static_cast<std::uint32_t>(tok.attributes.size());
-    f_.attributes.insert(f_.attributes.end(), tok.attributes.begin(), tok.attributes.end());
     if (tok.broken || (top() && top()->misplaced)) {
       e.misplaced = true;  // reported already: by the lexer, or as its parent
     } else if (const auto why = misplacement(top(), kind); !why.empty()) {
@@ -145,23 +163,14 @@ class Parser {
     } else if (kind == Kind::Var && (tok.named || e.attribute_count > 0)) {
       error(Code::LF, tok.where, "<VAR> takes no attributes: variables are {N=… TYPE=… VAL=…}");
     }
-    const auto index = static_cast<std::uint32_t>(f_.elements.size());
-    // Link as the last child of the open element (or the last root).
-    std::uint32_t& last = stack_.empty() ? last_root_ : stack_.back().last_child;
-    if (last != kNoElement)
-      f_.elements[last].next_sibling = index;
-    else if (Element* parent = top())
-      parent->first_child = index;
-    else
-      f_.first_root = index;
-    last = index;
-    f_.elements.push_back(std::move(e));
-    if (is_container(kind)) stack_.push_back({index, tok.broken, kNoElement});
+    ++count_;
+    sink_.open(e, tok.attributes);
+    if (is_container(kind)) stack_.push_back({e, tok.broken});
   }
 
   void close(const Token& tok) {
     std::size_t k = stack_.size();
-    while (k > 0 && f_.elements[stack_[k - 1].index].kind != tok.kind) --k;
+    while (k > 0 && stack_[k - 1].e.kind != tok.kind) --k;
     if (k == 0) {
       error(Code::LF, tok.where,
             fmt::format("</{}> closes nothing: no <{}> is open here", kind_tag(tok.kind),
@@ -169,30 +178,65 @@ class Parser {
       return;
     }
     while (stack_.size() > k) {
-      const Element& e = f_.elements[stack_.back().index];
-      if (stack_.back().broken) {
-        stack_.pop_back();
-        continue;
-      }
-      error(Code::LF, e.where,
-            fmt::format("{} is not closed: expected </{}> before </{}> at {}:{}", opening(e),
-                        kind_tag(e.kind), kind_tag(tok.kind), tok.where.line, tok.where.column));
+      const Element& e = stack_.back().e;
+      if (!stack_.back().broken)
+        error(Code::LF, e.where,
+              fmt::format("{} is not closed: expected </{}> before </{}> at {}:{}", opening(e),
+                          kind_tag(e.kind), kind_tag(tok.kind), tok.where.line, tok.where.column));
       stack_.pop_back();
+      sink_.close();
     }
     stack_.pop_back();
+    sink_.close();
   }
 
-  File& f_;
+  const std::string& name_;
   const ParseLimits& limits_;
   Diagnostics& out_;
+  lang::ElementSink& sink_;
+  struct Open {
+    Element e;
+    bool broken;  ///< its tag was malformed (and reported): no "not closed" for it
+  };
+  std::vector<Open> stack_;
+  std::uint32_t skip_ = 0;
+  std::size_t count_ = 0;
+};
+
+/// Keeps the elements as a tree: children and siblings linked by index.
+class TreeSink final : public lang::ElementSink {
+ public:
+  explicit TreeSink(File& f) : f_(f) {}
+
+  void open(const Element& e, std::span<const Attribute> attributes) override {
+    Element x = e;
+    x.first_attribute = static_cast<std::uint32_t>(f_.attributes.size());
+    x.attribute_count = static_cast<std::uint32_t>(attributes.size());
+    f_.attributes.insert(f_.attributes.end(), attributes.begin(), attributes.end());
+    const auto index = static_cast<std::uint32_t>(f_.elements.size());
+    // Link as the last child of the open element (or the last root).
+    std::uint32_t& last = stack_.empty() ? last_root_ : stack_.back().last_child;
+    if (last != kNoElement)
+      f_.elements[last].next_sibling = index;
+    else if (!stack_.empty())
+      f_.elements[stack_.back().index].first_child = index;
+    else
+      f_.first_root = index;
+    last = index;
+    f_.elements.push_back(x);
+    if (is_container(x.kind)) stack_.push_back({index, kNoElement});
+  }
+  void close() override { stack_.pop_back(); }
+  void truncated() override { f_.elements[stack_.back().index].truncated = true; }
+
+ private:
+  File& f_;
   struct Open {
     std::uint32_t index;
-    bool broken;  ///< its tag was malformed (and reported): no "not closed" for it
     std::uint32_t last_child;
   };
   std::uint32_t last_root_ = kNoElement;
   std::vector<Open> stack_;
-  std::uint32_t skip_ = 0;
 };
 
 }  // namespace
@@ -225,11 +269,22 @@ File parse(std::string_view text, std::string name, const ParseLimits& limits, D
                                               std::count(text.begin(), text.end(), '{'));
   file.elements.reserve(std::min(marks, limits.max_elements));
   file.attributes.reserve(std::min(marks, limits.max_elements) * 2);
-  lang::check_characters(text, file.name, out, 20);
-  lang::Lexer lexer(text, file.name, limits.max_attributes, limits.max_diagnostics, out);
-  Parser parser(file, limits, out);
-  parser.run(lexer);
+  TreeSink sink(file);
+  lang::stream(text, file.name, limits, out, sink);
   return file;
 }
 
 }  // namespace manobra::mission::syntax
+
+namespace manobra::mission::lang {
+
+std::size_t stream(std::string_view text, const std::string& name,
+                   const syntax::ParseLimits& limits, Diagnostics& out, ElementSink& sink) {
+  check_characters(text, name, out, 20);
+  Lexer lexer(text, name, limits.max_attributes, limits.max_diagnostics, out);
+  syntax::Parser parser(name, limits, out, sink);
+  parser.run(lexer);
+  return parser.count();
+}
+
+}  // namespace manobra::mission::lang

@@ -4,8 +4,6 @@
 #include <algorithm>
 #include <unordered_set>
 
-#include "manobra/mission/model.h"
-
 namespace manobra::mission {
 namespace {
 
@@ -90,12 +88,6 @@ std::optional<ActionEntry> Registry::find_action(std::string_view name) const {
 std::optional<TransitionEntry> Registry::find_transition(std::string_view name) const {
   for (const auto& e : transitions_)
     if (answers_to(e, name)) return e;
-  return std::nullopt;
-}
-
-std::optional<Index> MissionModel::find_variable(std::string_view name) const {
-  for (std::size_t i = 0; i < variables.size(); ++i)
-    if (variables[i].name == name) return static_cast<Index>(i);
   return std::nullopt;
 }
 

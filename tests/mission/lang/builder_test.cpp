@@ -17,15 +17,18 @@ TEST(Build, OneManeuverFormsTheImplicitSequence) {
   EXPECT_EQ(m.maneuvers[0].path, "only");
   EXPECT_EQ(m.maneuvers[0].sequence, 0u);
   EXPECT_EQ(m.maneuvers[0].parent_action, kNone);
-  EXPECT_EQ(m.maneuvers[0].where, (Location{"m.mis", 1, 1}));
+  EXPECT_EQ(m.location(m.maneuvers[0].where), (Location{"m.mis", 1, 1}));
   ASSERT_EQ(m.actions.size(), 1u);
   EXPECT_EQ(m.actions[0].name, "wait");
-  EXPECT_TRUE(m.actions[0].factory);
-  ASSERT_EQ(m.actions[0].params.size(), 1u);
-  EXPECT_EQ(m.actions[0].params[0].name, "DURATION");
-  EXPECT_EQ(m.actions[0].params[0].literal, "2");
-  EXPECT_EQ(m.actions[0].params[0].type, ParamType::Number);
-  EXPECT_EQ(m.actions[0].params[0].where, (Location{"m.mis", 2, 13}));
+  EXPECT_TRUE(m.factory_of(m.actions[0]));
+  ASSERT_EQ(m.action_kinds.size(), 1u);
+  EXPECT_EQ(m.action_kinds[m.actions[0].kind].name, "wait");
+  const auto params = m.params_of(m.actions[0]);
+  ASSERT_EQ(params.size(), 1u);
+  EXPECT_EQ(params[0].name, "DURATION");
+  EXPECT_EQ(params[0].literal, "2");
+  EXPECT_EQ(params[0].type, ParamType::Number);
+  EXPECT_EQ(m.location(params[0].where), (Location{"m.mis", 2, 13}));
   ASSERT_EQ(m.transitions.size(), 1u);
   EXPECT_EQ(m.transitions[0].jump.kind, Jump::Kind::End);
   EXPECT_FALSE(m.transitions[0].period);
@@ -54,7 +57,10 @@ TEST(Build, TwoParallelActionsInOneManeuver) {
       ok("<MMAN=\"clean\"><MAC=\"wait\" DURATION=\"5\"></MAC>"
          "<MAC=\"wait\" DURATION=\"1\"></MAC>"
          "<TTRANS=\"done\" ACTION=\"wait\" JPM=\"END\"></MMAN>");
-  EXPECT_EQ(m.maneuvers[0].actions, (std::vector<Index>{0, 1}));
+  const auto actions = m.actions_of(m.maneuvers[0]);
+  EXPECT_EQ(std::vector<Index>(actions.begin(), actions.end()), (std::vector<Index>{0, 1}));
+  EXPECT_EQ(m.action_kinds.size(), 1u);  // one kind for both waits
+  EXPECT_EQ(m.actions[0].kind, m.actions[1].kind);
   EXPECT_EQ(m.actions[1].maneuver, 0u);
 }
 
@@ -66,13 +72,13 @@ TEST(Build, SubManeuversNumberedFromZeroWithInit) {
          "<TTRANS=\"done\" JPM=\"END\"></MMAN>\n"
          "</MAC>\n<TTRANS=\"done\" JPM=\"END\">\n</MMAN>");
   ASSERT_EQ(m.maneuvers.size(), 4u);
-  const ActionNode& sub = m.actions[0];
-  ASSERT_EQ(sub.sub_maneuvers.size(), 2u);
-  EXPECT_EQ(sub.init, 1u);
-  EXPECT_EQ(m.maneuvers[sub.sub_maneuvers[0]].path, "survey/leg0");
-  EXPECT_EQ(m.maneuvers[sub.sub_maneuvers[1]].path, "survey/leg1");
-  EXPECT_EQ(m.maneuvers[sub.sub_maneuvers[1]].depth, 1u);
-  EXPECT_EQ(m.maneuvers[sub.sub_maneuvers[1]].parent_action, 0u);
+  const auto subs = m.sub_maneuvers_of(m.actions[0]);
+  ASSERT_EQ(subs.size(), 2u);
+  EXPECT_EQ(m.actions[0].init, 1u);
+  EXPECT_EQ(m.maneuvers[subs[0]].path, "survey/leg0");
+  EXPECT_EQ(m.maneuvers[subs[1]].path, "survey/leg1");
+  EXPECT_EQ(m.maneuvers[subs[1]].depth, 1u);
+  EXPECT_EQ(m.maneuvers[subs[1]].parent_action, 0u);
   const Maneuver& deep = m.maneuvers[3];
   EXPECT_EQ(deep.path, "survey/leg1/deep");
   EXPECT_EQ(deep.depth, 2u);
@@ -89,7 +95,7 @@ TEST(Build, JumpsResolveInnermostFirstThenOutward) {
          "  <MMAN=\"a\"><TTRANS=\"always\" JPM=\"c\"></MMAN>\n"  // outward: top-level c
          "</MAC><TTRANS=\"done\" JPM=\"c\"></MMAN>\n"
          "<MMAN=\"c\"><TTRANS=\"always\" JPM=\"ABORT\"><TTRANS=\"failed\" JPM=\"c\"></MMAN>");
-  const Index inner_a = m.actions[0].sub_maneuvers[1];
+  const Index inner_a = m.sub_maneuvers_of(m.actions[0])[1];
   EXPECT_EQ(m.maneuvers[inner_a].path, "a/a");
   EXPECT_EQ(m.transitions[0].jump.kind, Jump::Kind::Maneuver);
   EXPECT_EQ(m.transitions[0].jump.maneuver, inner_a);
@@ -112,14 +118,17 @@ TEST(Build, TimeExecAndExecOnlyTransitions) {
   EXPECT_EQ(m.transitions[0].exec, ExecMode::WhenTrue);
   EXPECT_EQ(m.transitions[0].jump.kind, Jump::Kind::None);
   EXPECT_EQ(m.transitions[0].period, 250'000);
-  EXPECT_TRUE(m.transitions[0].execute);
+  EXPECT_TRUE(m.execute_of(m.transitions[0]));
+  EXPECT_EQ(m.transitions[0].kind, m.transitions[1].kind);  // one kind per registry entry
+  EXPECT_EQ(m.transition_kinds.size(), 3u);
   EXPECT_EQ(m.transitions[1].exec, ExecMode::WhenFalse);
   EXPECT_EQ(m.transitions[1].period, 3'000'000);
   EXPECT_EQ(m.transitions[2].exec, ExecMode::WhenTrue);  // the registered default
   EXPECT_EQ(m.transitions[3].exec, ExecMode::Never);     // EXEC overrides it
   EXPECT_EQ(m.transitions[3].period, 1);
   EXPECT_EQ(m.transitions[4].period, 1'000'000'000LL * 1'000'000);
-  EXPECT_EQ(m.maneuvers[0].transitions, (std::vector<Index>{0, 1, 2, 3, 4}));
+  const auto list = m.transitions_of(m.maneuvers[0]);
+  EXPECT_EQ(std::vector<Index>(list.begin(), list.end()), (std::vector<Index>{0, 1, 2, 3, 4}));
 }
 
 TEST(Build, ParallelSequences) {
@@ -167,7 +176,10 @@ TEST(Build, Utf8NamesAndAliases) {
 }
 
 TEST(Build, DiagnosticLineFormat) {
-  Diagnostic d{Code::TJPM, {"a.mis", 3, 7}, "JPM \"x\": no such maneuver", {}};
+  Diagnostic d;
+  d.code = Code::TJPM;
+  d.where = Location{"a.mis", 3, 7};
+  d.message = "JPM \"x\": no such maneuver";
   EXPECT_EQ(format_diagnostic(d), "<TJPM> a.mis:3:7: JPM \"x\": no such maneuver");
   d.included_from = {{"b.mis", 2, 1}, {"top.mis", 9, 3}};
   EXPECT_EQ(format_diagnostic(d),
@@ -186,11 +198,27 @@ TEST(Build, SameInputSameModel) {
   const auto a = ok(text);
   const auto b = ok(text);
   ASSERT_EQ(a.transitions.size(), b.transitions.size());
-  EXPECT_EQ(a.transitions[0].params.size(), 3u);
-  for (std::size_t i = 0; i < a.transitions[0].params.size(); ++i) {
-    EXPECT_EQ(a.transitions[0].params[i].name, b.transitions[0].params[i].name);
-    EXPECT_EQ(a.transitions[0].params[i].where, b.transitions[0].params[i].where);
+  const auto pa = a.params_of(a.transitions[0]);
+  const auto pb = b.params_of(b.transitions[0]);
+  ASSERT_EQ(pa.size(), 3u);
+  ASSERT_EQ(pb.size(), 3u);
+  for (std::size_t i = 0; i < pa.size(); ++i) {
+    EXPECT_EQ(pa[i].name, pb[i].name);
+    EXPECT_EQ(pa[i].where, pb[i].where);
   }
+}
+
+TEST(Build, ACopyOfTheModelOutlivesTheOriginal) {
+  std::optional<MissionModel> original =
+      ok("<MMAN=\"first\"><MAC=\"sub\"><MMAN=\"inner\"><MAC=\"wait\" DURATION=\"1.5\"></MAC>"
+         "<TTRANS=\"done\" JPM=\"END\"></MMAN></MAC><TTRANS=\"done\" JPM=\"END\"></MMAN>");
+  const MissionModel copy = *original;
+  original.reset();
+  ASSERT_EQ(copy.maneuvers.size(), 2u);
+  EXPECT_EQ(copy.maneuvers[1].path, "first/inner");
+  EXPECT_EQ(copy.params_of(copy.actions[1])[0].literal, "1.5");
+  EXPECT_EQ(copy.actions[1].written_as, "wait");
+  EXPECT_TRUE(copy.factory_of(copy.actions[1]));
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // LFILE: the three positions, paths relative to the including file, confinement to the mission
 // root, cycles, depth, and the include chain in diagnostics.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -35,10 +36,10 @@ TEST(Lfile, TheThreePositions) {
   const auto& m = *r.mission;
   ASSERT_EQ(m.maneuvers.size(), 2u);
   EXPECT_EQ(m.maneuvers[0].name, "first");
-  EXPECT_EQ(m.maneuvers[0].where.file, "inc/maneuvers.mis");
+  EXPECT_EQ(m.location(m.maneuvers[0].where).file, "inc/maneuvers.mis");
   EXPECT_EQ(m.sequences[0].init, 0u);  // the included maneuver comes first
   EXPECT_EQ(m.maneuvers[1].actions.size(), 1u);
-  EXPECT_EQ(m.actions[0].where, (Location{"inc/action.mis", 1, 1}));
+  EXPECT_EQ(m.location(m.actions[0].where), (Location{"inc/action.mis", 1, 1}));
   EXPECT_EQ(m.maneuvers[1].transitions.size(), 2u);
   EXPECT_EQ(m.transitions[2].jump.maneuver, 0u);
 }
@@ -67,7 +68,7 @@ TEST(Lfile, PathsAreRelativeToTheIncludingFile) {
   src.add("three.mis", "<MMAN=\"three\"><TTRANS=\"always\" JPM=\"END\"></MMAN>");
   const auto r = load_from(src);
   ASSERT_EQ(r.status, LoadStatus::Ok) << all_lines(r);
-  EXPECT_EQ(r.mission->maneuvers[1].where.file, "three.mis");
+  EXPECT_EQ(r.mission->location(r.mission->maneuvers[1].where).file, "three.mis");
 }
 
 TEST(Lfile, ErrorsNameTheIncludeChain) {
@@ -172,7 +173,7 @@ TEST(LfileLimits, IncludeDepth) {
   MemorySource src;
   src.add("top.mis", "<LFILE=\"f1.mis\">");
   for (int i = 1; i <= 20; ++i)
-    src.add("f" + std::to_string(i) + ".mis", "<LFILE=\"f" + std::to_string(i + 1) + ".mis\">");
+    src.add(fmt::format("f{}.mis", i), fmt::format("<LFILE=\"f{}.mis\">", i + 1));
   LoadLimits l;
   l.max_include_depth = 5;
   const auto r = load_from(src, "top.mis", l);

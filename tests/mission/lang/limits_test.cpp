@@ -54,6 +54,26 @@ TEST(Limits, ElementCountAcrossFiles) {
   EXPECT_TRUE(cm) << all_lines(r);
 }
 
+TEST(Limits, ElementCountIncludesWhatFollowsAnInclusion) {
+  // a.mis is read while top.mis still is: the elements after the LFILE count too.
+  MemorySource src;
+  std::string inner, outer;
+  for (int i = 0; i < 30; ++i) {
+    inner += "<MMAN=\"a" + std::to_string(i) + "\"><TTRANS=\"always\" JPM=\"END\"></MMAN>";
+    outer += "<MMAN=\"t" + std::to_string(i) + "\"><TTRANS=\"always\" JPM=\"END\"></MMAN>";
+  }
+  src.add("top.mis", "<LFILE=\"a.mis\">\n" + outer);
+  src.add("a.mis", inner);
+  LoadOptions o;
+  o.limits.max_elements = 80;
+  const auto r = load_mission(src, "top.mis", builtins(), o);
+  ASSERT_EQ(r.diagnostics.size(), 1u) << all_lines(r);
+  EXPECT_EQ(r.diagnostics[0].code, Code::CM);
+  // Element 81: the 1 LFILE, 60 in a.mis, then t0 … t9 and 9 transitions; t9's transition.
+  EXPECT_EQ(r.diagnostics[0].where, (Location{"top.mis", 2, 417}));
+  EXPECT_EQ(r.diagnostics[0].message, "more than 80 elements in the mission's files");
+}
+
 TEST(Limits, DiagnosticsAreCappedForTheWholeLoad) {
   std::string text = "<MMAN=\"a\">";
   for (int i = 0; i < 5000; ++i) text += "<TTRANS=\"always\" JPM=\"x\">";

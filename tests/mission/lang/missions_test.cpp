@@ -62,10 +62,11 @@ TEST(Missions, EveryShippedMissionChecks) {
     }
     if (!needs_planning) {
       ASSERT_EQ(r.status, LoadStatus::Ok);
-      for (const auto& v : r.mission->variables) included.insert(v.where.file);
-      for (const auto& m : r.mission->maneuvers) included.insert(m.where.file);
-      for (const auto& a : r.mission->actions) included.insert(a.where.file);
-      for (const auto& t : r.mission->transitions) included.insert(t.where.file);
+      const MissionModel& mm = *r.mission;
+      for (const auto& v : mm.variables) included.insert(mm.files.at(v.where.file));
+      for (const auto& m : mm.maneuvers) included.insert(mm.files.at(m.where.file));
+      for (const auto& a : mm.actions) included.insert(mm.files.at(a.where.file));
+      for (const auto& t : mm.transitions) included.insert(mm.files.at(t.where.file));
     }
   }
   // Included fragments are checked through the missions that include them.

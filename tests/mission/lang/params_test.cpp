@@ -14,7 +14,7 @@ std::string with_action(std::string_view attrs) {
 
 TEST(Params, DefaultsFillInInManifestOrder) {
   const auto m = ok(with_action("LABEL=\"x y\" LENGTH=\"3.5\""), extended());
-  const auto& p = m.actions[0].params;
+  const auto p = m.params_of(m.actions[0]);
   ASSERT_EQ(p.size(), 4u);
   EXPECT_EQ(p[0].name, "LENGTH");
   EXPECT_FALSE(p[0].defaulted);
@@ -38,7 +38,7 @@ TEST(Params, EveryTypeAccepted) {
 
 TEST(Params, VariablesBindByIndex) {
   const auto m = ok(with_action("LENGTH=\"$f\" COUNT=\"$i\" FLAG=\"$i\" LABEL=\"$f\""), extended());
-  const auto& p = m.actions[0].params;
+  const auto p = m.params_of(m.actions[0]);
   EXPECT_EQ(p[0].variable, 1u);
   EXPECT_TRUE(p[0].literal.empty());
   EXPECT_EQ(m.variables[p[0].variable].name, "f");
@@ -50,9 +50,9 @@ TEST(Params, VarNameParameterNamesADeclaredVariable) {
   const auto m =
       ok("<VAR>{N=\"n\" TYPE=\"int\" VAL=\"1\"}</VAR><MMAN=\"a\">"
          "<MAC=\"set\" VAR=\"n\" VAL=\"$n\"></MAC><TTRANS=\"done\" JPM=\"END\"></MMAN>");
-  EXPECT_EQ(m.actions[0].params[0].literal, "n");
-  EXPECT_EQ(m.actions[0].params[0].variable, kNone);
-  EXPECT_EQ(m.actions[0].params[1].variable, 0u);
+  EXPECT_EQ(m.params_of(m.actions[0])[0].literal, "n");
+  EXPECT_EQ(m.params_of(m.actions[0])[0].variable, kNone);
+  EXPECT_EQ(m.params_of(m.actions[0])[1].variable, 0u);
 }
 
 TEST(ParamErrors, UnknownParameterIsR) {

@@ -23,7 +23,10 @@ enum class ReadStatus { Ok, NotFound, Unreadable, TooLarge, Escapes };
 
 struct ReadResult {
   ReadStatus status = ReadStatus::NotFound;
-  std::string text;    ///< the file's bytes when Ok
+  std::string text;  ///< the file's bytes when Ok (and not lent)
+  /// Instead of `text`, when Ok: the source's own bytes, lent without a copy. They must stay
+  /// unchanged until the load that read them returns (the model copies what it keeps).
+  std::optional<std::string_view> lent;
   std::string detail;  ///< why not, for the message (e.g. the system's error text)
 };
 
@@ -47,7 +50,8 @@ class DirectorySource final : public FileSource {
   std::filesystem::path root_;  ///< canonical
 };
 
-/// Files held in memory, for tests and fuzzers.
+/// Files held in memory, for tests and fuzzers. read() lends the held text (no copy): do not
+/// add() while a load reads from it.
 class MemorySource final : public FileSource {
  public:
   void add(std::string path, std::string text) { files_[std::move(path)] = std::move(text); }

@@ -2,6 +2,7 @@
 // Objects passed in, never singletons. Lookups return copies; nothing points into a registry.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -11,7 +12,7 @@
 
 namespace manobra::mission {
 
-enum class ParamType {
+enum class ParamType : std::uint8_t {
   Integer,  ///< whole number
   Number,   ///< decimal number
   Text,     ///< any string
@@ -25,7 +26,7 @@ std::string_view param_type_name(ParamType t);
 struct ParamSpec {
   std::string name;  ///< as written in the mission file, e.g. "DURATION"
   ParamType type = ParamType::Text;
-  std::string unit;                         ///< "s", "m", "deg", … or empty
+  std::string unit;                          ///< "s", "m", "deg", … or empty
   std::optional<std::string> default_value;  ///< text form
   bool required = false;
   std::optional<double> min;  ///< inclusive, for Integer/Number
@@ -74,7 +75,8 @@ class Registry {
   std::vector<TransitionEntry> transitions_;
 };
 
-/// mission/'s own built-ins: actions sub, wait, set; transitions done, failed, always, elapsed, var.
+/// mission/'s own built-ins: actions sub, wait, set; transitions done, failed, always, elapsed,
+/// var.
 void register_builtins(Registry& registry);
 
 }  // namespace manobra::mission
