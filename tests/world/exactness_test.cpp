@@ -1,5 +1,6 @@
 // The fast path never calls a pose free that FCL calls in collision: random and surface-hugging
-// poses on every shipped and shared map, for each collision shape, under both unknown policies.
+// poses on every shipped and shared map, for each collision shape, under both unknown policies;
+// short motions from free poses against FCL sampled four times finer than the band step.
 #include <gtest/gtest.h>
 #include <manobra/world/collision.h>
 
@@ -42,7 +43,21 @@ Eigen::Quaterniond randomOrientation(std::mt19937_64& rng, bool full) {
 
 struct Tally {
   int unsafe = 0, field = 0, voxel = 0, band = 0, agreeCollision = 0, safeDisagree = 0;
+  int segments = 0, segmentsFree = 0, segmentMiss = 0, exactMiss = 0;
 };
+
+// FCL at every quarter of bandStep() along the motion: is any of those poses in collision?
+bool denseCollision(const CollisionChecker& c, const Pose& a, const Pose& b) {
+  const double sweep = (b.position - a.position).norm() +
+                       a.orientation.angularDistance(b.orientation) * c.shape().boundingRadius();
+  const int steps = static_cast<int>(std::ceil(sweep / (c.bandStep() / 4))) + 1;
+  for (int i = 0; i <= steps; ++i) {
+    const double t = static_cast<double>(i) / steps;
+    const Pose p{a.position + (b.position - a.position) * t, a.orientation.slerp(t, b.orientation)};
+    if (c.checkExact(p) == Validity::collision) return true;
+  }
+  return false;
+}
 
 void run(const CollisionChecker& c, int poses, std::uint64_t seed, Tally& t) {
   std::mt19937_64 rng(seed);
@@ -62,6 +77,19 @@ void run(const CollisionChecker& c, int poses, std::uint64_t seed, Tally& t) {
     }
     CheckCounters n;
     const Validity fast = c.check(p, &n);
+    if (i % 80 == 0 && fast == Validity::free) {
+      // A short motion from a free pose: the segment check (field slack, stencil and voxel
+      // steps) against FCL sampled four times finer than bandStep().
+      const Eigen::Vector3d d = randomOrientation(rng, true) * Eigen::Vector3d::UnitX();
+      const Pose q{p.position + d * (0.2 + uniform(rng)), randomOrientation(rng, i % 160 == 0)};
+      ++t.segments;
+      const bool hit = denseCollision(c, p, q);
+      if (c.checkSegment(p, q).validity == Validity::free) {
+        ++t.segmentsFree;
+        if (hit) ++t.segmentMiss;
+      }
+      if (hit && c.checkSegmentExact(p, q).validity == Validity::free) ++t.exactMiss;
+    }
     if (n.exact > 0) {
       ++t.band;
       continue;  // decided by FCL itself
@@ -130,6 +158,15 @@ TEST_P(Exactness, FastPathNeverCallsACollisionFree) {
   if (shape != 0) {
     EXPECT_GT(t.band, kPoses / 200) << "FCL answers";
   }
+  // Segments: both checkers decide the band at discrete poses (at least every bandStep()), so
+  // a collision shorter than that along the motion can slip between them; the fast one must
+  // not miss more of those than the FCL-only one (by more than one motion), and most motions
+  // must be free for the comparison to mean something.
+  EXPECT_GT(t.segments, 250);
+  EXPECT_GT(t.segmentsFree, t.segments / 2);
+  EXPECT_LE(t.segmentMiss, t.exactMiss + 1) << "of " << t.segmentsFree << " free motions";
+  RecordProperty("segment_misses", t.segmentMiss);
+  RecordProperty("segment_misses_fcl_only", t.exactMiss);
   RecordProperty("field", t.field);
   RecordProperty("voxel", t.voxel);
   RecordProperty("band", t.band);
