@@ -1,6 +1,9 @@
+# The bench library (planning/src/bench, OMPL inside) is built for `manobra bench`.
+add_subdirectory(${PROJECT_SOURCE_DIR}/planning/src/bench ${CMAKE_CURRENT_BINARY_DIR}/bench)
 # The manobra executable: one small file per subcommand; no logic of its own.
 add_executable(manobra
   batch.cpp
+  bench.cpp
   check.cpp
   graph.cpp
   list.cpp
@@ -13,4 +16,5 @@ target_link_libraries(manobra PRIVATE manobra_warnings manobra_mission manobra_w
                                       nlohmann_json::nlohmann_json)
 target_link_libraries(manobra PRIVATE manobra_batch)
 target_link_libraries(manobra PRIVATE manobra_planning)
+target_link_libraries(manobra PRIVATE manobra_bench)
 install(TARGETS manobra RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

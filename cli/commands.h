@@ -32,4 +32,8 @@ Runner setup_list_transitions(CLI::App& sub);
 /// spec errors, 3 interrupted.
 Runner setup_batch(CLI::App& sub);
 
+/// `bench SPEC [--log PATH] [--db PATH] [--report DIR]`: exit 0 ran (crashed runs are data),
+/// 1 an output could not be written, 2 usage or spec errors, 3 interrupted.
+Runner setup_bench(CLI::App& sub);
+
 }  // namespace manobra::cli

@@ -44,6 +44,10 @@ int main(int argc, char** argv) {
     auto* sub = app.add_subcommand("batch", "run batch mission tests (cases x seeds) in children");
     add(sub, manobra::cli::setup_batch(*sub));
   }
+  {
+    auto* sub = app.add_subcommand("bench", "benchmark planners with OMPL's Benchmark");
+    add(sub, manobra::cli::setup_bench(*sub));
+  }
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,68 @@
+// Inside the bench: prepared problems, planners (catalogue, plugins, settings) and one run in a
+// child process. Internal to planning/src/bench (OMPL types allowed).
+#pragma once
+
+#include <ompl/base/Planner.h>
+#include <ompl/base/SpaceInformation.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "manobra/planning/bench.h"
+#include "manobra/planning/bench_run.h"
+#include "manobra/planning/plan.h"
+#include "manobra/planning/world_space.h"
+#include "manobra/world/collision.h"
+
+namespace manobra::planning::bench::detail {
+
+/// A planner plugin is a shared library exporting this function (C linkage): it sets `out` to a
+/// new planner over `si` when it provides `name`, and leaves it empty otherwise.
+using PluginFactory = void (*)(const char* name, const ompl::base::SpaceInformationPtr& si,
+                               ompl::base::PlannerPtr& out);
+constexpr const char* kPluginSymbol = "manobra_bench_planner";
+
+/// The planners of the spec's plugins (dlopen'ed once; the handles stay open).
+class PlannerSource {
+ public:
+  /// Error: the plugin file that cannot be loaded or lacks the symbol.
+  static tl::expected<PlannerSource, std::string> open(const std::vector<std::string>& plugins);
+  /// The catalogue first, then the plugins; nullptr when nobody provides `name`.
+  ompl::base::PlannerPtr make(const std::string& name,
+                              const ompl::base::SpaceInformationPtr& si) const;
+
+ private:
+  std::vector<PluginFactory> factories_;
+};
+
+/// A problem ready to run: its world loaded, start and goal resolved, the request built.
+struct Prepared {
+  const Problem* problem = nullptr;
+  std::unique_ptr<world::World> world;
+  std::unique_ptr<WorldSpace> space;
+  PlanRequest request;  ///< space kind, bounds, start, goal, objective, corridor, budget
+};
+
+/// Loads the map and vehicle, resolves the start and the action's goal. Errors are located.
+tl::expected<Prepared, std::vector<SpecError>> prepare(const Spec& spec, const Problem& problem);
+
+/// The planner's settings applied to a fresh instance over the problem's space: the located
+/// errors of unknown planners, unknown parameters and refused values. On success, `common` gets
+/// the planner's and the space's parameters (OMPL's common properties).
+std::vector<SpecError> check_planner(const Spec& spec, const Prepared& p, const PlannerSource& src,
+                                     const PlannerConfig& c, Properties& common);
+
+/// Runs one Benchmark run in this (child) process and writes its JSON result to `fd`.
+/// Never returns: exits 0 after writing, 3 when the setup failed.
+[[noreturn]] void run_child(const Spec& spec, const Prepared& p, const PlannerSource& src,
+                            const PlannerConfig& c, std::uint32_t seed, int fd);
+
+/// Per run, the progress samples as OMPL's log and the database hold them: empty when no run has
+/// any; otherwise runs without samples (crashed) get one at time 0 with every value unknown.
+std::vector<std::vector<Properties>> progress_of(const PlannerResults& p);
+
+/// The experiment properties manobra adds ("map STRING" …).
+Properties experiment_parameters(const Spec& spec, const Prepared& p);
+
+}  // namespace manobra::planning::bench::detail

@@ -1,0 +1,326 @@
+// The bench spec file: YAML or JSON, located errors (batch's spec reader does the scalars).
+#include <fmt/format.h>
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "manobra/planning/bench.h"
+#include "manobra/planning/planners.h"
+#include "spec_detail.h"
+
+namespace manobra::planning::bench {
+
+namespace fs = std::filesystem;
+using batch::detail::SpecReader;
+
+namespace {
+
+Place place(const YAML::Node& n) {
+  const auto m = n.Mark();
+  if (m.is_null()) return {};
+  return {m.line + 1, m.column + 1};
+}
+
+bool good_name(const std::string& s) {
+  if (s.empty()) return false;
+  for (const char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-'))
+      return false;
+  return true;
+}
+
+std::string join(const std::vector<std::string>& v) {
+  std::string out;
+  for (const auto& s : v) out += (out.empty() ? "" : ", ") + s;
+  return out;
+}
+
+/// The start as text: "x,y,z[,yaw]" from a list, or a named point / pose text from a scalar.
+std::optional<std::string> start_text(SpecReader& r, const YAML::Node& n) {
+  if (n.IsSequence()) {
+    if (n.size() != 3 && n.size() != 4) {
+      r.error(n, "start must be [x, y, z] or [x, y, z, yaw] (yaw in degrees)");
+      return std::nullopt;
+    }
+    std::string s;
+    for (const auto& item : n) {
+      const auto v = r.number(item, "a start coordinate");
+      if (!v) return std::nullopt;
+      s += (s.empty() ? "" : ",") + item.Scalar();
+    }
+    return s;
+  }
+  return r.text(n, "start");
+}
+
+std::optional<Problem> parse_problem(SpecReader& r, const YAML::Node& node) {
+  const std::size_t before = r.errors.size();
+  r.check_keys(node, {"name", "map", "if_present", "vehicle", "start", "action", "params"},
+               "a problem");
+  Problem p;
+  p.where = place(node);
+  if (node["name"]) {
+    if (auto t = r.text(node["name"], "the problem name")) {
+      p.name = *t;
+      if (!good_name(p.name))
+        r.error(node["name"], fmt::format("problem name \"{}\": use letters, digits, _ . -", *t));
+    }
+  } else {
+    r.error(node, "a problem needs a \"name\"");
+  }
+  if (node["if_present"])
+    if (auto b = r.boolean(node["if_present"], "if_present")) p.if_present = *b;
+  if (!node["map"]) {
+    r.error(node, "a problem needs a \"map\" (an OctoMap .bt file)");
+  } else if (auto t = r.text(node["map"], "map")) {
+    p.map_where = place(node["map"]);
+    fs::path m(*t);
+    if (m.is_relative()) m = r.base / m;
+    p.map = m.lexically_normal().string();
+    std::error_code ec;
+    if (!p.if_present && !fs::is_regular_file(p.map, ec))
+      r.error(node["map"], fmt::format("map \"{}\": no such file ({})", *t, p.map));
+  }
+  if (node["vehicle"]) {
+    if (auto t = r.text(node["vehicle"], "vehicle")) {
+      p.vehicle = *t;
+      const bool path_like =
+          t->find('/') != std::string::npos || t->find(".yaml") != std::string::npos;
+      if (path_like) {
+        if (auto f = r.existing_file(node["vehicle"], "vehicle")) p.vehicle = *f;
+      }
+    }
+  }
+  if (!node["start"]) {
+    r.error(node, "a problem needs a \"start\" ([x, y, z, yaw°] or a named point of the map)");
+  } else if (auto s = start_text(r, node["start"])) {
+    p.start = *s;
+    p.start_where = place(node["start"]);
+  }
+  const auto actions = bench_actions();
+  const std::vector<std::string>* allowed = nullptr;
+  if (node["action"]) {
+    if (auto t = r.text(node["action"], "action")) {
+      p.action = *t;
+    }
+  }
+  std::vector<std::string> names;
+  for (const auto& [name, keys] : actions) {
+    names.push_back(name);
+    if (name == p.action) allowed = &keys;
+  }
+  if (allowed == nullptr) {
+    r.error(node["action"] ? node["action"] : node,
+            fmt::format("unknown action \"{}\" (known: {})", p.action, join(names)));
+  }
+  if (const auto params = node["params"]) {
+    if (!params.IsMap()) {
+      r.error(params, "params must be a map of action parameters (KEY: value)");
+    } else {
+      for (const auto& kv : params) {
+        const std::string key = kv.first.Scalar();
+        if (allowed && std::find(allowed->begin(), allowed->end(), key) == allowed->end()) {
+          r.error(kv.first, fmt::format("{} has no parameter \"{}\" (known: {})", p.action, key,
+                                        join(*allowed)));
+          continue;
+        }
+        const auto v =
+            key == "TARGET" ? r.text(kv.second, key) : [&]() -> std::optional<std::string> {
+          if (!r.number(kv.second, key)) return std::nullopt;
+          return kv.second.Scalar();
+        }();
+        if (v) p.params.push_back({key, *v, place(kv.second)});
+      }
+    }
+  }
+  if (p.action == "straight" && allowed) {
+    bool has = false;
+    for (const auto& a : p.params) has = has || a.key == "LENGTH";
+    if (!has) r.error(node["params"] ? node["params"] : node, "straight needs LENGTH");
+  }
+  if (r.errors.size() != before) return std::nullopt;
+  return p;
+}
+
+std::optional<PlannerConfig> parse_planner(SpecReader& r, const YAML::Node& node) {
+  const std::size_t before = r.errors.size();
+  PlannerConfig c;
+  c.where = place(node);
+  if (node.IsScalar()) {
+    if (auto t = r.text(node, "a planner")) c.planner = c.name = *t;
+  } else if (!node.IsMap()) {
+    r.error(node, "a planner is a name or a map {planner: NAME, name: LABEL, settings: {…}}");
+  } else {
+    r.check_keys(node, {"planner", "name", "settings"}, "a planner");
+    if (!node["planner"])
+      r.error(node, "a planner entry needs \"planner\" (an OMPL planner name)");
+    else if (auto t = r.text(node["planner"], "planner"))
+      c.planner = c.name = *t;
+    if (node["name"])
+      if (auto t = r.text(node["name"], "the planner's name")) {
+        c.name = *t;
+        if (!good_name(c.name))
+          r.error(node["name"], fmt::format("planner name \"{}\": use letters, digits, _ . -", *t));
+      }
+    if (const auto s = node["settings"]) {
+      if (!s.IsMap()) {
+        r.error(s, "settings must be a map of OMPL planner parameters (range: 2 …)");
+      } else {
+        for (const auto& kv : s)
+          if (auto v = r.text(kv.second, kv.first.Scalar()))
+            c.settings.push_back({kv.first.Scalar(), *v, place(kv.first)});
+      }
+    }
+  }
+  if (r.errors.size() != before) return std::nullopt;
+  return c;
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::vector<std::string>>> bench_actions() {
+  return {{"goto", {"X", "Y", "Z", "YAW", "TARGET"}},
+          {"straight", {"LENGTH", "CLIMB", "MAX_DEVIATION"}},
+          {"curve", {"ANGLE", "RADIUS"}},
+          {"tunnel", {"LENGTH", "X", "Y", "Z", "TARGET", "CLEARANCE_WEIGHT"}}};
+}
+
+std::uint32_t run_seed(std::uint32_t seed, std::string_view problem, std::string_view planner,
+                       unsigned run) {
+  const std::string key = fmt::format("{}\n{}\n{}\n{}", seed, problem, planner, run);
+  const std::uint64_t h = batch::fnv1a(key);
+  const auto s = static_cast<std::uint32_t>(h ^ (h >> 32));
+  return s == 0 ? 1u : s;
+}
+
+SpecResult parse_bench_spec(std::string_view text, const std::string& file,
+                            const fs::path& base_dir) {
+  SpecReader r{file, fs::absolute(base_dir).lexically_normal(), {}};
+  YAML::Node root;
+  try {
+    root = YAML::Load(std::string(text));
+  } catch (const YAML::Exception& e) {
+    r.error(e.mark, e.msg);
+    return tl::unexpected(r.errors);
+  }
+  if (!root.IsMap()) {
+    r.error(root, "a bench spec is a map with \"problems\" and \"planners\" lists");
+    return tl::unexpected(r.errors);
+  }
+  r.check_keys(root,
+               {"name", "seed", "runs", "time_limit", "memory_limit", "budget", "simplify",
+                "plugins", "problems", "planners"},
+               "the bench spec");
+  Spec spec;
+  spec.file = file;
+  spec.name = fs::path(file).stem().string();
+  if (root["name"])
+    if (auto t = r.text(root["name"], "name")) {
+      spec.name = *t;
+      if (!good_name(*t))
+        r.error(root["name"], fmt::format("name \"{}\": use letters, digits, _ . -", *t));
+    }
+  if (root["seed"])
+    if (auto v = r.unsigned_int(root["seed"], "seed")) {
+      if (*v == 0 || *v > 0xffffffffu)
+        r.error(root["seed"],
+                "seed must be between 1 and 4294967295 (OMPL's seeds are 32-bit, not 0)");
+      else
+        spec.seed = static_cast<std::uint32_t>(*v);
+    }
+  if (root["runs"])
+    if (auto v = r.unsigned_int(root["runs"], "runs")) {
+      if (*v == 0 || *v > 100000)
+        r.error(root["runs"], "runs must be between 1 and 100000");
+      else
+        spec.runs = static_cast<unsigned>(*v);
+    }
+  if (root["time_limit"])
+    if (auto v = r.positive(root["time_limit"], "time_limit")) spec.time_limit = *v;
+  if (root["memory_limit"])
+    if (auto v = r.positive(root["memory_limit"], "memory_limit")) {
+      if (*v < 64)
+        r.error(root["memory_limit"], "memory_limit is in MiB and must be at least 64");
+      else
+        spec.memory_limit_mib = *v;
+    }
+  if (root["simplify"])
+    if (auto b = r.boolean(root["simplify"], "simplify")) spec.simplify = *b;
+  if (const auto b = root["budget"]) {
+    if (!b.IsMap()) {
+      r.error(b, "budget must be a map {checks: N, iterations: N}");
+    } else {
+      r.check_keys(b, {"checks", "iterations"}, "budget");
+      if (b["checks"])
+        if (auto v = r.unsigned_int(b["checks"], "budget.checks")) spec.max_checks = *v;
+      if (b["iterations"])
+        if (auto v = r.unsigned_int(b["iterations"], "budget.iterations")) spec.max_iterations = *v;
+    }
+  }
+  if (const auto p = root["plugins"]) {
+    if (!p.IsSequence())
+      r.error(p, "plugins must be a list of planner plugin files");
+    else
+      for (const auto& item : p)
+        if (auto f = r.existing_file(item, "plugin")) spec.plugins.push_back(*f);
+  }
+  const auto problems = root["problems"];
+  if (!problems) {
+    r.error(root, "the spec has no \"problems\" list");
+  } else if (!problems.IsSequence() || problems.size() == 0) {
+    r.error(problems, "\"problems\" must be a non-empty list");
+  } else {
+    std::set<std::string> names;
+    for (const auto& node : problems) {
+      if (!node.IsMap()) {
+        r.error(node, "a problem must be a map (name, map, start, action, params)");
+        continue;
+      }
+      auto p = parse_problem(r, node);
+      if (!p) continue;
+      if (!names.insert(p->name).second) {
+        r.error(node["name"], fmt::format("problem name \"{}\" is used twice", p->name));
+        continue;
+      }
+      spec.problems.push_back(std::move(*p));
+    }
+  }
+  const auto planners = root["planners"];
+  if (!planners) {
+    r.error(root, "the spec has no \"planners\" list");
+  } else if (!planners.IsSequence() || planners.size() == 0) {
+    r.error(planners, "\"planners\" must be a non-empty list");
+  } else {
+    std::set<std::string> names;
+    for (const auto& node : planners) {
+      auto c = parse_planner(r, node);
+      if (!c) continue;
+      if (spec.plugins.empty() && find_planner(c->planner) == nullptr) {
+        r.error(
+            node.IsMap() ? node["planner"] : node,
+            fmt::format("unknown planner \"{}\" (known: {})", c->planner, join(planner_names())));
+        continue;
+      }
+      if (!names.insert(c->name).second) {
+        r.error(node,
+                fmt::format("planner name \"{}\" is used twice (give each a \"name\")", c->name));
+        continue;
+      }
+      spec.planners.push_back(std::move(*c));
+    }
+  }
+  if (!r.errors.empty()) return tl::unexpected(r.errors);
+  return spec;
+}
+
+SpecResult load_bench_spec(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return tl::unexpected(std::vector<SpecError>{{file.string(), 0, 0, "cannot read"}});
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_bench_spec(ss.str(), file.string(),
+                          file.parent_path().empty() ? "." : file.parent_path());
+}
+
+}  // namespace manobra::planning::bench
