@@ -44,11 +44,12 @@ struct TagCounts {
   std::size_t maneuvers = 0, actions = 0, transitions = 0, entries = 0, values = 0;
 };
 
-/// Upper bounds of what a file holds, from its opening tags and its '=' signs.
+/// Upper bounds of what a file holds, from its opening tags (values: a guess, room for four
+/// parameters a node; more only make the array grow).
 TagCounts count_tags(std::string_view text) {
   TagCounts n;
-  n.entries = static_cast<std::size_t>(std::count(text.begin(), text.end(), '{'));
-  n.values = static_cast<std::size_t>(std::count(text.begin(), text.end(), '='));
+  for (auto at = text.find('{'); at != std::string_view::npos; at = text.find('{', at + 1))
+    ++n.entries;
   for (auto at = text.find('<'); at != std::string_view::npos; at = text.find('<', at + 1)) {
     const char c1 = at + 2 < text.size() ? text[at + 1] : '\0';
     if (c1 == 'M' && text[at + 2] == 'M')
@@ -58,6 +59,7 @@ TagCounts count_tags(std::string_view text) {
     else if (c1 == 'T')
       ++n.transitions;
   }
+  n.values = 4 * (n.actions + n.transitions);
   return n;
 }
 
@@ -210,7 +212,7 @@ LoadResult Builder::run(std::string_view top, std::string display_name) {
     model_.actions.reserve(n.actions);
     model_.transitions.reserve(n.transitions);
     jumps_.reserve(n.transitions);
-    model_.params.reserve(n.values + n.actions + n.transitions);
+    model_.params.reserve(n.values);
     model_.lists.reserve(n.maneuvers + n.actions + n.transitions);
     walk_file(*loaded, {});
     resolve();

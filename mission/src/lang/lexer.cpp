@@ -188,8 +188,11 @@ void Lexer::skip_text() {
 
 std::string_view Lexer::read_word() {
   const std::size_t start = pos_;
-  if (!at_end() && (is_letter(peek()) || peek() == '_'))
-    while (!at_end() && is_key_char(peek())) bump();
+  if (!at_end() && (is_letter(peek()) || peek() == '_')) {
+    // ASCII letters, digits and '_': one column each, never a line end.
+    while (pos_ < text_.size() && is_key_char(static_cast<unsigned char>(text_[pos_]))) ++pos_;
+    col_ += static_cast<std::uint32_t>(pos_ - start);
+  }
   return text_.substr(start, pos_ - start);
 }
 
@@ -209,7 +212,16 @@ bool Lexer::read_value(std::string_view key, std::string_view& value, syntax::Po
   const auto saved = std::make_tuple(pos_, line_, col_);
   value_at = here();
   const std::size_t start = pos_;
+  const auto stop = static_cast<unsigned char>(close[0]);
   while (true) {
+    // Bytes that can neither end the line nor begin the closing quote, in a tight loop.
+    std::uint32_t cols = 0;
+    for (; pos_ < text_.size(); ++pos_) {
+      const auto c = static_cast<unsigned char>(text_[pos_]);
+      if (c == stop || c == '\n' || c == '\r') break;
+      cols += !is_continuation(c);
+    }
+    col_ += cols;
     if (at_end() || peek() == '\n' || (peek() == '\r' && peek(1) == '\n')) {
       error(Code::LF, quote_at,
             fmt::format("unterminated string: the value of {} has no closing quote on its line",
@@ -219,7 +231,7 @@ bool Lexer::read_value(std::string_view key, std::string_view& value, syntax::Po
       return false;
     }
     if (close.size() == 1 ? peek() == '"' : looking_at(close)) break;
-    bump();
+    bump();  // a lone '\r', or a byte like the quote's first that does not begin it
   }
   value = text_.substr(start, pos_ - start);
   bump(close.size());
