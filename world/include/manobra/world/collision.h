@@ -2,8 +2,10 @@
 //
 // Ground truth is FCL's exact shape-vs-octree test. The fast path is a compact, truncated
 // Euclidean distance field over the map's voxels: clearly free and clearly occupied poses are
-// answered from it, only poses in the thin band between go to FCL. A pose the fast path calls
-// free is never one FCL calls in collision (tests/world/exactness_test.cpp).
+// answered from it; in the thin band between, an exact test of the shape's bounding and
+// inscribed spheres against the surface voxels decides, and only what that leaves open goes to
+// FCL (docs/world.md lists what decides what). A pose the fast path calls free is never one FCL
+// calls in collision (tests/world/exactness_test.cpp).
 #pragma once
 
 #include <cstdint>
@@ -69,12 +71,13 @@ class CollisionChecker {
   struct Snapshot;
   CollisionChecker(std::shared_ptr<const Snapshot> snapshot, const Vehicle& vehicle);
 
-  /// Is the vehicle free at `pose`? Distance field first, FCL in the band.
+  /// Is the vehicle free at `pose`? Distance field first, then the surface-voxel test, then FCL.
   Validity check(const Pose& pose, CheckCounters* counters = nullptr) const;
   /// FCL only (the ground truth the fast path is measured against).
   Validity checkExact(const Pose& pose, CheckCounters* counters = nullptr) const;
   /// Is the straight motion from `a` to `b` free (position linear, orientation slerp)? Advances
-  /// by the field's clearance where it can; in the band it checks exactly every bandStep().
+  /// by the field's clearance where it can; in the band it decides poses at least bandStep()
+  /// apart with the surface-voxel test (advancing by its clearance) or FCL.
   SegmentResult checkSegment(const Pose& a, const Pose& b, CheckCounters* counters = nullptr) const;
   /// The same with FCL at every bandStep() along the whole motion (for comparison).
   SegmentResult checkSegmentExact(const Pose& a, const Pose& b,
