@@ -30,9 +30,9 @@ std::string_view TextStore::add(std::string_view s) {
 
 std::string_view TextStore::join(std::string_view a, char sep, std::string_view b) {
   char* at = room(a.size() + 1 + b.size());
-  std::memcpy(at, a.data(), a.size());
+  if (!a.empty()) std::memcpy(at, a.data(), a.size());  // an empty view may hold no pointer
   at[a.size()] = sep;
-  std::memcpy(at + a.size() + 1, b.data(), b.size());
+  if (!b.empty()) std::memcpy(at + a.size() + 1, b.data(), b.size());
   return {at, a.size() + 1 + b.size()};
 }
 
