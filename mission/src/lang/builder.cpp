@@ -48,8 +48,8 @@ void Builder::open(const syntax::Element& e, std::span<const syntax::Attribute> 
   take_parse_diagnostics();
   const Item it{e, attrs};
   // Each parser stops at its file's share; this bounds all files together (an LFILE is read
-  // while the file around it is still being read).
-  if (!walking_.back()->quiet && ++total_elements_ > limits_.max_elements) {
+  // while the file around it is still being read), a file counted each time it is included.
+  if (++total_elements_ > limits_.max_elements) {
     if (!elements_capped_)
       report(Code::CM, at(e.where),
              fmt::format("more than {} elements in the mission's files", limits_.max_elements));

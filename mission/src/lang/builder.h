@@ -203,7 +203,7 @@ class Builder final : public ElementSink {
   };
   std::map<std::string, std::unique_ptr<Loaded>, std::less<>> parsed_;
   std::size_t total_bytes_ = 0;
-  std::size_t total_elements_ = 0;  ///< given by the parsers, all files (first walks)
+  std::size_t total_elements_ = 0;  ///< given by the parsers, all files, every inclusion
   bool elements_capped_ = false;
   std::size_t depth_cuts_ = 0;  ///< elements left out for nesting too deep
 

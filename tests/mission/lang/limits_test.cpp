@@ -54,6 +54,22 @@ TEST(Limits, ElementCountAcrossFiles) {
   EXPECT_TRUE(cm) << all_lines(r);
 }
 
+TEST(Limits, ElementCountCountsAFileEachTimeItIsIncluded) {
+  // One small file included many times expands to many elements: bounded like any other.
+  MemorySource src;
+  std::string top;
+  for (int i = 0; i < 10; ++i) top += "<LFILE=\"a.mis\">\n";
+  src.add("top.mis", top);
+  src.add("a.mis", "<MMAN=\"a\"><TTRANS=\"always\" JPM=\"END\"></MMAN>");
+  LoadOptions o;
+  o.limits.max_elements = 25;  // 10 LFILEs and 2 elements each time: 30
+  const auto r = load_mission(src, "top.mis", builtins(), o);
+  bool cm = false;
+  for (const auto& d : r.diagnostics)
+    cm |= d.code == Code::CM && d.message == "more than 25 elements in the mission's files";
+  EXPECT_TRUE(cm) << all_lines(r);
+}
+
 TEST(Limits, ElementCountIncludesWhatFollowsAnInclusion) {
   // a.mis is read while top.mis still is: the elements after the LFILE count too.
   MemorySource src;
