@@ -37,6 +37,8 @@ struct RunArgs {
   bool verbose = false;
   planning::BindingOptions world;  ///< used when --map is given
   std::string start;
+  std::string scenario;
+  std::string picture;  ///< .png or .svg; default beside the trace (PNG) when --trace is given
 };
 
 int exit_code(RunOutcome r) {
@@ -116,11 +118,27 @@ int run_mission(const RunArgs& a) {
   options.seed = a.seed;
   RealTimeClock realtime;
   if (a.realtime) options.clock = &realtime;
+  if (!a.scenario.empty() && a.world.map.empty()) {
+    std::cerr << "manobra: --scenario needs --map (its obstacles are added to the map)\n";
+    return 2;
+  }
+  if (!a.picture.empty()) {
+    const std::string ext = fs::path(a.picture).extension().string();
+    if (a.world.map.empty()) {
+      std::cerr << "manobra: --picture needs --map (it draws the mission over the map)\n";
+      return 2;
+    }
+    if (ext != ".png" && ext != ".svg") {
+      std::cerr << "manobra: --picture " << a.picture << ": give a .png or .svg file\n";
+      return 2;
+    }
+  }
   Services services;
   std::unique_ptr<planning::Binding> binding;
   if (!a.world.map.empty()) {
     planning::BindingOptions world = a.world;
     if (!a.start.empty()) world.start = a.start;
+    if (!a.scenario.empty()) world.scenario = fs::path(a.scenario);
     auto bound = planning::Binding::create(world, *loaded.mission);
     if (!bound) {
       std::cerr << "manobra: " << bound.error() << '\n';
@@ -166,6 +184,19 @@ int run_mission(const RunArgs& a) {
       return 1;
     }
     std::cout << "flown path: " << csv.string() << ", " << ply.string() << '\n';
+    fs::path picture = a.picture;
+    if (picture.empty() && !a.trace.empty()) picture = fs::path(a.trace).replace_extension(".png");
+    if (!picture.empty()) {
+      const std::string title =
+          fmt::format("{} over {}  ({}, {} s)", fs::path(a.mission).filename().string(),
+                      fs::path(a.world.map).filename().string(), outcome_name(result.outcome),
+                      format_seconds(result.mission_time));
+      if (auto w = planning::write_picture(binding->picture(title), picture); !w) {
+        std::cerr << "manobra: " << w.error() << '\n';
+        return 1;
+      }
+      std::cout << "picture: " << picture.string() << '\n';
+    }
   }
   return exit_code(result.outcome);
 }
@@ -204,6 +235,15 @@ Runner setup_run(CLI::App& app) {
       ->type_name("X,Y,Z[,YAW]");
   sub->add_option("--event", args->world.events,
                   "obstacle event \"t=12 box=x,y,z,sx,sy,sz\" (repeatable; with --map)");
+  sub->add_option(
+         "--scenario", args->scenario,
+         "scenario file (YAML): obstacles appearing/vanishing at mission times (with --map)")
+      ->type_name("FILE")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--picture", args->picture,
+                  "write the run's picture (top-down and side views) to PATH.png or PATH.svg "
+                  "(with --map; default: beside the trace as .png)")
+      ->type_name("PATH");
   return [args] { return run_mission(*args); };
 }
 

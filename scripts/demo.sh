@@ -20,4 +20,6 @@ echo "== manobra run missions/planning/tunnel_inspection.mis --map maps/tunnel.b
   --trace out/tunnel.jsonl --log out/tunnel_inspection.log
 echo
 echo "Written to out/: check.log (load diagnostics), industrial_robot.svg (mission graph),"
-echo "tunnel.jsonl (the run's trace), tunnel.flown.csv and tunnel.flown.ply (the flown path)."
+echo "tunnel.jsonl (the run's trace), tunnel.flown.csv and tunnel.flown.ply (the flown path),"
+echo "tunnel.png (top-down and side views of the map with the planned and flown paths)."
+echo "Picture: $(pwd)/out/tunnel.png"

@@ -28,5 +28,13 @@ if(TARGET manobra_world)
     transitions/battery_below.cpp
     transitions/low_light.cpp
     transitions/light_ok.cpp)
+  # the run picture (cairo: PNG and SVG from one drawing)
+  target_sources(manobra_planning PRIVATE picture/projection.cpp picture/canvas.cpp
+    picture/draw.cpp picture/from_binding.cpp)
+  target_link_libraries(manobra_planning PRIVATE PkgConfig::CAIRO)
+  # scenario files (YAML)
+  find_package(yaml-cpp REQUIRED)
+  target_sources(manobra_planning PRIVATE scenario.cpp)
+  target_link_libraries(manobra_planning PRIVATE yaml-cpp)
 endif()
 target_include_directories(manobra_planning PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

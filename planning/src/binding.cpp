@@ -116,6 +116,15 @@ tl::expected<std::unique_ptr<Binding>, std::string> Binding::create(
     if (!e) return tl::unexpected(e.error());
     events.push_back(*e);
   }
+  if (options.scenario) {
+    auto more = load_scenario(*options.scenario);
+    if (!more) {
+      std::string all;
+      for (const auto& e : more.error()) all += (all.empty() ? "" : "\n") + e;
+      return tl::unexpected(all);
+    }
+    events.insert(events.end(), more->begin(), more->end());
+  }
   Pose start;
   if (options.start) {
     auto p = parse_pose(*options.start);
@@ -143,6 +152,8 @@ tl::expected<std::unique_ptr<Binding>, std::string> Binding::create(
                           std::to_string(p.y()) + ", " + std::to_string(p.z()) +
                           ") is in collision for this vehicle");
   }
+  b->initial_ = b->world_->checker();
+  b->events_ = events;
   b->flight_ = std::make_unique<Flight>(*b->world_, start, std::move(points), std::move(events));
   return b;
 }

@@ -7,7 +7,17 @@ add_executable(manobra_planning_tests
 if(TARGET manobra_world)
   target_sources(manobra_planning_tests PRIVATE test_world_space.cpp test_actions.cpp test_binding.cpp
     waypoints_test.cpp shipped_missions_test.cpp)
+  target_sources(manobra_planning_tests PRIVATE picture_test.cpp scenario_test.cpp)
 endif()
 target_link_libraries(manobra_planning_tests PRIVATE manobra_planning manobra_warnings GTest::gtest_main)
 target_compile_definitions(manobra_planning_tests PRIVATE MANOBRA_SOURCE_DIR="${MANOBRA_SOURCE_DIR}")
 gtest_discover_tests(manobra_planning_tests DISCOVERY_TIMEOUT 60)
+# `manobra run` with --picture and --scenario: runs the built binary
+if(TARGET manobra_world AND TARGET manobra)
+  add_executable(manobra_planning_cli_tests run_cli_test.cpp)
+  target_link_libraries(manobra_planning_cli_tests PRIVATE manobra_warnings GTest::gtest_main)
+  target_compile_definitions(manobra_planning_cli_tests PRIVATE MANOBRA_BIN="$<TARGET_FILE:manobra>"
+    MANOBRA_SOURCE_DIR="${MANOBRA_SOURCE_DIR}")
+  add_dependencies(manobra_planning_cli_tests manobra)
+  gtest_discover_tests(manobra_planning_cli_tests DISCOVERY_TIMEOUT 60)
+endif()

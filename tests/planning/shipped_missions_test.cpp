@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include "manobra/mission/engine.h"
@@ -29,7 +30,8 @@ struct ShippedRun {
 };
 
 ShippedRun run_shipped(const std::string& mission, const std::string& map,
-                       std::vector<std::string> events = {}) {
+                       std::vector<std::string> events = {},
+                       std::optional<fs::path> scenario = std::nullopt) {
   mission::Registry registry;
   mission::register_builtins(registry);
   EXPECT_EQ(register_planning(registry), mission::RegisterStatus::Ok);
@@ -41,6 +43,7 @@ ShippedRun run_shipped(const std::string& mission, const std::string& map,
   BindingOptions options;
   options.map = kSource / "maps" / map;
   options.events = std::move(events);
+  options.scenario = std::move(scenario);
   auto binding = Binding::create(options, *loaded.mission);
   EXPECT_TRUE(binding) << (binding ? "" : binding.error());
   if (!binding) return out;
@@ -124,6 +127,18 @@ TEST(ShippedMissions, ForestTransitReplansAndDetoursAroundObstacles) {
   EXPECT_EQ(count(r, "collision"), 0);
   // The same run again gives the same trace, byte for byte.
   EXPECT_EQ(run_shipped("forest_transit.mis", "forest.bt", events).jsonl, r.jsonl);
+}
+
+TEST(ShippedMissions, ForestTransitScenarioFileReplansAndDetours) {
+  // The shipped scenario: the two boxes of the test above, and a sphere off the route that
+  // appears and vanishes again. The run replans and detours as with the --event boxes.
+  const ShippedRun r = run_shipped("forest_transit.mis", "forest.bt", {},
+                                   kSource / "missions/planning/forest_transit.scenario.yaml");
+  EXPECT_EQ(r.result.outcome, mission::RunOutcome::Completed) << r.result.message;
+  EXPECT_EQ(count(r, "replan", "to_clearing"), 1);
+  EXPECT_TRUE(visited(r, "detour"));
+  EXPECT_EQ(count(r, "arrived", "detour"), 1);
+  EXPECT_EQ(count(r, "collision"), 0);
 }
 
 TEST(ShippedMissions, ForestTransitWithoutObstaclesFliesStraightOn) {

@@ -60,6 +60,7 @@ void FlyAction::start(Context& ctx) {
       return;
     }
     follower_ = std::move(*f);
+    flight->add_planned({ctx.now(), std::string(ctx.maneuver_path()), *leg_.direct});
     flight->set_plan_failed(false);
     phase_ = Phase::Flying;
     return;
@@ -100,6 +101,7 @@ ActionStatus FlyAction::finish_plan(Context& ctx, Flight& flight) {
   auto f = PathFollower::make(r.path, speed_, flight.limits());
   if (!f) return fail(ctx, &flight, f.error());
   follower_ = std::move(*f);
+  flight.add_planned({ctx.now(), std::string(ctx.maneuver_path()), r.path});
   flight.set_plan_failed(false);
   phase_ = Phase::Flying;
   return ActionStatus::Running;

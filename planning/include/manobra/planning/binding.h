@@ -1,5 +1,6 @@
 // Binding a mission run to a world: what `manobra run MISSION --map FILE [--vehicle KIND|FILE]
-// [--start x,y,z,yaw] [--event "t=12 box=x,y,z,sx,sy,sz"]…` sets up before the run starts.
+// [--start x,y,z,yaw] [--event "t=12 box=x,y,z,sx,sy,sz"]… [--scenario FILE]` sets up before the
+// run starts.
 //
 // The start pose comes from --start, else from the mission's variables start_x, start_y,
 // start_z, start_yaw (degrees) when declared, else from the map's named point "home". Named
@@ -18,6 +19,7 @@
 #include "manobra/mission/model.h"
 #include "manobra/mission/services.h"
 #include "manobra/planning/flight.h"
+#include "manobra/planning/picture.h"
 
 namespace manobra::planning {
 
@@ -26,7 +28,21 @@ struct BindingOptions {
   std::string vehicle = "multirotor";  ///< a kind (multirotor, auv, fixed_wing, ground) or a file
   std::optional<std::string> start;    ///< "x,y,z" or "x,y,z,yaw" (yaw in degrees)
   std::vector<std::string> events;     ///< "t=12 box=x,y,z,sx,sy,sz" or "t=20 remove box=…"
+  std::optional<std::filesystem::path> scenario;  ///< a scenario file, added to `events`
 };
+
+/// A scenario file (YAML) lists obstacles appearing, and optionally vanishing, at mission times:
+///   obstacles:
+///     - box: [x, y, z, size_x, size_y, size_z]
+///       appear: 12        # seconds of mission time
+///       vanish: 40        # optional, after appear
+///     - sphere: [x, y, z, radius]
+///       appear: 5
+/// Errors name the file, line and column ("file:line:column: message"), every one found.
+tl::expected<std::vector<WorldEvent>, std::vector<std::string>> parse_scenario(
+    std::string_view text, const std::string& name);
+tl::expected<std::vector<WorldEvent>, std::vector<std::string>> load_scenario(
+    const std::filesystem::path& file);
 
 /// Parses one --event text; the error names what is wrong.
 tl::expected<WorldEvent, std::string> parse_event(const std::string& text);
@@ -45,6 +61,10 @@ class Binding {
   Flight& flight() { return *flight_; }
   const world::World& world() const { return *world_; }
 
+  /// What the run's picture shows: the map before any event, the planned and flown paths by
+  /// maneuver, the events that happened by the last flown sample, the named points.
+  PictureInput picture(std::string title) const;
+
   /// Writes the flown path as CSV (t,x,y,z,yaw,maneuver) and PLY (vertices and edges).
   tl::expected<void, std::string> write_flown(const std::filesystem::path& csv,
                                               const std::filesystem::path& ply) const;
@@ -52,6 +72,8 @@ class Binding {
  private:
   Binding() = default;
   std::unique_ptr<world::World> world_;
+  std::optional<world::CollisionChecker> initial_;  ///< the world before any event
+  std::vector<WorldEvent> events_;
   std::unique_ptr<Flight> flight_;
 };
 

@@ -92,6 +92,15 @@ class Flight {
 
   const std::vector<FlownSample>& flown() const { return flown_; }
 
+  /// A path an action chose to fly (planned, or its free direct path), for the run's picture.
+  struct PlannedLeg {
+    mission::Micros t = 0;
+    std::string maneuver;
+    Path path;
+  };
+  void add_planned(PlannedLeg leg) { planned_.push_back(std::move(leg)); }
+  const std::vector<PlannedLeg>& planned() const { return planned_; }
+
  private:
   world::World& world_;
   world::Vehicle vehicle_;
@@ -110,6 +119,7 @@ class Flight {
   bool plan_failed_ = false;
   std::uint64_t plans_ = 0;
   std::vector<FlownSample> flown_;
+  std::vector<PlannedLeg> planned_;
 };
 
 }  // namespace manobra::planning

@@ -1,0 +1,184 @@
+// The run picture: projections of a real map, PNG and SVG files from one drawing, errors, and
+// the picture data a bound run leaves (planned and flown paths, events, points).
+#include "manobra/planning/picture.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "manobra/planning/binding.h"
+#include "manobra/planning/register.h"
+#include "room_fixture.h"
+
+namespace manobra::planning {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class PictureTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("manobra_picture_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  /// The room (walls, roof, a wall at x = 5 with a door) and a path through the door.
+  PictureInput room_picture() {
+    PictureInput in;
+    in.title = "room";
+    in.map = world_.checker();
+    in.start = {{2, 2, 1.5}, 0};
+    in.planned.push_back({"go", {{2, 2, 1.5}, {5, 4.6, 1.5}, {8, 2, 1.5}}});
+    in.flown.push_back({"go", {{2, 2, 1.5}, {3.5, 3.3, 1.5}, {5, 4.6, 1.5}}});
+    in.flown.push_back({"back", {{5, 4.6, 1.5}, {8, 2, 1.5}}});
+    in.obstacles.push_back({world::Obstacle::box({7, 4, 1.5}, {1, 1, 1}), 3'000'000, 9'000'000});
+    in.obstacles.push_back({world::Obstacle::sphere({8, 5, 1.5}, 0.4), 4'000'000, std::nullopt});
+    in.points.push_back({{9, 1, 1}, "far_corner"});
+    in.events.push_back({{5, 4.6, 1.5}, "t=3 s added"});
+    return in;
+  }
+
+  world::World world_ = testing::room();
+  fs::path dir_;
+};
+
+TEST_F(PictureTest, TopViewShowsWallsDarkAndTheFloorLightBelowTheRoof) {
+  const PictureInput in = room_picture();
+  const Projection p = project_top(in, 1000);
+  ASSERT_GT(p.width, 0);
+  EXPECT_DOUBLE_EQ(p.cell_x, 0.1);  // the map's resolution: 1000 cells would be finer
+  EXPECT_NEAR(p.cut, 3.0, 1e-9);    // 1.5 m above the highest path point
+  const auto cell = [&p](double x, double y) {
+    return p.at(static_cast<int>((x - p.x0) / p.cell_x), static_cast<int>((y - p.y0) / p.cell_y));
+  };
+  EXPECT_GT(cell(5.0, 2.0), 0.9f);  // the dividing wall reaches the cut
+  EXPECT_LT(cell(2.0, 2.0), 0.2f);  // the floor, seen through the cut below the roof
+  EXPECT_GE(cell(2.0, 2.0), 0.0f);
+  EXPECT_LT(cell(5.0, 4.6), 0.2f);   // the door: floor again
+  EXPECT_GT(cell(10.2, 3.0), 0.9f);  // the outer wall
+}
+
+TEST_F(PictureTest, SideViewShowsFloorAndRoofAlongThePath) {
+  const PictureInput in = room_picture();
+  const auto spine = side_spine(in);
+  ASSERT_EQ(spine.size(), 4U);  // flown paths joined, the shared point once
+  const Projection p = project_side(in, spine, 1000);
+  ASSERT_GT(p.width, 0);
+  const int mid = p.width / 2;
+  const auto row = [&p](double z) { return static_cast<int>((z - p.y0) / p.cell_y); };
+  EXPECT_GT(p.at(mid, row(-0.25)), 0.9f);  // the floor, right under the path
+  EXPECT_GT(p.at(mid, row(3.25)), 0.9f);   // the roof
+  EXPECT_LT(p.at(mid, row(1.5)), 0.0f);    // free at the path's height in the door
+}
+
+TEST_F(PictureTest, PngAndSvgAreWrittenDeterministically) {
+  const PictureInput in = room_picture();
+  ASSERT_TRUE(write_picture(in, dir_ / "a.png"));
+  ASSERT_TRUE(write_picture(in, dir_ / "b.png"));
+  const std::string png = slurp(dir_ / "a.png");
+  ASSERT_GT(png.size(), 1000U);
+  EXPECT_EQ(png.substr(0, 8), "\x89PNG\r\n\x1a\n");
+  EXPECT_EQ(png, slurp(dir_ / "b.png"));
+  ASSERT_TRUE(write_picture(in, dir_ / "a.svg"));
+  const std::string svg = slurp(dir_ / "a.svg");
+  EXPECT_NE(svg.find("<svg"), std::string::npos);
+  EXPECT_NE(svg.find("width=\"1400"), std::string::npos);
+}
+
+TEST_F(PictureTest, AMapLessPictureStillDrawsThePaths) {
+  PictureInput in = room_picture();
+  in.map.reset();
+  EXPECT_TRUE(write_picture(in, dir_ / "no_map.png"));
+  EXPECT_EQ(project_top(in, 100).width, 0);
+}
+
+TEST_F(PictureTest, NothingFlownNorPlannedStillDraws) {
+  PictureInput in = room_picture();
+  in.planned.clear();
+  in.flown = {{"go", {{2, 2, 1.5}}}};
+  EXPECT_TRUE(side_spine(in).empty());
+  EXPECT_TRUE(write_picture(in, dir_ / "empty.png"));
+  EXPECT_TRUE(write_picture(in, dir_ / "empty.svg"));
+}
+
+TEST_F(PictureTest, BadExtensionAndUnwritablePathAreErrors) {
+  const PictureInput in = room_picture();
+  auto jpg = write_picture(in, dir_ / "a.jpg");
+  ASSERT_FALSE(jpg);
+  EXPECT_EQ(jpg.error(), (dir_ / "a.jpg").string() + ": a picture is .png or .svg");
+  for (const char* name : {"missing/a.png", "missing/a.svg"}) {
+    auto w = write_picture(in, dir_ / name);
+    ASSERT_FALSE(w) << name;
+    EXPECT_NE(w.error().find("cannot write " + (dir_ / name).string()), std::string::npos)
+        << w.error();
+  }
+}
+
+TEST_F(PictureTest, BoundRunLeavesPlannedFlownEventsAndPoints) {
+  ASSERT_TRUE(testing::room_map().save(dir_ / "room.bt"));
+  std::ofstream(dir_ / "room.points.json") << R"({"points": {"far_corner": [9, 1, 1]}})";
+  mission::Registry registry;
+  mission::register_builtins(registry);
+  ASSERT_EQ(register_planning(registry), mission::RegisterStatus::Ok);
+  const auto loaded = mission::load_mission_text(R"(<MMAN="go">
+  <MAC="goto" X="3.5" Y="4.5" Z="1.5" SPEED="2"></MAC>
+  <TTRANS="failed" JPM="ABORT">
+  <TTRANS="done" JPM="END">
+</MMAN>)",
+                                                 registry);
+  ASSERT_TRUE(loaded.mission);
+  BindingOptions o;
+  o.map = dir_ / "room.bt";
+  o.start = "2,2,1.5";
+  o.events = {"t=0.5 box=2,5,1.5,0.5,0.5,0.5", "t=1 remove box=2,5,1.5,0.5,0.5,0.5",
+              "t=500 box=2,5,1.5,0.5,0.5,0.5"};
+  auto b = Binding::create(o, *loaded.mission);
+  ASSERT_TRUE(b) << b.error();
+  mission::Services services;
+  (*b)->provide(services);
+  mission::RunOptions run;
+  run.services = &services;
+  run.until = 60'000'000;
+  ASSERT_EQ(testing::record_run(*loaded.mission, run).result.outcome,
+            mission::RunOutcome::Completed);
+  const PictureInput in = (*b)->picture("room run");
+  EXPECT_EQ(in.title, "room run");
+  ASSERT_TRUE(in.map);
+  EXPECT_EQ(in.map->obstacleCount(), 0U);
+  ASSERT_EQ(in.planned.size(), 1U);
+  EXPECT_EQ(in.planned[0].maneuver, "go");
+  EXPECT_TRUE(in.planned[0].points.back().isApprox(Eigen::Vector3d(3.5, 4.5, 1.5)));
+  ASSERT_EQ(in.flown.size(), 1U);
+  EXPECT_EQ(in.flown[0].maneuver, "go");
+  EXPECT_TRUE(in.flown[0].points.front().isApprox(Eigen::Vector3d(2, 2, 1.5)));
+  EXPECT_TRUE(in.flown[0].points.back().isApprox(Eigen::Vector3d(3.5, 4.5, 1.5)));
+  for (std::size_t i = 1; i < in.flown[0].points.size(); ++i) {
+    EXPECT_GT((in.flown[0].points[i] - in.flown[0].points[i - 1]).norm(), 1e-9);
+  }
+  // The box added at 0.5 s and removed at 1 s; the one due at 500 s never happened.
+  ASSERT_EQ(in.obstacles.size(), 1U);
+  EXPECT_EQ(in.obstacles[0].added, 500'000);
+  EXPECT_EQ(in.obstacles[0].removed, 1'000'000);
+  ASSERT_EQ(in.events.size(), 2U);
+  EXPECT_EQ(in.events[0].label, "t=0.5 s added");
+  EXPECT_EQ(in.events[1].label, "t=1 s removed");
+  ASSERT_EQ(in.points.size(), 1U);
+  EXPECT_EQ(in.points[0].label, "far_corner");
+  EXPECT_TRUE(write_picture(in, dir_ / "run.png"));
+}
+
+}  // namespace
+}  // namespace manobra::planning

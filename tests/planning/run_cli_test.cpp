@@ -1,0 +1,86 @@
+// `manobra run` over a shipped map: the picture beside the trace or where --picture says (PNG
+// and SVG), --scenario, and their error paths. Runs the built binary.
+#include "../cli/cli_test_util.h"
+
+namespace manobra::cli::test {
+namespace {
+
+using RunPicture = CliTest;
+
+const std::string kSource = MANOBRA_SOURCE_DIR;
+
+/// A short flight over the shipped maze: from its home 2 m east along the first corridor.
+constexpr const char* kMazeHop =
+    "<MMAN=\"hop\">\n<MAC=\"straight\" LENGTH=\"2\" SPEED=\"2\"></MAC>\n"
+    "<TTRANS=\"failed\" JPM=\"ABORT\">\n<TTRANS=\"done\" JPM=\"END\">\n</MMAN>\n";
+
+std::string maze() {
+  return "--map '" + kSource + "/maps/maze.bt'";
+}
+
+TEST_F(RunPicture, PictureGoesBesideTheTraceByDefault) {
+  write("hop.mis", kMazeHop);
+  const auto r = run("run hop.mis -q " + maze() + " --trace out.jsonl");
+  ASSERT_EQ(r.exit, 0) << r.err << r.out;
+  EXPECT_NE(r.out.find("picture: out.png\n"), std::string::npos) << r.out;
+  EXPECT_EQ(slurp(dir_ / "out.png").substr(0, 8), "\x89PNG\r\n\x1a\n");
+  EXPECT_TRUE(fs::exists(dir_ / "out.flown.csv"));
+}
+
+TEST_F(RunPicture, PictureWhereAskedAsPngOrSvgAndNoneWithoutTrace) {
+  write("hop.mis", kMazeHop);
+  auto r = run("run hop.mis -q " + maze());
+  ASSERT_EQ(r.exit, 0) << r.err;
+  EXPECT_EQ(r.out.find("picture:"), std::string::npos) << r.out;
+  r = run("run hop.mis -q " + maze() + " --picture hop.svg");
+  ASSERT_EQ(r.exit, 0) << r.err;
+  EXPECT_NE(r.out.find("picture: hop.svg\n"), std::string::npos) << r.out;
+  EXPECT_NE(slurp(dir_ / "hop.svg").find("<svg"), std::string::npos);
+  r = run("run hop.mis -q " + maze() + " --picture a.png --trace t.jsonl");
+  ASSERT_EQ(r.exit, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir_ / "a.png"));
+  EXPECT_FALSE(fs::exists(dir_ / "t.png"));
+}
+
+TEST_F(RunPicture, PictureErrors) {
+  write("hop.mis", kMazeHop);
+  auto r = run("run hop.mis -q --picture a.png");
+  EXPECT_EQ(r.exit, 2);
+  EXPECT_EQ(r.err, "manobra: --picture needs --map (it draws the mission over the map)\n");
+  r = run("run hop.mis -q " + maze() + " --picture a.jpg");
+  EXPECT_EQ(r.exit, 2);
+  EXPECT_EQ(r.err, "manobra: --picture a.jpg: give a .png or .svg file\n");
+  r = run("run hop.mis -q " + maze() + " --picture nodir/a.png");
+  EXPECT_EQ(r.exit, 1);
+  EXPECT_NE(r.err.find("manobra: cannot write nodir/a.png"), std::string::npos) << r.err;
+}
+
+TEST_F(RunPicture, ScenarioErrorsAreLocatedAndStopTheRun) {
+  write("hop.mis", kMazeHop);
+  write("bad.yaml", "obstacles:\n  - box: [1, 1, 1, 1, 1]\n    appear: 2\n  - appear: 3\n");
+  auto r = run("run hop.mis -q " + maze() + " --scenario bad.yaml");
+  EXPECT_EQ(r.exit, 2);
+  EXPECT_EQ(r.err,
+            "manobra: bad.yaml:2:10: box must be a list of 6 numbers [x, y, z, size_x, size_y, "
+            "size_z]\nbad.yaml:4:5: an obstacle needs box: [x, y, z, sx, sy, sz] or sphere: "
+            "[x, y, z, r]\n");
+  r = run("run hop.mis -q --scenario bad.yaml");
+  EXPECT_EQ(r.exit, 2);
+  EXPECT_EQ(r.err, "manobra: --scenario needs --map (its obstacles are added to the map)\n");
+}
+
+TEST_F(RunPicture, ScenarioObstacleOnTheWayFailsTheStraight) {
+  // The hop's end point (2 m east of home) is inside a sphere appearing at once: the straight
+  // cannot reach it and the mission aborts, where without the scenario it completes.
+  write("hop.mis", kMazeHop);
+  write("wall.yaml", "obstacles:\n  - sphere: [3.5, 1, 1.5, 0.9]\n    appear: 0\n");
+  auto r = run("run hop.mis -q " + maze() + " --scenario wall.yaml --trace t.jsonl");
+  EXPECT_EQ(r.exit, 3) << r.out << r.err;
+  EXPECT_NE(slurp(dir_ / "t.jsonl").find("plan_failed"), std::string::npos);
+  EXPECT_EQ(slurp(dir_ / "t.png").substr(0, 4), "\x89PNG");  // nothing flown, still drawn
+  r = run("run hop.mis -q " + maze());
+  EXPECT_EQ(r.exit, 0) << r.out << r.err;
+}
+
+}  // namespace
+}  // namespace manobra::cli::test
