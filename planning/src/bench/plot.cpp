@@ -58,25 +58,29 @@ void draw_chart(cairo_t* cr, const Chart& c) {
   cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
   text_at(cr, c.title, w / 2, 14, 0.5, 0, 16, true);
 
-  double top = c.y_max_hint;
+  double top = c.y_max_hint, bottom = 0;
   for (const auto& v : c.values)
-    for (const double x : v) top = std::max(top, x);
-  if (!(top > 0)) top = 1;
-  const double step = nice_step(top);
+    for (const double x : v) {
+      top = std::max(top, x);
+      bottom = std::min(bottom, x);  // clearances may be negative (a lower bound)
+    }
+  if (!(top > bottom)) top = bottom + 1;
+  const double step = nice_step(top - bottom);
   top = std::ceil(top / step - 1e-9) * step;
+  bottom = std::floor(bottom / step + 1e-9) * step;
   const double x0 = kLeft, x1 = w - kRight, y0 = h - kBottom, y1 = kTop;
-  const auto ymap = [&](double v) { return y0 - (v / top) * (y0 - y1); };
+  const auto ymap = [&](double v) { return y0 - ((v - bottom) / (top - bottom)) * (y0 - y1); };
 
   // grid, ticks and y axis label
   cairo_set_line_width(cr, 1);
-  for (double t = 0; t <= top + step * 1e-6; t += step) {
+  for (double t = bottom; t <= top + step * 1e-6; t += step) {
     const double y = std::round(ymap(t)) + 0.5;
     cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);
     cairo_move_to(cr, x0, y);
     cairo_line_to(cr, x1, y);
     cairo_stroke(cr);
     cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-    text_at(cr, tick_text(t, step), x0 - 8, y, 1, 0.5, 12);
+    text_at(cr, tick_text(std::abs(t) < step * 1e-6 ? 0.0 : t, step), x0 - 8, y, 1, 0.5, 12);
   }
   cairo_save(cr);
   cairo_translate(cr, 22, (y0 + y1) / 2);
@@ -103,10 +107,10 @@ void draw_chart(cairo_t* cr, const Chart& c) {
       text_at(cr, "no data", cx, y0 - 12, 0.5, 1, 12);
     } else if (c.kind == Chart::Kind::Bar) {
       cairo_set_source_rgb(cr, 0.27, 0.51, 0.71);
-      cairo_rectangle(cr, cx - half, ymap(v[0]), 2 * half, y0 - ymap(v[0]));
+      cairo_rectangle(cr, cx - half, ymap(v[0]), 2 * half, ymap(0) - ymap(v[0]));
       cairo_fill(cr);
       // the value inside the bar's top when it has room, above it otherwise
-      const bool inside = y0 - ymap(v[0]) > 24;
+      const bool inside = ymap(0) - ymap(v[0]) > 24;
       if (inside)
         cairo_set_source_rgb(cr, 1, 1, 1);
       else

@@ -65,6 +65,18 @@ bool mentions_oom(const std::string& text) {
          text.find("out of memory") != std::string::npos;
 }
 
+/// The last non-empty line the child wrote to stderr (what std::terminate says), at most 200
+/// characters.
+std::string last_error_line(const std::string& err) {
+  const std::size_t end = err.find_last_not_of("\n ");
+  if (end == std::string::npos) return {};
+  const std::size_t nl = err.rfind('\n', end);
+  const std::size_t begin = nl == std::string::npos ? 0 : nl + 1;
+  std::string line = err.substr(begin, end - begin + 1);
+  if (line.size() > 200) line.resize(200);
+  return line;
+}
+
 /// Forks one run, reads its result and stderr until both close or the wall limit passes.
 ChildResult run_in_child(const Spec& spec, const detail::Prepared& p,
                          const detail::PlannerSource& src, const PlannerConfig& c,
@@ -156,6 +168,8 @@ ChildResult run_in_child(const Spec& spec, const detail::Prepared& p,
         fmt::format("{}{}", batch::signal_name(WTERMSIG(status)),
                     oom ? fmt::format(" (out of memory, limit {:g} MiB)", spec.memory_limit_mib)
                         : std::string());
+    const std::string line = last_error_line(r.err);
+    if (!line.empty()) r.crash += ": " + line;
   } else if (WEXITSTATUS(status) != 0) {
     std::string why;
     try {
