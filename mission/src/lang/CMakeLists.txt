@@ -3,6 +3,7 @@ target_sources(manobra_mission PRIVATE
   builder.cpp
   diagnostics.cpp
   files.cpp
+  flat_memory.cpp
   graph.cpp
   lexer.cpp
   model.cpp

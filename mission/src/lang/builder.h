@@ -216,11 +216,11 @@ class Builder final : public ElementSink {
   /// Indices of the maneuvers and actions being built, each list above its owner's mark.
   std::vector<Index> open_actions_, open_transitions_, open_subs_;
 
-  std::vector<Origin> maneuver_origin_;
+  FlatVector<Origin> maneuver_origin_;
   std::vector<Origin> sequence_origin_;
-  std::vector<PendingJump> jumps_;
+  FlatVector<PendingJump> jumps_;
   std::vector<PendingInit> sequence_inits_;
-  std::vector<PendingAction> action_refs_;
+  FlatVector<PendingAction> action_refs_;
   std::vector<const syntax::Attribute*> given_;  ///< bind()'s scratch
 };
 

@@ -152,7 +152,7 @@ IndexRange Builder::bind(const Item& it, const Looked<Entry>* looked, const Owne
                          std::initializer_list<std::string_view> reserved) {
   const syntax::Element& e = it.e;
   const std::vector<ParamSpec>* specs = looked ? &looked->entry->params : nullptr;
-  std::vector<ParamBinding>& out = model_.params;
+  FlatVector<ParamBinding>& out = model_.params;
   const std::size_t first = out.size();
   std::vector<const syntax::Attribute*>& given = given_;
   given.assign(specs ? specs->size() : 0, nullptr);

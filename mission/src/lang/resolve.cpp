@@ -17,7 +17,7 @@ constexpr Index kTopLevel = kNone;
 /// per maneuver.
 class ScopeTable {
  public:
-  explicit ScopeTable(const std::vector<Maneuver>& maneuvers) : m_(maneuvers) {
+  explicit ScopeTable(const FlatVector<Maneuver>& maneuvers) : m_(maneuvers) {
     std::size_t size = 16;
     while (size < 2 * maneuvers.size()) size <<= 1;
     slots_.assign(size, kNone);
@@ -50,7 +50,7 @@ class ScopeTable {
     return (std::hash<std::string_view>{}(name)*31u + list) & mask_;
   }
 
-  const std::vector<Maneuver>& m_;
+  const FlatVector<Maneuver>& m_;
   std::vector<Index> slots_;
   std::size_t mask_ = 0;
 };

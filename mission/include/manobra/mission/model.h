@@ -14,6 +14,7 @@
 
 #include "manobra/mission/behaviour.h"
 #include "manobra/mission/diagnostics.h"
+#include "manobra/mission/flat_vector.h"
 #include "manobra/mission/registry.h"
 #include "manobra/mission/value.h"
 
@@ -120,7 +121,8 @@ struct Sequence {
   SourceRef where;
 };
 
-/// Nodes link by index; their parameters and index lists live in flat arrays, and their
+/// Nodes link by index; their parameters and index lists live in flat arrays (FlatVector: large
+/// ones on huge pages where the system has them), and their
 /// factories and execute functions in one entry per distinct registry item (nothing points into
 /// a registry).
 struct MissionModel {
@@ -128,11 +130,11 @@ struct MissionModel {
   std::vector<std::string> files;  ///< file names as diagnostics name them; SourceRef::file
   std::vector<Variable> variables;
   std::vector<Sequence> sequences;
-  std::vector<Maneuver> maneuvers;
-  std::vector<ActionNode> actions;
-  std::vector<TransitionNode> transitions;
-  std::vector<ParamBinding> params;  ///< of every action and transition, each in one range
-  std::vector<Index> lists;          ///< actions, transitions and sub-maneuvers of each node
+  FlatVector<Maneuver> maneuvers;
+  FlatVector<ActionNode> actions;
+  FlatVector<TransitionNode> transitions;
+  FlatVector<ParamBinding> params;  ///< of every action and transition, each in one range
+  FlatVector<Index> lists;          ///< actions, transitions and sub-maneuvers of each node
   std::vector<ActionKind> action_kinds;
   std::vector<TransitionKind> transition_kinds;
   std::shared_ptr<const TextStore> texts;  ///< what names, paths and literals view
@@ -160,7 +162,7 @@ struct MissionModel {
 
  private:
   template <class T>
-  static std::span<const T> range(const std::vector<T>& v, IndexRange r) {
+  static std::span<const T> range(const FlatVector<T>& v, IndexRange r) {
     return r.count == 0 ? std::span<const T>() : std::span<const T>(v.data() + r.first, r.count);
   }
 };
