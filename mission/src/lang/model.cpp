@@ -1,19 +1,27 @@
 // The model's accessors and its text store.
 #include "manobra/mission/model.h"
 
+#include <algorithm>
 #include <cstring>
 
 #include "text_store.h"
 
 namespace manobra::mission {
 
+TextStore::~TextStore() {
+  for (const Chunk& c : chunks_) flat_memory::release(c.bytes, c.size);
+}
+
 char* TextStore::room(std::size_t n) {
   if (n > left_) {
-    const std::size_t size = n > kChunk / 4 ? n : kChunk;  // a long text gets a chunk of its own
-    chunks_.push_back(std::make_unique<char[]>(size));
-    if (size != kChunk) return chunks_.back().get();
-    next_ = chunks_.back().get();
+    const bool own = n > next_size_ / 4;  // a long text gets a chunk of its own
+    const std::size_t size = own ? n : next_size_;
+    chunks_.reserve(chunks_.size() + 1);  // so that push_back cannot throw and leak the chunk
+    chunks_.push_back({static_cast<char*>(flat_memory::allocate(size)), size});
+    if (own) return chunks_.back().bytes;
+    next_ = chunks_.back().bytes;
     left_ = size;
+    next_size_ = std::min(next_size_ * 2, kLastChunk);
   }
   char* at = next_;
   next_ += n;
