@@ -3,6 +3,7 @@
 // sub-maneuvers. peak_rss_MiB is the process's peak resident set (getrusage): run one size per
 // process (--benchmark_filter='Load/100000$') to read it for that size alone. It includes the
 // generated text and the MemorySource's copy of it (2 x file_MiB), which the load itself lends.
+// page_faults is the process's minor page faults per load (getrusage, over the timed loop).
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
@@ -37,10 +38,14 @@ std::string generate(int maneuvers) {
   return s;
 }
 
-double peak_rss_mib() {
+rusage usage() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+  return u;
+}
+
+double peak_rss_mib() {
+  return static_cast<double>(usage().ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
 }
 
 void Load(benchmark::State& state) {
@@ -50,6 +55,7 @@ void Load(benchmark::State& state) {
   const std::string text = generate(static_cast<int>(state.range(0)));
   source.add("generated.mis", text);
   std::size_t maneuvers = 0;
+  const long faults_before = usage().ru_minflt;
   for (auto _ : state) {
     const LoadResult r = load_mission(source, "generated.mis", registry);
     if (r.status != LoadStatus::Ok) {
@@ -59,6 +65,9 @@ void Load(benchmark::State& state) {
     maneuvers = r.mission->maneuvers.size();
     benchmark::DoNotOptimize(r.mission->transitions.data());
   }
+  const long faults = usage().ru_minflt - faults_before;
+  state.counters["page_faults"] =
+      static_cast<double>(faults) / static_cast<double>(state.iterations());
   state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * text.size()));
   state.counters["maneuvers"] = static_cast<double>(maneuvers);
   state.counters["file_MiB"] = static_cast<double>(text.size()) / (1024.0 * 1024.0);
