@@ -38,6 +38,7 @@ struct RunArgs {
   planning::BindingOptions world;  ///< used when --map is given
   std::string start;
   std::string scenario;
+  std::string points;
   std::string picture;  ///< .png or .svg; default beside the trace (PNG) when --trace is given
 };
 
@@ -118,6 +119,10 @@ int run_mission(const RunArgs& a) {
   options.seed = a.seed;
   RealTimeClock realtime;
   if (a.realtime) options.clock = &realtime;
+  if (!a.points.empty() && a.world.map.empty()) {
+    std::cerr << "manobra: --points needs --map (they are places on the map)\n";
+    return 2;
+  }
   if (!a.scenario.empty() && a.world.map.empty()) {
     std::cerr << "manobra: --scenario needs --map (its obstacles are added to the map)\n";
     return 2;
@@ -139,6 +144,7 @@ int run_mission(const RunArgs& a) {
     planning::BindingOptions world = a.world;
     if (!a.start.empty()) world.start = a.start;
     if (!a.scenario.empty()) world.scenario = fs::path(a.scenario);
+    if (!a.points.empty()) world.points = fs::path(a.points);
     auto bound = planning::Binding::create(world, *loaded.mission);
     if (!bound) {
       std::cerr << "manobra: " << bound.error() << '\n';
@@ -240,6 +246,10 @@ Runner setup_run(CLI::App& app) {
          "scenario file (YAML): obstacles appearing/vanishing at mission times (with --map)")
       ->type_name("FILE")
       ->check(CLI::ExistingFile);
+  sub->add_option("--points", args->points,
+                  "named points file (JSON {\"points\": {NAME: [x, y, z]}}) instead of the map's "
+                  "FILE.points.json (with --map)")
+      ->type_name("FILE");
   sub->add_option("--picture", args->picture,
                   "write the run's picture (top-down and side views) to PATH.png or PATH.svg "
                   "(with --map; default: beside the trace as .png)")

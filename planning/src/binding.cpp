@@ -100,6 +100,10 @@ tl::expected<std::unique_ptr<Binding>, std::string> Binding::create(
   std::map<std::string, Eigen::Vector3d> points;
   std::filesystem::path sidecar = options.map;
   sidecar.replace_extension(".points.json");
+  if (options.points) {
+    sidecar = *options.points;
+    if (!std::ifstream(sidecar)) return tl::unexpected(sidecar.string() + ": cannot read");
+  }
   if (std::ifstream in(sidecar); in) {
     try {
       const auto j = nlohmann::json::parse(in);

@@ -69,6 +69,19 @@ TEST_F(RunPicture, ScenarioErrorsAreLocatedAndStopTheRun) {
   EXPECT_EQ(r.err, "manobra: --scenario needs --map (its obstacles are added to the map)\n");
 }
 
+TEST_F(RunPicture, PointsFileErrors) {
+  write("hop.mis", kMazeHop);
+  auto r = run("run hop.mis -q " + maze() + " --points missing.json");
+  EXPECT_EQ(r.exit, 2);
+  EXPECT_EQ(r.err, "manobra: missing.json: cannot read\n");
+  r = run("run hop.mis -q --points missing.json");
+  EXPECT_EQ(r.exit, 2);
+  EXPECT_EQ(r.err, "manobra: --points needs --map (they are places on the map)\n");
+  write("p.json", "{\"points\": {\"home\": [1.4, 1.4, 1.5]}}");
+  r = run("run hop.mis -q " + maze() + " --points p.json");
+  EXPECT_EQ(r.exit, 0) << r.err;
+}
+
 TEST_F(RunPicture, ScenarioObstacleOnTheWayFailsTheStraight) {
   // The hop's end point (2 m east of home) is inside a sphere appearing at once: the straight
   // cannot reach it and the mission aborts, where without the scenario it completes.

@@ -29,9 +29,7 @@ struct ShippedRun {
   std::string jsonl;
 };
 
-ShippedRun run_shipped(const std::string& mission, const std::string& map,
-                       std::vector<std::string> events = {},
-                       std::optional<fs::path> scenario = std::nullopt) {
+ShippedRun run_bound(const std::string& mission, const BindingOptions& options) {
   mission::Registry registry;
   mission::register_builtins(registry);
   EXPECT_EQ(register_planning(registry), mission::RegisterStatus::Ok);
@@ -40,10 +38,6 @@ ShippedRun run_shipped(const std::string& mission, const std::string& map,
       << (loaded.diagnostics.empty() ? "" : mission::format_diagnostic(loaded.diagnostics[0]));
   ShippedRun out;
   if (!loaded.mission) return out;
-  BindingOptions options;
-  options.map = kSource / "maps" / map;
-  options.events = std::move(events);
-  options.scenario = std::move(scenario);
   auto binding = Binding::create(options, *loaded.mission);
   EXPECT_TRUE(binding) << (binding ? "" : binding.error());
   if (!binding) return out;
@@ -61,6 +55,16 @@ ShippedRun run_shipped(const std::string& mission, const std::string& map,
   EXPECT_GT(flown.size(), 1U);
   EXPECT_TRUE(path_free_exact((*binding)->world().checker(), flown, 0.05));
   return out;
+}
+
+ShippedRun run_shipped(const std::string& mission, const std::string& map,
+                       std::vector<std::string> events = {},
+                       std::optional<fs::path> scenario = std::nullopt) {
+  BindingOptions options;
+  options.map = kSource / "maps" / map;
+  options.events = std::move(events);
+  options.scenario = std::move(scenario);
+  return run_bound(mission, options);
 }
 
 int count(const ShippedRun& r, std::string_view event, std::string_view maneuver = {}) {
@@ -164,6 +168,23 @@ TEST(ShippedMissions, UrbanSurveyRunsRouteAndPayloadInParallel) {
   EXPECT_LT(camera_on, arrival(r, "out", 0));
   EXPECT_GT(dropped, arrival(r, "out", 1));
   EXPECT_LT(dropped, arrival(r, "out", 2));
+}
+
+TEST(ShippedMissions, Geb079CorridorOverTheRealMap) {
+  // The real corridor map lives outside the repository (../shared/maps/); its points and the
+  // vehicle are shipped.
+  const fs::path map = kSource.parent_path() / "shared/maps/geb079.bt";
+  if (!fs::exists(map)) GTEST_SKIP() << map << " is absent: the real corridor map is not shipped";
+  BindingOptions options;
+  options.map = map;
+  options.vehicle = (kSource / "missions/planning/geb079_drone.yaml").string();
+  options.points = kSource / "maps/geb079.points.json";
+  const ShippedRun r = run_bound("geb079_corridor.mis", options);
+  EXPECT_EQ(r.result.outcome, mission::RunOutcome::Completed) << r.result.message;
+  for (const char* m : {"approach", "traverse", "return"}) EXPECT_TRUE(visited(r, m)) << m;
+  EXPECT_EQ(count(r, "arrived"), 3);
+  EXPECT_EQ(count(r, "plan_failed"), 0);
+  EXPECT_EQ(count(r, "collision"), 0);
 }
 
 TEST(ShippedMissions, TunnelInspectionCompletes) {

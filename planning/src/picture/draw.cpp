@@ -277,6 +277,10 @@ class Drawing {
     if (in_.map && !spine_.points.empty()) {
       picture::raster(cr_, p, project_side(in_, spine_.points, 1000));
     }
+    if (spine_.points.empty()) {
+      cairo_set_source_rgb(cr_, 0.4, 0.4, 0.4);
+      picture::text(cr_, p.left + p.width / 2, p.top + p.height / 2, "nothing was flown", 14, 0.5);
+    }
     cairo_save(cr_);
     cairo_rectangle(cr_, p.left, p.top, p.width, p.height);
     cairo_clip(cr_);
@@ -299,6 +303,7 @@ class Drawing {
     picture::text(cr_, x, y, "maneuvers", 13, 0, true);
     y += 22;
     for (const std::string& m : order_) {
+      if (m.empty()) continue;  // the start pose before any maneuver moved the vehicle
       picture::set_colour(cr_, colour(m));
       cairo_rectangle(cr_, x, y - 5, 26, 10);
       cairo_fill(cr_);
@@ -348,7 +353,7 @@ class Drawing {
     y += 50;
     picture::text(cr_, x, y, "side view: occupied within", 12, 0, true);
     y += 16;
-    picture::text(cr_, x, y, "1.5 m of the path (dark: on it)", 12, 0, true);
+    picture::text(cr_, x, y, "1 m of the path (dark: on it)", 12, 0, true);
   }
 
   cairo_t* cr_;

@@ -91,7 +91,7 @@ Projection project_side(const PictureInput& in, const std::vector<Eigen::Vector3
   out.x0 = 0.0;
   out.y0 = b.min.z();
   out.value.assign(static_cast<std::size_t>(out.width) * out.height, -1.0f);
-  const double band = 1.5;  // metres either side of the path
+  const double band = 1.0;  // metres either side of the path
   const int lateral = std::max(1, static_cast<int>(std::round(band / res)));
   Eigen::Vector2d tangent(1, 0);
   std::size_t seg = 1;

@@ -4,7 +4,8 @@
 //
 // The start pose comes from --start, else from the mission's variables start_x, start_y,
 // start_z, start_yaw (degrees) when declared, else from the map's named point "home". Named
-// points are read from the map's sidecar FILE.points.json ({"points": {"name": [x, y, z]}}).
+// points are read from the map's sidecar FILE.points.json ({"points": {"name": [x, y, z]}}), or
+// from the file --points names (a map kept outside the repository, with its points inside).
 //
 // Thread-safety: build and use on one thread; the Flight it owns is the run's (engine thread).
 #pragma once
@@ -29,6 +30,7 @@ struct BindingOptions {
   std::optional<std::string> start;    ///< "x,y,z" or "x,y,z,yaw" (yaw in degrees)
   std::vector<std::string> events;     ///< "t=12 box=x,y,z,sx,sy,sz" or "t=20 remove box=…"
   std::optional<std::filesystem::path> scenario;  ///< a scenario file, added to `events`
+  std::optional<std::filesystem::path> points;    ///< named points instead of the map's sidecar
 };
 
 /// A scenario file (YAML) lists obstacles appearing, and optionally vanishing, at mission times:

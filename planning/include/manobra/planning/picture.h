@@ -6,7 +6,7 @@
 // Top-down: for each column of the map, the highest occupied voxel below a cut plane a little
 // above the highest path point (so roofs and ceilings do not hide the way), shaded by height.
 // Side: a section along the flown path (or the planned ones when nothing was flown) unrolled by
-// distance travelled, occupied voxels within a lateral band shaded by their distance to it.
+// distance travelled, occupied voxels within 1 m either side shaded by their distance to it.
 //
 // Thread-safety: free functions over plain data; the checker is only read (any thread).
 // Deterministic: the same input gives the same PNG bytes.
