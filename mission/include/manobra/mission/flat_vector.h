@@ -1,5 +1,5 @@
 // The allocator of a MissionModel's large flat arrays and of its text store. Loading is bound by
-// first-touch page faults: a block of 4 MiB or more is mapped on its own, 2 MiB-aligned, and
+// first-touch page faults: a block of 1 MiB or more is mapped on its own, 2 MiB-aligned, and
 // advised for transparent huge pages (one fault per 2 MiB instead of per 4 KiB). Where huge
 // pages are unavailable or disabled the advice is ignored and the block is ordinary memory.
 // Smaller blocks come from operator new. Stateless: all instances are equal, so copies of a
@@ -15,7 +15,8 @@ namespace manobra::mission {
 
 namespace flat_memory {
 /// Blocks of at least this many bytes are mapped on their own and advised for huge pages.
-constexpr std::size_t kLargeBlock = std::size_t{4} << 20;
+/// (Its last huge page is whole: less than 2 MiB more per block than 4 KiB pages would take.)
+constexpr std::size_t kLargeBlock = std::size_t{1} << 20;
 /// `bytes` of uninitialised memory, aligned for any fundamental type; throws std::bad_alloc.
 void* allocate(std::size_t bytes);
 /// Frees what allocate(bytes) returned, with the same `bytes`.
