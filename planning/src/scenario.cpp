@@ -113,23 +113,25 @@ class Reader {
     }
     if (!keys(e, {"box", "sphere", "appear", "vanish"}, "an obstacle")) return;
     auto obstacle = shape(e);
-    std::optional<mission::Micros> appear, vanish;
+    // Times are >= 0 once read; -1 marks "not given or refused" (plain integers, where
+    // std::optional<int64_t> trips GCC 12's maybe-uninitialized at -O2).
+    constexpr mission::Micros kNone = -1;
+    mission::Micros appear = kNone, vanish = kNone;
     if (!e["appear"]) {
       error(e, "an obstacle needs appear: SECONDS (the mission time it appears)");
-    } else {
-      appear = time(e["appear"], "appear");
+    } else if (auto t = time(e["appear"], "appear")) {
+      appear = *t;
     }
     if (e["vanish"]) {
-      vanish = time(e["vanish"], "vanish");
-      if (vanish && appear && *vanish <= *appear) {
+      if (auto t = time(e["vanish"], "vanish")) vanish = *t;
+      if (vanish != kNone && appear != kNone && vanish <= appear) {
         error(e["vanish"], "vanish must come after appear");
-        vanish.reset();
-        appear.reset();
+        vanish = appear = kNone;
       }
     }
-    if (!obstacle || !appear) return;
-    out.push_back({*appear, *obstacle, false});
-    if (vanish) out.push_back({*vanish, *obstacle, true});
+    if (!obstacle || appear == kNone) return;
+    out.push_back({appear, *obstacle, false});
+    if (vanish != kNone) out.push_back({vanish, *obstacle, true});
   }
 
   std::vector<std::string> errors;
