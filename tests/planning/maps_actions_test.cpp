@@ -5,6 +5,7 @@
 // and a heading with room ahead), not written down. Not the maze: its 2 m corridors leave no
 // room for a straight and a turn at its named points, and RRTConnect does not reach its centre
 // within a test's budget.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
