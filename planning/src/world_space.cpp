@@ -9,12 +9,15 @@ world::Pose to_world(const Pose& pose) {
   return world::Pose::fromYaw(pose.position, pose.yaw);
 }
 
-WorldSpace::WorldSpace(world::CollisionChecker checker, double resolution)
+WorldSpace::WorldSpace(world::CollisionChecker checker, double resolution, Checking checking)
     : checker_(std::move(checker)),
-      resolution_(resolution > 0.0 ? resolution : checker_.resolution() / 4.0) {}
+      resolution_(resolution > 0.0 ? resolution : checker_.resolution() / 4.0),
+      checking_(checking) {}
 
 bool WorldSpace::pose_free(const Pose& pose) const {
-  return checker_.check(to_world(pose)) == world::Validity::free;
+  const world::Pose p = to_world(pose);
+  const auto v = checking_ == Checking::FclOnly ? checker_.checkExact(p) : checker_.check(p);
+  return v == world::Validity::free;
 }
 
 double WorldSpace::clearance(const Pose& pose) const {
@@ -22,7 +25,10 @@ double WorldSpace::clearance(const Pose& pose) const {
 }
 
 bool WorldSpace::segment_free(const Pose& a, const Pose& b) const {
-  return checker_.checkSegment(to_world(a), to_world(b)).validity == world::Validity::free;
+  const world::Pose wa = to_world(a), wb = to_world(b);
+  const auto r = checking_ == Checking::FclOnly ? checker_.checkSegmentExact(wa, wb)
+                                                : checker_.checkSegment(wa, wb);
+  return r.validity == world::Validity::free;
 }
 
 Bounds WorldSpace::bounds() const {

@@ -166,6 +166,11 @@ TEST_F(SpecTest, ProblemErrors) {
             "s.yaml:2:37: a start coordinate must be a number");
   EXPECT_THAT(errors_of(with_problem("    colour: red\n")),
               HasSubstr("s.yaml:5:5: unknown key \"colour\" in a problem"));
+  EXPECT_EQ(errors_of(with_problem("    checker: quick\n")),
+            "s.yaml:5:14: checker \"quick\": use field (the default) or fcl");
+  EXPECT_FALSE(parse(with_problem(""))->problems[0].fcl_only);
+  EXPECT_TRUE(parse(with_problem("    checker: fcl\n"))->problems[0].fcl_only);
+  EXPECT_FALSE(parse(with_problem("    checker: field\n"))->problems[0].fcl_only);
   EXPECT_THAT(errors_of(with_problem("    if_present: sometimes\n")),
               HasSubstr("s.yaml:5:17: if_present must be true or false"));
   EXPECT_THAT(errors_of(with_problem("    vehicle: ./nothere.yaml\n")),

@@ -48,6 +48,34 @@ TEST(WorldSpace, PlansThroughTheDoorAndFclAgrees) {
   EXPECT_GT(r.min_clearance, -0.1);
 }
 
+TEST(WorldSpace, FclOnlyCheckingAsksFclAndStillPlansThroughTheDoor) {
+  const world::World w = room_with_door(0.25);
+  const WorldSpace fast(w.checker());
+  const WorldSpace fcl(w.checker(), 0.0, Checking::FclOnly);
+  EXPECT_EQ(fcl.checking(), Checking::FclOnly);
+  // On and around the wall, every pose is answered as FCL answers it.
+  for (double x = 4.3; x <= 5.7; x += 0.05)
+    for (double y = 3.0; y <= 6.0; y += 0.1) {
+      const Pose p{{x, y, 1.5}, 0.3};
+      EXPECT_EQ(fcl.pose_free(p), w.checker().checkExact(to_world(p)) == world::Validity::free)
+          << x << "," << y;
+    }
+  // A motion through the wall is refused by both; one along the free side by neither.
+  const Pose a{{4.0, 1.0, 1.5}, 0}, b{{6.0, 1.0, 1.5}, 0}, c{{4.0, 3.0, 1.5}, 0};
+  EXPECT_FALSE(fcl.segment_free(a, b));
+  EXPECT_FALSE(fast.segment_free(a, b));
+  EXPECT_TRUE(fcl.segment_free(a, c));
+  EXPECT_TRUE(fast.segment_free(a, c));
+  PlanRequest req;
+  req.bounds = fcl.bounds();
+  req.start = {{2, 2, 1.5}, 0};
+  req.goal = {{8, 2, 1.5}, 0};
+  req.seed = 5;
+  const PlanResult r = plan(req, fcl);
+  ASSERT_EQ(r.status, PlanStatus::Solved) << r.message;
+  EXPECT_TRUE(path_free_exact(w.checker(), r.path, 0.02));
+}
+
 TEST(WorldSpace, DubinsPathOverTheWorldIsFree) {
   const world::World w = room_with_door(0.2);
   const WorldSpace space(w.checker());

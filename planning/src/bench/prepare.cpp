@@ -152,7 +152,8 @@ tl::expected<Prepared, std::vector<SpecError>> prepare(const Spec& spec, const P
   Prepared out;
   out.problem = &problem;
   out.world = std::make_unique<world::World>(std::move(*w));
-  out.space = std::make_unique<WorldSpace>(out.world->checker());
+  out.space = std::make_unique<WorldSpace>(out.world->checker(), 0.0,
+                                           problem.fcl_only ? Checking::FclOnly : Checking::Field);
 
   Pose start;
   if (const auto it = points->find(problem.start); it != points->end()) {

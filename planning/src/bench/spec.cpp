@@ -56,7 +56,8 @@ std::optional<std::string> start_text(SpecReader& r, const YAML::Node& n) {
 
 std::optional<Problem> parse_problem(SpecReader& r, const YAML::Node& node) {
   const std::size_t before = r.errors.size();
-  r.check_keys(node, {"name", "map", "if_present", "vehicle", "start", "action", "params"},
+  r.check_keys(node,
+               {"name", "map", "if_present", "vehicle", "start", "action", "params", "checker"},
                "a problem");
   Problem p;
   p.where = place(node);
@@ -71,6 +72,13 @@ std::optional<Problem> parse_problem(SpecReader& r, const YAML::Node& node) {
   }
   if (node["if_present"])
     if (auto b = r.boolean(node["if_present"], "if_present")) p.if_present = *b;
+  if (node["checker"])
+    if (auto t = r.text(node["checker"], "checker")) {
+      if (*t == "fcl")
+        p.fcl_only = true;
+      else if (*t != "field")
+        r.error(node["checker"], fmt::format("checker \"{}\": use field (the default) or fcl", *t));
+    }
   if (!node["map"]) {
     r.error(node, "a problem needs a \"map\" (an OctoMap .bt file)");
   } else if (auto t = r.text(node["map"], "map")) {

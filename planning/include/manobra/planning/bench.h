@@ -39,6 +39,7 @@ struct Problem {
   std::string start;                  ///< "x,y,z[,yaw°]" or a named point of the map's sidecar
   std::string action{"goto"};         ///< goto, straight, curve or tunnel
   std::vector<ActionParam> params;
+  bool fcl_only = false;  ///< `checker: fcl`: FCL decides every pose and motion
   Place where, map_where, start_where;
 };
 

@@ -9,18 +9,26 @@
 
 namespace manobra::planning {
 
+/// How poses and motions are decided. FclOnly is the reference the fast path is measured and
+/// verified against: every pose by FCL's exact check, every motion by the world's exact segment
+/// check. Clearance (objectives, reports) comes from the distance field in both.
+enum class Checking { Field, FclOnly };
+
 class WorldSpace final : public SpaceQuery {
  public:
   /// `resolution` 0 chooses a quarter of the map's voxel size.
-  explicit WorldSpace(world::CollisionChecker checker, double resolution = 0.0);
+  explicit WorldSpace(world::CollisionChecker checker, double resolution = 0.0,
+                      Checking checking = Checking::Field);
 
-  /// Distance field first, FCL in the band (world::CollisionChecker::check).
+  /// Distance field first, then the exact voxel test and FCL for what is left
+  /// (world::CollisionChecker::check); FclOnly: FCL alone (checkExact).
   bool pose_free(const Pose& pose) const override;
   /// Field distance minus the collision shape's bounding radius.
   double clearance(const Pose& pose) const override;
   double resolution() const override { return resolution_; }
-  /// The world's own segment check (exact in the band).
+  /// The world's own segment check (exact in the band); FclOnly: checkSegmentExact.
   bool segment_free(const Pose& a, const Pose& b) const override;
+  Checking checking() const { return checking_; }
 
   const world::CollisionChecker& checker() const { return checker_; }
   /// The region planners may use: the field's grid.
@@ -29,6 +37,7 @@ class WorldSpace final : public SpaceQuery {
  private:
   world::CollisionChecker checker_;
   double resolution_;
+  Checking checking_;
 };
 
 world::Pose to_world(const Pose& pose);
