@@ -1,5 +1,3 @@
-# The bench library (planning/src/bench, OMPL inside) is built for `manobra bench`.
-add_subdirectory(${PROJECT_SOURCE_DIR}/planning/src/bench ${CMAKE_CURRENT_BINARY_DIR}/bench)
 # The manobra executable: one small file per subcommand; no logic of its own.
 add_executable(manobra
   batch.cpp

@@ -16,3 +16,5 @@ endif()
 target_include_directories(manobra_planning SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(manobra_planning PRIVATE ${OMPL_LIBRARIES})
 add_subdirectory(src)
+# manobra::bench (src/bench): `manobra bench`, OMPL's Benchmark over planning's spaces
+add_subdirectory(src/bench)
