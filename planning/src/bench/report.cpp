@@ -1,5 +1,7 @@
 // The bench report: per problem, box plots of solve time, path length and clearance and the
 // success rate per planner (SVG and PNG), and an HTML page showing them with a summary table.
+#include "manobra/batch/report.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -25,27 +27,9 @@ std::optional<double> number(const Properties& run, const std::string& key) {
   return std::nullopt;
 }
 
+/// Text for the page: the same escaping as batch's JUnit XML (valid HTML as well).
 std::string html_escape(const std::string& s) {
-  std::string out;
-  for (const char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
+  return batch::xml_escape(s);
 }
 
 std::string short_name(const std::string& planner) {
