@@ -20,6 +20,29 @@ if(MANOBRA_WERROR)
   target_compile_options(manobra_warnings INTERFACE -Werror)
 endif()
 
+# Sanitizers for every target of the build (manobra's own code; system libraries stay as they are):
+# -DMANOBRA_SANITIZE=address,undefined or -DMANOBRA_SANITIZE=thread. UB is an error, not a report.
+set(MANOBRA_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list for the whole build")
+if(MANOBRA_SANITIZE)
+  add_compile_options(-fsanitize=${MANOBRA_SANITIZE} -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${MANOBRA_SANITIZE})
+  if(MANOBRA_SANITIZE MATCHES "undefined")
+    add_compile_options(-fno-sanitize-recover=undefined)
+  endif()
+endif()
+
+# libFuzzer targets (tests/fuzz, docs/fuzzing.md): clang only; every library is built with coverage
+# instrumentation, ASan and UBSan so that the fuzzers see into the readers.
+option(MANOBRA_BUILD_FUZZ "Build the libFuzzer executables (needs clang)" OFF)
+if(MANOBRA_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "MANOBRA_BUILD_FUZZ needs clang: CC=clang CXX=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(tl-expected REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)

@@ -6,6 +6,8 @@ set -euo pipefail
 packages=(
   # toolchain
   build-essential cmake ninja-build pkg-config git
+  # clang for the sanitizer builds and libFuzzer (runtimes, llvm-symbolizer for readable reports)
+  clang libclang-rt-14-dev llvm
   # planning: OMPL, plus the Boost libraries Debian's libompl-dev links but does not pull in
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libboost-program-options-dev
