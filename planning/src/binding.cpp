@@ -50,6 +50,30 @@ tl::expected<Pose, std::string> parse_pose(const std::string& text) {
   return p;
 }
 
+tl::expected<std::map<std::string, Eigen::Vector3d>, std::string> parse_points(
+    std::string_view text, const std::string& name) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    return tl::unexpected(name + ": " + e.what());
+  }
+  if (!j.is_object() || !j.contains("points") || !j["points"].is_object())
+    return tl::unexpected(name + ": expected {\"points\": {\"name\": [x, y, z], ...}}");
+  std::map<std::string, Eigen::Vector3d> points;
+  for (const auto& [point, xyz] : j["points"].items()) {
+    bool ok = xyz.is_array() && xyz.size() == 3;
+    for (std::size_t i = 0; ok && i < 3; ++i)
+      ok = xyz[i].is_number() && std::isfinite(xyz[i].get<double>());
+    if (!ok) {
+      return tl::unexpected(name + ": point \"" + point +
+                            "\" must be [x, y, z] with three finite numbers");
+    }
+    points[point] = {xyz[0].get<double>(), xyz[1].get<double>(), xyz[2].get<double>()};
+  }
+  return points;
+}
+
 tl::expected<WorldEvent, std::string> parse_event(const std::string& text) {
   std::istringstream in(text);
   std::string word;
@@ -104,15 +128,12 @@ tl::expected<std::unique_ptr<Binding>, std::string> Binding::create(
     sidecar = *options.points;
     if (!std::ifstream(sidecar)) return tl::unexpected(sidecar.string() + ": cannot read");
   }
-  if (std::ifstream in(sidecar); in) {
-    try {
-      const auto j = nlohmann::json::parse(in);
-      for (const auto& [name, xyz] : j.at("points").items()) {
-        points[name] = {xyz.at(0).get<double>(), xyz.at(1).get<double>(), xyz.at(2).get<double>()};
-      }
-    } catch (const std::exception& e) {
-      return tl::unexpected(sidecar.string() + ": " + e.what());
-    }
+  if (std::ifstream in(sidecar, std::ios::binary); in) {
+    std::ostringstream text;
+    text << in.rdbuf();
+    auto read = parse_points(text.str(), sidecar.string());
+    if (!read) return tl::unexpected(read.error());
+    points = std::move(*read);
   }
   std::vector<WorldEvent> events;
   for (const auto& text : options.events) {

@@ -133,6 +133,17 @@ TEST(BadFile, TooDeep) {
   EXPECT_EQ(error("# Octomap OcTree binary file\nid OcTree\nsize 17\nres 0.1\ndata\n" + ok), "");
 }
 
+TEST(BadFile, LeafBelowTheDeepestLevel) {
+  // 16 levels of inner nodes, then a node at depth 16 whose child 0 is an occupied leaf: the leaf
+  // would be at depth 17. Once accepted (only inner children were checked), it made a tree that
+  // OctoMap wrote back but could not read again. Found by fuzzing (tests/fuzz).
+  std::string data;
+  for (int i = 0; i < 16; ++i) data += std::string("\x03\x00", 2);
+  data += std::string("\x01\x00", 2);
+  EXPECT_EQ(error("# Octomap OcTree binary file\nid OcTree\nsize 18\nres 0.1\ndata\n" + data),
+            "bad.bt: tree deeper than OctoMap's 16 levels");
+}
+
 TEST(BadFile, HugeCount) {
   std::string bytes = validBinary();
   const std::size_t at = bytes.find("size ");

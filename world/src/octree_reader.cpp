@@ -129,14 +129,18 @@ tl::expected<std::size_t, MapError> walk(std::string_view data, const Header& h,
     if (pos + recordBytes > data.size())
       return fail(name, fmt::format("truncated: data ends inside node {} at byte {} of the tree",
                                     nodes, pos));
-    std::uint8_t inner = 0;
+    std::uint8_t inner = 0;     // children that are records of their own
+    std::uint8_t children = 0;  // every child, leaves included
     if (h.binary) {
       const auto b0 = static_cast<std::uint8_t>(data[pos]);
       const auto b1 = static_cast<std::uint8_t>(data[pos + 1]);
       for (unsigned i = 0; i < 8; ++i) {
         const std::uint8_t b = i < 4 ? b0 : b1;
         const unsigned bits = (b >> (2 * (i % 4))) & 3U;
-        if (bits != 0) ++nodes;
+        if (bits != 0) {
+          ++nodes;
+          children |= static_cast<std::uint8_t>(1U << i);
+        }
         if (bits == 3) inner |= static_cast<std::uint8_t>(1U << i);
       }
     } else {
@@ -144,11 +148,12 @@ tl::expected<std::size_t, MapError> walk(std::string_view data, const Header& h,
       std::memcpy(&value, data.data() + pos, sizeof value);
       if (!std::isfinite(value))
         return fail(name, fmt::format("node {} has a non-finite value", nodes));
-      inner = static_cast<std::uint8_t>(data[pos + 4]);
+      inner = children = static_cast<std::uint8_t>(data[pos + 4]);
       for (unsigned i = 0; i < 8; ++i)
         if (inner & (1U << i)) ++nodes;
     }
-    if (inner != 0 && depth >= kMaxDepth)
+    // A .bt leaf child of a node at the deepest level would lie one level below it.
+    if (children != 0 && depth >= kMaxDepth)
       return fail(name, fmt::format("tree deeper than OctoMap's {} levels", kMaxDepth));
     if (nodes > h.size)
       return fail(name, fmt::format("data holds more nodes than the header's {}", h.size));

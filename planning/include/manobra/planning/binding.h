@@ -10,10 +10,13 @@
 // Thread-safety: build and use on one thread; the Flight it owns is the run's (engine thread).
 #pragma once
 
+#include <Eigen/Core>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <tl/expected.hpp>
 #include <vector>
 
@@ -45,6 +48,11 @@ tl::expected<std::vector<WorldEvent>, std::vector<std::string>> parse_scenario(
     std::string_view text, const std::string& name);
 tl::expected<std::vector<WorldEvent>, std::vector<std::string>> load_scenario(
     const std::filesystem::path& file);
+
+/// Named points of a map: the sidecar FILE.points.json, {"points": {"name": [x, y, z], …}} (finite
+/// numbers; other keys beside "points" are allowed). The error names `name` and what is wrong.
+tl::expected<std::map<std::string, Eigen::Vector3d>, std::string> parse_points(
+    std::string_view text, const std::string& name);
 
 /// Parses one --event text; the error names what is wrong.
 tl::expected<WorldEvent, std::string> parse_event(const std::string& text);

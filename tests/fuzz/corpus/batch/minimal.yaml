@@ -1,0 +1,3 @@
+cases:
+  - name: one
+    mission: ../vacuum_robot.mis

@@ -1,0 +1,2 @@
+obstacles: {box: 1}
+extra: true

@@ -1,0 +1,1 @@
+a: &x {type: sphere, radius: 1}

@@ -1,0 +1,3 @@
+kind:	ground
+	- x
+"unterminated

@@ -1,0 +1,31 @@
+// Fuzz target: the batch spec reader (YAML or JSON cases and expectations). Relative paths
+// resolve against the shipped specs' directory, so the seeds' missions exist; nothing is
+// written. A spec read has named cases with seeds and positive limits; every error has a message.
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+#include "fuzz_check.h"
+#include "manobra/batch/spec.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace manobra::batch;
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  const auto r = parse_spec(text, "fuzz.yaml", MANOBRA_SOURCE_DIR "/missions/batch");
+  if (!r) {
+    FUZZ_CHECK(!r.error().empty());
+    for (const auto& e : r.error()) {
+      FUZZ_CHECK(e.file == "fuzz.yaml" && !e.message.empty() && e.line >= 0 && e.column >= 0);
+      FUZZ_CHECK(!format_error(e).empty());
+    }
+    return 0;
+  }
+  FUZZ_CHECK(r->hash == fnv1a(text));
+  for (const auto& c : r->cases) {
+    FUZZ_CHECK(!c.name.empty() && !c.mission.empty() && !c.seeds.empty());
+    FUZZ_CHECK(c.time_limit >= 0 && c.step > 0 && c.wall_limit > 0);
+    FUZZ_CHECK(std::isfinite(c.time_limit) && std::isfinite(c.step) && std::isfinite(c.wall_limit));
+  }
+  return 0;
+}

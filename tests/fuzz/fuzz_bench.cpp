@@ -1,0 +1,30 @@
+// Fuzz target: the bench spec reader (problems × planners, YAML or JSON). Relative paths
+// resolve against the shipped bench specs' directory; nothing is written. A spec read has
+// problems and planners and positive limits; every error has a message.
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+#include "fuzz_check.h"
+#include "manobra/planning/bench.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace manobra::planning::bench;
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  const auto r = parse_bench_spec(text, "fuzz.yaml", MANOBRA_SOURCE_DIR "/missions/bench");
+  if (!r) {
+    FUZZ_CHECK(!r.error().empty());
+    for (const auto& e : r.error()) {
+      FUZZ_CHECK(e.file == "fuzz.yaml" && !e.message.empty() && e.line >= 0 && e.column >= 0);
+    }
+    return 0;
+  }
+  FUZZ_CHECK(!r->problems.empty() && !r->planners.empty());
+  FUZZ_CHECK(r->runs > 0 && r->time_limit > 0 && r->memory_limit_mib > 0);
+  for (const auto& p : r->problems) FUZZ_CHECK(!p.name.empty() && !p.action.empty());
+  for (const auto& p : r->planners) {
+    FUZZ_CHECK(!p.planner.empty() && !p.name.empty());
+    (void)run_seed(r->seed, r->problems.front().name, p.name, 0);
+  }
+  return 0;
+}
