@@ -5,6 +5,8 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -29,6 +31,7 @@ struct RunArgs {
   double until = 3600;
   double step = 0.01;
   std::uint64_t seed = 0;
+  double call_limit = -1;  ///< seconds; < 0: not given (the engine's default)
   std::string trace;
   std::string log;
   std::string root;
@@ -117,6 +120,7 @@ int run_mission(const RunArgs& a) {
   options.step = step;
   if (a.until > 0) options.until = static_cast<Micros>(std::llround(a.until * 1e6));
   options.seed = a.seed;
+  if (a.call_limit >= 0) options.call_limit = static_cast<Micros>(std::llround(a.call_limit * 1e6));
   RealTimeClock realtime;
   if (a.realtime) options.clock = &realtime;
   if (!a.points.empty() && a.world.map.empty()) {
@@ -204,6 +208,19 @@ int run_mission(const RunArgs& a) {
       std::cout << "picture: " << picture.string() << '\n';
     }
   }
+  if (const auto stuck = run.calls_still_running(); stuck > 0) {
+    // A call that never returns would keep the process alive, and destroying what it may still
+    // be using could crash it: leave at once, every output written and flushed.
+    std::cout.flush();
+    if (trace_file.is_open()) trace_file.flush();
+    std::cerr << fmt::format(
+        "manobra: {} call(s) into actions or transitions never returned (see the trace's "
+        "call_overrun events); exiting without waiting for them\n",
+        stuck);
+    std::cerr.flush();
+    std::fflush(nullptr);
+    std::_Exit(exit_code(result.outcome));
+  }
   return exit_code(result.outcome);
 }
 
@@ -222,6 +239,12 @@ Runner setup_run(CLI::App& app) {
       ->check(CLI::Range(0.000001, 60.0));
   sub->add_option("--seed", args->seed, "seed handed to actions (deterministic runs)")
       ->capture_default_str();
+  sub->add_option("--call-limit", args->call_limit,
+                  "wall seconds a call into an action or transition may take before it is "
+                  "abandoned and reported (0: none; default: 1 with --realtime, none otherwise, "
+                  "or the mission's CALL_LIMIT variable)")
+      ->type_name("SECONDS")
+      ->check(CLI::NonNegativeNumber);
   sub->add_option("--trace", args->trace, "write the trace (JSON Lines) to PATH")
       ->type_name("PATH");
   sub->add_option("--log", args->log, "load errors go here (default: beside the mission)")

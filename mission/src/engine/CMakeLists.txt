@@ -1,8 +1,10 @@
 # The engine: mission runs, clocks, worker pool, trace, plugins.
 target_sources(manobra_mission PRIVATE
+  calls.cpp
   check.cpp
   clock.cpp
   context.cpp
+  guard.cpp
   plugin.cpp
   run.cpp
   trace.cpp

@@ -10,6 +10,7 @@ bool detail::Engine::test(Index ti) {
   auto& ts = tr_[ti];
   ++result.transition_checks;
   if (!ts.obj) return false;
+  if (guard_) return guarded_test(ti);
   try {
     return ts.obj->test(ctx_);
   } catch (...) {
@@ -24,13 +25,14 @@ void detail::Engine::execute(Index ti, bool test_result) {
   const bool run = (tn.exec == ExecMode::WhenTrue && test_result) ||
                    (tn.exec == ExecMode::WhenFalse && !test_result);
   const ExecuteFunction& fn = m_.execute_of(tn);
-  if (!run || !fn) return;
+  if (!run || !fn || tr_[ti].exec_abandoned) return;
   if (!sinks.empty()) {
     auto e = event("exec", tn.maneuver);
     e.transition = tn.name;
     e.status = test_result ? "true" : "false";
     emit(std::move(e));
   }
+  if (guard_) return guarded_execute(ti);
   try {
     fn(ctx_);
   } catch (...) {
@@ -143,6 +145,11 @@ Micros MissionRun::now() const {
 void MissionRun::request_stop() {
   impl_->stop_requested.store(true);
   if (impl_->options().clock) impl_->options().clock->interrupt();
+  if (impl_->guard()) impl_->guard()->interrupt();
+}
+
+std::uint64_t MissionRun::calls_still_running() const {
+  return impl_->guard() ? impl_->guard()->running() : 0;
 }
 
 RunResult MissionRun::result() const {

@@ -64,6 +64,17 @@ detail::Engine::Engine(const MissionModel& model, RunOptions options)
   if (opt_.step <= 0) opt_.step = 10'000;
   vars_.reserve(model.variables.size());
   for (const auto& v : model.variables) vars_.push_back(v.initial);
+  std::optional<Micros> limit = opt_.call_limit;
+  if (!limit) {
+    if (const auto var = find_variable("CALL_LIMIT")) {
+      const double seconds = to_double(vars_[*var]);
+      limit = seconds > 0 && seconds < 1e9 ? static_cast<Micros>(seconds * 1e6 + 0.5) : 0;
+    } else if (!clock_->simulated()) {
+      limit = kDefaultCallLimit;
+    }
+  }
+  if (limit && *limit > 0)
+    guard_ = std::make_unique<CallGuard>(ctx_, *limit, std::min(*limit, kStopGrace));
 }
 
 detail::Engine::~Engine() {
@@ -227,16 +238,20 @@ void detail::Engine::enter(Index mi) {
     const auto& tn = m_.transitions[ti];
     auto& ts = tr_[ti];
     ctx_.at_transition(mi, ti);
-    try {
-      const ConditionFactory& make = m_.factory_of(tn);
-      ts.obj = make ? make() : nullptr;
-      if (!ts.obj)
+    if (guard_) {
+      create_condition(mi, ti);
+    } else {
+      try {
+        const ConditionFactory& make = m_.factory_of(tn);
+        ts.obj = make ? make() : nullptr;
+        if (!ts.obj)
+          error(mi, "transition " + std::string(tn.name) +
+                        ": its factory made no test; it counts as false");
+      } catch (...) {
+        ts.obj.reset();
         error(mi, "transition " + std::string(tn.name) +
-                      ": its factory made no test; it counts as false");
-    } catch (...) {
-      ts.obj.reset();
-      error(mi, "transition " + std::string(tn.name) +
-                    " could not be created: " + current_exception_message());
+                      " could not be created: " + current_exception_message());
+      }
     }
     if (tn.period) {
       ts.next_due = now_ + *tn.period;
@@ -261,17 +276,22 @@ void detail::Engine::start_action(Index mi, Index ai) {
     emit(std::move(e));
   }
   ctx_.at_action(mi, ai);
-  try {
-    const ActionFactory& make = m_.factory_of(an);
-    as.obj = make ? make() : nullptr;
-    if (!as.obj) throw std::runtime_error("its factory made no action");
-    as.obj->start(ctx_);
-  } catch (...) {
-    ctx_.at_action(mi, ai);
-    error(mi,
-          "action " + std::string(an.name) + " failed to start: " + current_exception_message());
-    end_action(ai, ActionStatus::Failed);
-    return;
+  if (guard_) {
+    guarded_start(mi, ai);
+    if (!as.running) return;
+  } else {
+    try {
+      const ActionFactory& make = m_.factory_of(an);
+      as.obj = make ? make() : nullptr;
+      if (!as.obj) throw std::runtime_error("its factory made no action");
+      as.obj->start(ctx_);
+    } catch (...) {
+      ctx_.at_action(mi, ai);
+      error(mi,
+            "action " + std::string(an.name) + " failed to start: " + current_exception_message());
+      end_action(ai, ActionStatus::Failed);
+      return;
+    }
   }
   if (an.sub_maneuvers.empty()) {
     as.sub_ended = true;  // no list: nothing to wait for
@@ -306,11 +326,15 @@ void detail::Engine::halt_action(Index ai) {
   auto& as = act_[ai];
   const Index mi = m_.actions[ai].maneuver;
   ctx_.at_action(mi, ai);
-  try {
-    if (as.obj) as.obj->halt(ctx_);
-  } catch (...) {
-    error(mi, "action " + std::string(m_.actions[ai].name) +
-                  " threw while halted: " + current_exception_message());
+  if (guard_) {
+    guarded_halt(mi, ai);
+  } else {
+    try {
+      if (as.obj) as.obj->halt(ctx_);
+    } catch (...) {
+      error(mi, "action " + std::string(m_.actions[ai].name) +
+                    " threw while halted: " + current_exception_message());
+    }
   }
   as.running = false;
   --running_actions_;
@@ -348,12 +372,16 @@ void detail::Engine::step_maneuver(Index mi) {
       ctx_.at_action(mi, ai);
       ActionStatus st;
       ++result.action_steps;
-      try {
-        st = as.obj->step(ctx_);
-      } catch (...) {
-        error(mi, "action " + std::string(m_.actions[ai].name) +
-                      " threw: " + current_exception_message());
-        st = ActionStatus::Failed;
+      if (guard_) {
+        st = guarded_step(mi, ai);
+      } else {
+        try {
+          st = as.obj->step(ctx_);
+        } catch (...) {
+          error(mi, "action " + std::string(m_.actions[ai].name) +
+                        " threw: " + current_exception_message());
+          st = ActionStatus::Failed;
+        }
       }
       if (st != ActionStatus::Running) end_action(ai, st);
     }

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "guard.h"
 #include "jobs.h"
 #include "manobra/mission/engine.h"
 
@@ -40,6 +41,8 @@ class RunContext final : public Context {
   Index maneuver() const { return maneuver_; }
   Index action() const { return action_; }
   Index transition() const { return transition_; }
+  /// The run's service of that name (for the Context of guarded calls).
+  void* find_service(std::string_view name) const { return service_by_name(name); }
 
   Micros now() const override;
   Micros time_in_maneuver() const override;
@@ -91,6 +94,7 @@ struct ActState {
 struct TrState {
   std::unique_ptr<Condition> obj;
   Micros next_due = 0;
+  bool exec_abandoned = false;  ///< its execute function overran once: never run again
 };
 
 class Engine {
@@ -116,6 +120,7 @@ class Engine {
 
   std::vector<EventSink*> sinks;
   std::atomic<bool> stop_requested{false};
+  CallGuard* guard() const { return guard_.get(); }
   RunResult result;
   bool started = false;
   bool finished = false;
@@ -139,12 +144,25 @@ class Engine {
   void stop_jobs(ActState& a);
   Micros next_instant() const;
 
+  // Guarded calls (calls.cpp): the same effects as the direct calls, through guard_.
+  void create_condition(Index maneuver, Index transition);
+  void guarded_start(Index maneuver, Index action);
+  ActionStatus guarded_step(Index maneuver, Index action);
+  void guarded_halt(Index maneuver, Index action);
+  bool guarded_test(Index transition);
+  void guarded_execute(Index transition);
+  /// Reports an abandoned call of the caller ctx_ points at.
+  void overrun(Index maneuver, std::string_view call, std::string_view what, std::string_view then,
+               bool stopped);
+  void abandon_action(Index action);
+
   const MissionModel& m_;
   RunOptions opt_;
   SimulatedClock own_clock_;
   Clock* clock_ = nullptr;
   std::unique_ptr<WorkerPool> own_pool_;
   RunContext ctx_;
+  std::unique_ptr<CallGuard> guard_;  ///< set when calls have a limit; destroyed before ctx_
 
   std::vector<ManState> man_;
   std::vector<ActState> act_;

@@ -7,7 +7,9 @@ add_executable(manobra_engine_tests
   run_command_test.cpp
   runtime_test.cpp
   schedule_test.cpp
+  signal_test.cpp
   structure_test.cpp
+  stuck_test.cpp
   timeline_test.cpp
   workers_test.cpp
 )
@@ -28,6 +30,13 @@ foreach(kind 1 2 3 4)
 endforeach()
 
 target_compile_definitions(manobra_engine_tests PRIVATE MANOBRA_SOURCE_DIR="${MANOBRA_SOURCE_DIR}")
+
+# An action whose step never returns, for `manobra run` runs as child processes.
+add_library(manobra_stuck_plugin MODULE stuck_plugin.cpp)
+target_link_libraries(manobra_stuck_plugin PRIVATE manobra_mission)
+add_dependencies(manobra_engine_tests manobra_stuck_plugin)
+target_compile_definitions(manobra_engine_tests PRIVATE
+  STUCK_PLUGIN="$<TARGET_FILE:manobra_stuck_plugin>")
 
 # `manobra run` itself.
 add_dependencies(manobra_engine_tests manobra)

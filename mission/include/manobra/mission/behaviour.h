@@ -1,8 +1,12 @@
 // What a registered action or transition does at run time, and what it may ask of the engine.
 //
-// Thread-safety contract: the engine calls start/step/halt/test/execute from the engine thread
-// only, one at a time, for a given mission run. Work handed to Context::submit runs on a worker
-// thread and must touch nothing but what it captured; its result is read back on the engine thread.
+// Thread-safety contract: the engine calls start/step/halt/test/execute (and the factories) one
+// at a time for a given mission run: on the engine thread, or, when the run has a call limit
+// (RunOptions::call_limit), on a call thread while the engine thread waits for it. A call that
+// outlasts the limit is abandoned: never called again, its object never destroyed, and the
+// Context it holds refuses everything from then on (so keep no Context reference, and no pointer
+// from Context::service, beyond the call). Work handed to Context::submit runs on a worker thread
+// and must touch nothing but what it captured; its result is read back on the engine thread.
 #pragma once
 
 #include <cstdint>

@@ -11,8 +11,19 @@
 // the top, in file order. A maneuver entered at t is first stepped and checked after t.
 //
 // Thread-safety contract: one thread drives a MissionRun (run() or step_once()); request_stop()
-// may be called from any thread. Several runs may exist at once; they share nothing but what is
-// passed in (the model, a WorkerPool, Services), all of which must outlive the run.
+// and calls_still_running() may be called from any thread. Several runs may exist at once; they
+// share nothing but what is passed in (the model, a WorkerPool, Services), all of which must
+// outlive the run.
+//
+// Calls that never return (docs/engine.md, "Calls that never return"): with a call limit, every
+// call into an action or transition (factory, start, step, halt, test, execute function) runs on
+// a call thread while the engine thread waits for it, at most the limit. One that overruns is
+// reported (a `call_overrun` event, counted in errors and overruns), its action fails (a test
+// counts as false and its transition is not tested again in this entry of its maneuver; an
+// execute function is not run again in this run), and the call is abandoned: never waited for,
+// never called again, its object never destroyed. The run goes on: due checks, other actions,
+// jumps, the time limit and stop requests all work as before. Without a limit (the default in
+// simulated time) calls run on the engine thread itself, as fast as before.
 #pragma once
 
 #include <cstdint>
@@ -51,7 +62,16 @@ struct RunOptions {
   WorkerPool* workers = nullptr;  ///< not owned; nullptr: the run makes its own when first needed
   unsigned worker_threads = 2;    ///< size of the run's own pool
   const Services* services = nullptr;  ///< not owned; nullptr: none
+  /// Wall microseconds a call into an action or transition may take before it is abandoned.
+  /// nullopt: the mission's CALL_LIMIT variable (seconds) if it has one, else
+  /// kDefaultCallLimit with a real-time clock and no limit in simulated time. 0: no limit.
+  std::optional<Micros> call_limit = std::nullopt;
 };
+
+/// The call limit of real-time runs that set none.
+constexpr Micros kDefaultCallLimit = kMicrosPerSecond;
+/// Once a stop is requested, a call gets at most this long (or its limit if shorter).
+constexpr Micros kStopGrace = 500'000;
 
 struct RunResult {
   RunOutcome outcome = RunOutcome::Failed;
@@ -60,7 +80,8 @@ struct RunResult {
   std::uint64_t instants = 0;           ///< engine wake-ups processed
   std::uint64_t action_steps = 0;       ///< Action::step calls
   std::uint64_t transition_checks = 0;  ///< Condition::test calls
-  std::uint64_t errors = 0;             ///< error events
+  std::uint64_t errors = 0;             ///< error events (call_overrun events included)
+  std::uint64_t overruns = 0;           ///< calls abandoned for taking longer than the limit
   std::vector<std::string> visited;     ///< maneuver paths in order of first entry
   std::string message;                  ///< why it ended, one line
 };
@@ -90,6 +111,8 @@ class MissionRun {
   Micros now() const;
   /// Ends the run as aborted at its next instant ("stop requested"). Any thread.
   void request_stop();
+  /// Abandoned calls (see call_limit) still running now. Any thread.
+  std::uint64_t calls_still_running() const;
   /// The result so far (final once finished()).
   RunResult result() const;
 

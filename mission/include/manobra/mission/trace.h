@@ -1,7 +1,8 @@
 // The trace: a stream of events, consumed by any number of sinks (file, terminal, network …).
 //
-// Thread-safety contract: a MissionRun calls EventSink::on_event from its engine thread only, one
-// event at a time, in mission order. A sink shared by several runs must synchronise itself.
+// Thread-safety contract: a MissionRun calls EventSink::on_event one event at a time, in mission
+// order: from its engine thread, or (events a guarded call emits) from the call thread while the
+// engine thread waits for it. A sink shared by several runs must synchronise itself.
 #pragma once
 
 #include <cstdint>
