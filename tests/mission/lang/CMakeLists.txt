@@ -2,6 +2,7 @@
 add_executable(mission_lang_tests
   builder_test.cpp
   errors_test.cpp
+  faults_test.cpp
   flat_vector_test.cpp
   golden_test.cpp
   graph_test.cpp
