@@ -3,6 +3,7 @@ target_sources(manobra_planning PRIVATE
   geometry.cpp
   follower.cpp
   ompl_space.cpp
+  detail/dubins_space.cpp
   planners.cpp
   plan.cpp)
 if(TARGET manobra_world)

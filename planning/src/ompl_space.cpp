@@ -4,14 +4,15 @@
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/objectives/StateCostIntegralObjective.h>
 #include <ompl/base/samplers/informed/RejectionInfSampler.h>
-#include <ompl/base/spaces/DubinsStateSpace.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SO2StateSpace.h>
 
 #include <algorithm>
 #include <cmath>
+#include <queue>
 
 #include "detail/cover.h"
+#include "detail/dubins_space.h"
 
 namespace manobra::planning::detail {
 namespace {
@@ -86,7 +87,7 @@ ob::StateSpacePtr make_space(const PlanRequest& request) {
     compound->addSubspace(r3, 1.0);
     compound->addSubspace(std::make_shared<ob::SO2StateSpace>(), 0.5);
   } else {
-    auto dubins = std::make_shared<ob::DubinsStateSpace>(request.turn_radius);
+    auto dubins = std::make_shared<DubinsSpace>(request.turn_radius);
     ob::RealVectorBounds xy(2);
     for (int i = 0; i < 2; ++i) {
       xy.setLow(i, b.lo[i]);
@@ -183,27 +184,105 @@ double QueryValidityChecker::clearance(const ob::State* state) const {
 QueryMotionValidator::QueryMotionValidator(const ob::SpaceInformationPtr& si,
                                            const SpaceQuery& query, SpaceKind kind,
                                            const QueryValidityChecker& checker, Counters& counters)
-    : ob::MotionValidator(si), query_(query), kind_(kind), checker_(checker), counters_(counters) {}
-
-double QueryMotionValidator::curve_length(const ob::State* s1, const ob::State* s2) const {
-  const Pose a = from_state(kind_, s1);
-  const Pose b = from_state(kind_, s2);
-  if (kind_ == SpaceKind::PositionYaw) return (b.position - a.position).norm();
-  const auto* space = si_->getStateSpace()->as<ob::CompoundStateSpace>();
-  const double planar = space->getSubspace(0)->distance(s1->as<ob::CompoundState>()->components[0],
-                                                        s2->as<ob::CompoundState>()->components[0]);
-  const double dz = b.position.z() - a.position.z();
-  return std::sqrt(planar * planar + dz * dz);
+    : ob::MotionValidator(si), query_(query), kind_(kind), checker_(checker), counters_(counters) {
+  if (kind_ != SpaceKind::PositionYaw) return;
+  const auto& b = si->getStateSpace()
+                      ->as<ob::CompoundStateSpace>()
+                      ->getSubspace(0)
+                      ->as<ob::RealVectorStateSpace>()
+                      ->getBounds();
+  for (int i = 0; i < 3; ++i) {
+    lo_[i] = b.low[static_cast<std::size_t>(i)];
+    hi_[i] = b.high[static_cast<std::size_t>(i)];
+  }
 }
 
+bool QueryMotionValidator::straight_cover(const ob::State* s1, const ob::State* s2,
+                                          std::pair<ob::State*, double>& last_valid) const {
+  const Pose a = from_state(kind_, s1), b = from_state(kind_, s2);
+  const Eigen::Vector3d d = b.position - a.position;
+  // Outside the bounds or the corridor counts as blocked.
+  const auto clearance_at = [&](const Pose& p) {
+    if (!((p.position.array() >= lo_.array()).all() && (p.position.array() <= hi_.array()).all()) ||
+        !checker_.in_region(p))
+      return -1.0;
+    return query_.clearance(p);
+  };
+  const auto at = [&](double t) { return clearance_at(Pose{a.position + t * d, a.yaw}); };
+  const detail::CoverResult r = detail::cover(at, d.norm(), clearance_at(a), query_.resolution());
+  counters_.checks.fetch_add(r.evaluations + 1, std::memory_order_relaxed);
+  if (r.free) {
+    ++valid_;
+    return true;
+  }
+  if (last_valid.first != nullptr)
+    si_->getStateSpace()->interpolate(s1, s2, r.last_free_t, last_valid.first);
+  last_valid.second = r.last_free_t;
+  ++invalid_;
+  return false;
+}
+
+namespace {
+/// The points of one motion along the space's own interpolation. A Dubins path is computed once
+/// per motion (as OMPL's DubinsMotionValidator does), not once per point.
+class MotionPoints {
+ public:
+  MotionPoints(const ob::SpaceInformation& si, SpaceKind kind, const ob::State* s1,
+               const ob::State* s2)
+      : space_(*si.getStateSpace()), s1_(s1), s2_(s2) {
+    if (kind == SpaceKind::PositionYaw) {
+      const auto* a = s1->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(0);
+      const auto* b = s2->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(0);
+      const double dx = b->values[0] - a->values[0], dy = b->values[1] - a->values[1],
+                   dz = b->values[2] - a->values[2];
+      length_ = std::sqrt(dx * dx + dy * dy + dz * dz);
+      return;
+    }
+    dubins_ = space_.as<ob::CompoundStateSpace>()->getSubspace(0)->as<DubinsSpace>();
+    path_ = dubins_->shortest(planar(s1), planar(s2));
+    const double flat = dubins_->turn_radius() * path_.length();
+    const double dz = altitude(s2) - altitude(s1);
+    length_ = std::sqrt(flat * flat + dz * dz);
+  }
+  /// Euclidean length bound of the motion's curve (m).
+  double length() const { return length_; }
+  void at(double t, ob::State* out) const {
+    if (dubins_ == nullptr || t <= 0.0 || t >= 1.0) {
+      space_.interpolate(s1_, s2_, t, out);
+      return;
+    }
+    dubins_->follow(planar(s1_), path_, t, out->as<ob::CompoundState>()->components[0]);
+    out->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(1)->values[0] =
+        altitude(s1_) + t * (altitude(s2_) - altitude(s1_));
+  }
+
+ private:
+  static const ob::State* planar(const ob::State* s) {
+    return s->as<ob::CompoundState>()->components[0];
+  }
+  static double altitude(const ob::State* s) {
+    return s->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(1)->values[0];
+  }
+  const ob::StateSpace& space_;
+  const ob::State* s1_;
+  const ob::State* s2_;
+  const DubinsSpace* dubins_ = nullptr;
+  ob::DubinsStateSpace::DubinsPath path_;
+  double length_ = 0.0;
+};
+}  // namespace
+
 bool QueryMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const {
+  if (query_.motion_checking() == MotionChecking::Sampled) return sampled(s1, s2, nullptr);
   std::pair<ob::State*, double> ignored{nullptr, 0.0};
   return checkMotion(s1, s2, ignored);
 }
 
 bool QueryMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
                                        std::pair<ob::State*, double>& last_valid) const {
-  const auto& space = si_->getStateSpace();
+  if (query_.motion_checking() == MotionChecking::Sampled) return sampled(s1, s2, &last_valid);
+  if (kind_ == SpaceKind::PositionYaw) return straight_cover(s1, s2, last_valid);
+  const MotionPoints motion(*si_, kind_, s1, s2);
   ob::State* probe = si_->allocState();
   // Outside the bounds or the corridor counts as blocked.
   const auto clearance_of = [&](const ob::State* s) {
@@ -212,21 +291,67 @@ bool QueryMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
     return query_.clearance(p);
   };
   const auto at = [&](double t) {
-    space->interpolate(s1, s2, t, probe);
+    motion.at(t, probe);
     return clearance_of(probe);
   };
   const detail::CoverResult r =
-      detail::cover(at, curve_length(s1, s2), clearance_of(s1), query_.resolution());
+      detail::cover(at, motion.length(), clearance_of(s1), query_.resolution());
   counters_.checks.fetch_add(r.evaluations + 1, std::memory_order_relaxed);
   si_->freeState(probe);
   if (r.free) {
     ++valid_;
     return true;
   }
-  if (last_valid.first != nullptr) space->interpolate(s1, s2, r.last_free_t, last_valid.first);
+  if (last_valid.first != nullptr) motion.at(r.last_free_t, last_valid.first);
   last_valid.second = r.last_free_t;
   ++invalid_;
   return false;
+}
+
+bool QueryMotionValidator::sampled(const ob::State* s1, const ob::State* s2,
+                                   std::pair<ob::State*, double>* last_valid) const {
+  const MotionPoints motion(*si_, kind_, s1, s2);
+  const double steps = std::ceil(motion.length() / query_.resolution());
+  const auto n = static_cast<std::uint64_t>(std::clamp(steps, 1.0, 1e9));
+  const double dn = static_cast<double>(n);
+  ob::State* probe = si_->allocState();
+  bool ok = true;
+  if (last_valid == nullptr) {
+    // OMPL's DiscreteMotionValidator order: the end, then the middles, breadth first.
+    ok = checker_.isValid(s2);
+    std::queue<std::pair<std::uint64_t, std::uint64_t>> pending;
+    if (ok && n >= 2) pending.emplace(1, n - 1);
+    while (ok && !pending.empty()) {
+      const auto [lo, hi] = pending.front();
+      pending.pop();
+      const std::uint64_t mid = (lo + hi) / 2;
+      motion.at(static_cast<double>(mid) / dn, probe);
+      ok = checker_.isValid(probe);
+      if (lo < mid) pending.emplace(lo, mid - 1);
+      if (hi > mid) pending.emplace(mid + 1, hi);
+    }
+  } else {
+    // In order from s1, to know how far the motion is free.
+    for (std::uint64_t k = 1; k <= n && ok; ++k) {
+      if (k == n) {
+        ok = checker_.isValid(s2);
+      } else {
+        motion.at(static_cast<double>(k) / dn, probe);
+        ok = checker_.isValid(probe);
+      }
+      if (!ok) {
+        last_valid->second = static_cast<double>(k - 1) / dn;
+        if (last_valid->first != nullptr) motion.at(last_valid->second, last_valid->first);
+      }
+    }
+  }
+  si_->freeState(probe);
+  if (ok) {
+    ++valid_;
+  } else {
+    ++invalid_;
+  }
+  return ok;
 }
 
 ob::OptimizationObjectivePtr make_objective(const ob::SpaceInformationPtr& si, Objective objective,

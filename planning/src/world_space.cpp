@@ -12,7 +12,8 @@ world::Pose to_world(const Pose& pose) {
 WorldSpace::WorldSpace(world::CollisionChecker checker, double resolution, Checking checking)
     : checker_(std::move(checker)),
       resolution_(resolution > 0.0 ? resolution : checker_.resolution() / 4.0),
-      checking_(checking) {}
+      checking_(checking),
+      bounding_radius_(checker_.shape().boundingRadius()) {}
 
 bool WorldSpace::pose_free(const Pose& pose) const {
   const world::Pose p = to_world(pose);
@@ -21,7 +22,9 @@ bool WorldSpace::pose_free(const Pose& pose) const {
 }
 
 double WorldSpace::clearance(const Pose& pose) const {
-  return checker_.clearance(to_world(pose));
+  // The field's distance at the position: the orientation (a quaternion from the yaw) is not
+  // needed for the bounding sphere.
+  return checker_.distance(pose.position) - bounding_radius_;
 }
 
 bool WorldSpace::segment_free(const Pose& a, const Pose& b) const {

@@ -13,6 +13,13 @@ endif()
 target_link_libraries(manobra_planning_tests PRIVATE manobra_planning manobra_warnings GTest::gtest_main)
 target_compile_definitions(manobra_planning_tests PRIVATE MANOBRA_SOURCE_DIR="${MANOBRA_SOURCE_DIR}")
 gtest_discover_tests(manobra_planning_tests DISCOVERY_TIMEOUT 60)
+# the curve space's own Dubins words (planning/src/detail): needs OMPL's headers
+add_executable(manobra_planning_dubins_tests dubins_test.cpp)
+target_include_directories(manobra_planning_dubins_tests PRIVATE ${MANOBRA_SOURCE_DIR}/planning/src)
+target_include_directories(manobra_planning_dubins_tests SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(manobra_planning_dubins_tests PRIVATE manobra_planning manobra_warnings
+  ${OMPL_LIBRARIES} GTest::gtest_main)
+gtest_discover_tests(manobra_planning_dubins_tests DISCOVERY_TIMEOUT 60)
 # `manobra run` with --picture and --scenario: runs the built binary
 if(TARGET manobra_world AND TARGET manobra)
   add_executable(manobra_planning_cli_tests run_cli_test.cpp)

@@ -4,8 +4,9 @@
 // minimum length below which the motion is refused (never called free when it might not be).
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
-#include <vector>
 
 namespace manobra::planning::detail {
 
@@ -27,22 +28,25 @@ CoverResult cover(const ClearanceAt& clearance_at, double length, double c0, dou
   struct Interval {
     double ta, ca, tb, cb;
   };
-  std::vector<Interval> stack{{0.0, c0, 1.0, c1}};
-  while (!stack.empty()) {
-    const Interval in = stack.back();
-    stack.pop_back();
+  // Depth-first: at most one pending interval per level, and 64 levels split a motion into
+  // pieces of 2^-64 of its length, far below any resolution.
+  std::array<Interval, 66> stack;
+  std::size_t size = 0;
+  stack[size++] = {0.0, c0, 1.0, c1};
+  while (size > 0) {
+    const Interval in = stack[--size];
     const double len = length * (in.tb - in.ta);
     if (in.ca + in.cb >= len) {
       r.last_free_t = in.tb;
       continue;
     }
-    if (len < min_length) return r;
+    if (len < min_length || size + 2 > stack.size()) return r;
     const double tm = 0.5 * (in.ta + in.tb);
     const double cm = clearance_at(tm);
     ++r.evaluations;
     if (cm <= 0.0) return r;
-    stack.push_back({tm, cm, in.tb, in.cb});
-    stack.push_back({in.ta, in.ca, tm, cm});
+    stack[size++] = {tm, cm, in.tb, in.cb};
+    stack[size++] = {in.ta, in.ca, tm, cm};
   }
   r.free = true;
   r.last_free_t = 1.0;

@@ -57,8 +57,10 @@ class QueryValidityChecker final : public ob::StateValidityChecker {
   Counters& counters_;
 };
 
-/// Walks a motion along the space's own interpolation (Dubins curves included), jumping by the
-/// clearance where it allows and stepping by the query's resolution elsewhere. Every point
+/// Walks a motion along the space's own interpolation (Dubins curves included). Over a query
+/// with MotionChecking::Clearance, it certifies the motion by clearance balls, jumping by the
+/// clearance where it allows and bisecting down to the query's resolution elsewhere; with
+/// MotionChecking::Sampled, it checks the pose at every resolution() along it. Every point
 /// evaluated counts as one check.
 class QueryMotionValidator final : public ob::MotionValidator {
  public:
@@ -69,12 +71,18 @@ class QueryMotionValidator final : public ob::MotionValidator {
                    std::pair<ob::State*, double>& last_valid) const override;
 
  private:
-  /// Euclidean length bound of the motion's curve (m).
-  double curve_length(const ob::State* s1, const ob::State* s2) const;
+  /// MotionChecking::Sampled; `last_valid` null: OMPL's order (end first, then bisection).
+  bool sampled(const ob::State* s1, const ob::State* s2,
+               std::pair<ob::State*, double>* last_valid) const;
+  /// MotionChecking::Clearance over R³ × SO(2): positions computed directly (a straight line;
+  /// the clearance does not depend on the yaw), no OMPL state per point.
+  bool straight_cover(const ob::State* s1, const ob::State* s2,
+                      std::pair<ob::State*, double>& last_valid) const;
   const SpaceQuery& query_;
   SpaceKind kind_;
   const QueryValidityChecker& checker_;
   Counters& counters_;
+  Eigen::Vector3d lo_ = Eigen::Vector3d::Zero(), hi_ = Eigen::Vector3d::Zero();  ///< R³ bounds
 };
 
 /// length + weight · ∫ 1/max(clearance, floor) ds.

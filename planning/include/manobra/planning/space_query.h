@@ -9,9 +9,22 @@
 
 namespace manobra::planning {
 
+/// How the planners' motion checker decides a motion over a space.
+enum class MotionChecking {
+  /// Certified free by clearance balls (see docs/planning.md): continuous, and it jumps by the
+  /// clearance where there is room.
+  Clearance,
+  /// pose_free() at every resolution() along the motion, in OMPL's DiscreteMotionValidator
+  /// order (the end first, then by bisection): what a checker with exact poses and no distances
+  /// (FCL alone) does.
+  Sampled,
+};
+
 class SpaceQuery {
  public:
   virtual ~SpaceQuery() = default;
+
+  virtual MotionChecking motion_checking() const { return MotionChecking::Clearance; }
 
   /// Whether the vehicle at this pose touches no obstacle.
   virtual bool pose_free(const Pose& pose) const = 0;

@@ -10,8 +10,9 @@
 namespace manobra::planning {
 
 /// How poses and motions are decided. FclOnly is the reference the fast path is measured and
-/// verified against: every pose by FCL's exact check, every motion by the world's exact segment
-/// check. Clearance (objectives, reports) comes from the distance field in both.
+/// verified against: every pose by FCL's exact check, every motion by FCL at every resolution()
+/// along it (the planners' motion checker and segment_free alike). Clearance (objectives,
+/// reports) comes from the distance field in both.
 enum class Checking { Field, FclOnly };
 
 class WorldSpace final : public SpaceQuery {
@@ -28,6 +29,10 @@ class WorldSpace final : public SpaceQuery {
   double resolution() const override { return resolution_; }
   /// The world's own segment check (exact in the band); FclOnly: checkSegmentExact.
   bool segment_free(const Pose& a, const Pose& b) const override;
+  /// Field: clearance balls; FclOnly: FCL at every resolution() along the motion.
+  MotionChecking motion_checking() const override {
+    return checking_ == Checking::FclOnly ? MotionChecking::Sampled : MotionChecking::Clearance;
+  }
   Checking checking() const { return checking_; }
 
   const world::CollisionChecker& checker() const { return checker_; }
@@ -38,6 +43,7 @@ class WorldSpace final : public SpaceQuery {
   world::CollisionChecker checker_;
   double resolution_;
   Checking checking_;
+  double bounding_radius_;
 };
 
 world::Pose to_world(const Pose& pose);
