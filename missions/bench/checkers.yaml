@@ -1,14 +1,17 @@
 # The same problems twice, side by side: the fast checker (distance field, exact voxel test, FCL
-# for what is left) and FCL alone deciding every pose and motion (`checker: fcl`). The budget
-# binds first, so both usually make the same decisions and differ in time only; compare the
-# median solve times per planner. The shared maps are used when ../shared/maps is there.
-#   manobra bench missions/bench/checkers.yaml --log out/checkers.log --report out/checkers
+# for what is left; motions certified by clearance balls) and FCL alone (`checker: fcl`: FCL
+# decides every pose, and every motion by FCL at every resolution step along it, in OMPL's
+# DiscreteMotionValidator order). Same planners, same seeds; the budget counts planner
+# iterations only (the check budget is out of reach), so both columns stop after the same
+# planner work. The shared maps are used when ../shared/maps is there.
+#   manobra bench missions/bench/checkers.yaml --db out/checkers.db --report out/checkers
+#   build/bench/planning/checkers_table out/checkers.db      # the field / FCL table
 name: checkers
 seed: 1
 runs: 5
-time_limit: 30
+time_limit: 60
 memory_limit: 2048
-budget: {checks: 300000, iterations: 30000}
+budget: {checks: 1000000000000, iterations: 30000}
 problems:
   - name: warehouse_cross_field
     map: ../../maps/warehouse.bt
@@ -123,6 +126,103 @@ problems:
     start: [-22, -12, 3]
     action: goto
     params: {X: -16, Y: -12, Z: 3}
+    checker: fcl
+  # a long corridor: the whole 94 m tunnel
+  - name: tunnel_through_field
+    map: ../../maps/tunnel.bt
+    start: tunnel_entry
+    action: goto
+    params: {TARGET: tunnel_exit}
+    checker: field
+  - name: tunnel_through_fcl
+    map: ../../maps/tunnel.bt
+    start: tunnel_entry
+    action: goto
+    params: {TARGET: tunnel_exit}
+    checker: fcl
+  # narrow, winding: the cave's far end
+  - name: cave_deep_field
+    map: ../../maps/cave.bt
+    start: cave_entry
+    action: goto
+    params: {TARGET: deep_end}
+    checker: field
+  - name: cave_deep_fcl
+    map: ../../maps/cave.bt
+    start: cave_entry
+    action: goto
+    params: {TARGET: deep_end}
+    checker: fcl
+  # cluttered: across the forest below the canopy
+  - name: forest_low_field
+    map: ../../maps/forest.bt
+    start: [5, 55, 2]
+    action: goto
+    params: {X: 55, Y: 5, Z: 2}
+    checker: field
+  - name: forest_low_fcl
+    map: ../../maps/forest.bt
+    start: [5, 55, 2]
+    action: goto
+    params: {X: 55, Y: 5, Z: 2}
+    checker: fcl
+  # between the shelves: a dock to the far aisle's end
+  - name: warehouse_docks_field
+    map: ../../maps/warehouse.bt
+    start: dock_1
+    action: goto
+    params: {TARGET: aisle_7_end}
+    checker: field
+  - name: warehouse_docks_fcl
+    map: ../../maps/warehouse.bt
+    start: dock_1
+    action: goto
+    params: {TARGET: aisle_7_end}
+    checker: fcl
+  # a curve at an aisle's end, round the shelf into the next aisle
+  - name: warehouse_turn_field
+    map: ../../maps/warehouse.bt
+    start: [56, 15.5, 2, 0]
+    action: curve
+    params: {ANGLE: 180, RADIUS: 2.1}
+    checker: field
+  - name: warehouse_turn_fcl
+    map: ../../maps/warehouse.bt
+    start: [56, 15.5, 2, 0]
+    action: curve
+    params: {ANGLE: 180, RADIUS: 2.1}
+    checker: fcl
+  # the real corridor scan, end to end
+  - name: geb079_end_field
+    map: ../../../shared/maps/geb079.bt
+    if_present: true
+    vehicle: ../planning/geb079_drone.yaml
+    start: [-5.3, -0.3, 1.1]
+    action: goto
+    params: {X: 23.5, Y: -0.4, Z: 0.8}
+    checker: field
+  - name: geb079_end_fcl
+    map: ../../../shared/maps/geb079.bt
+    if_present: true
+    vehicle: ../planning/geb079_drone.yaml
+    start: [-5.3, -0.3, 1.1]
+    action: goto
+    params: {X: 23.5, Y: -0.4, Z: 0.8}
+    checker: fcl
+  # the real arena: a climb among the observed free space (three quarters of it is unknown)
+  - name: mbzirc_climb_field
+    map: ../../../shared/maps/mbzirc_challenge3.bt
+    if_present: true
+    start: [-22, -12, 3]
+    action: goto
+    params: {X: -12, Y: -8, Z: 4}
+    checker: field
+  - name: mbzirc_climb_fcl
+    map: ../../../shared/maps/mbzirc_challenge3.bt
+    if_present: true
+    start: [-22, -12, 3]
+    action: goto
+    params: {X: -12, Y: -8, Z: 4}
     checker: fcl
 planners:
   - RRTConnect

@@ -23,3 +23,6 @@ target_link_libraries(manobra_bench
   PUBLIC manobra_planning manobra_batch tl::expected
   PRIVATE manobra_warnings ${OMPL_LIBRARIES} fmt::fmt nlohmann_json::nlohmann_json yaml-cpp
           SQLite::SQLite3 PkgConfig::CAIRO ${CMAKE_DL_LIBS})
+# Bind every symbol when the program starts (the parent), not on a child's first call: each
+# run's child would otherwise resolve OMPL's planner functions lazily inside the timed solve.
+target_link_options(manobra_bench INTERFACE -Wl,-z,now)

@@ -1,12 +1,15 @@
 // One planner run inside a child process: OMPL's Benchmark with one planner and one run over a
 // SimpleSetup on the problem's world, manobra's columns added by the post-run event, the result
 // sent to the parent as one JSON document.
+#include <fmt/format.h>
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
+#include <sys/resource.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -45,8 +48,18 @@ class BudgetPlanner final : public ob::Planner {
       return it > budget_.max_iterations ||
              counters_.checks.load(std::memory_order_relaxed) >= budget_.max_checks;
     });
-    return inner_->solve(ob::plannerOrTerminationCondition(ptc, budget));
+    const long faults0 = thread_faults();
+    const double t0 = thread_cpu_seconds();
+    auto status = inner_->solve(ob::plannerOrTerminationCondition(ptc, budget));
+    cpu_seconds_ = thread_cpu_seconds() - t0;
+    faults_ = thread_faults() - faults0;
+    return status;
   }
+  /// CPU time of the calling thread in the last solve (helper threads of PRM-like planners
+  /// are not included).
+  double cpu_seconds() const { return cpu_seconds_; }
+  /// Page faults of the calling thread in the last solve.
+  long page_faults() const { return faults_; }
   void clear() override {
     ob::Planner::clear();
     inner_->clear();
@@ -67,9 +80,21 @@ class BudgetPlanner final : public ob::Planner {
   void getPlannerData(ob::PlannerData& data) const override { inner_->getPlannerData(data); }
 
  private:
+  static double thread_cpu_seconds() {
+    timespec ts{};
+    ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+  }
+  static long thread_faults() {
+    rusage u{};
+    ::getrusage(RUSAGE_THREAD, &u);
+    return u.ru_minflt + u.ru_majflt;
+  }
   ob::PlannerPtr inner_;
   Counters& counters_;
   Budget budget_;
+  double cpu_seconds_ = 0.0;
+  long faults_ = 0;
 };
 
 void write_all(int fd, const std::string& text) {
@@ -88,12 +113,11 @@ Path poses_of(const og::PathGeometric& path, SpaceKind kind) {
   return out;
 }
 
-nlohmann::json run_one(const Spec& spec, const Prepared& p, const PlannerSource& src,
-                       const PlannerConfig& c, std::uint32_t seed) {
+}  // namespace
+
+RunSetup::RunSetup(const Prepared& p, const PlannerSource& src, const PlannerConfig& c)
+    : kind(p.request.space), ss(planning::detail::make_space(p.request)) {
   const PlanRequest& req = p.request;
-  Counters counters;
-  auto space = planning::detail::make_space(req);
-  og::SimpleSetup ss(space);
   const auto si = ss.getSpaceInformation();
   std::optional<planning::detail::Corridor> corridor;
   if (req.max_deviation)
@@ -104,18 +128,32 @@ nlohmann::json run_one(const Spec& spec, const Prepared& p, const PlannerSource&
   si->setStateValidityChecker(checker);
   si->setMotionValidator(std::make_shared<planning::detail::QueryMotionValidator>(
       si, *p.space, req.space, *checker, counters));
-  ob::ScopedState<> start(space), goal(space);
+  ob::ScopedState<> start(ss.getStateSpace()), goal(ss.getStateSpace());
   planning::detail::to_state(req.space, req.start, start.get());
   planning::detail::to_state(req.space, req.goal, goal.get());
   ss.setStartAndGoalStates(start, goal, std::max(req.goal_tolerance, 1e-9));
   ss.setOptimizationObjective(
       planning::detail::make_objective(si, req.objective, req.clearance_weight));
-
   auto inner = src.make(c.planner, si);
   if (!inner) throw std::runtime_error("unknown planner " + c.planner);
   for (const Setting& s : c.settings) inner->params().setParam(s.key, s.value);
-  auto planner = std::make_shared<BudgetPlanner>(inner, c.name, counters, req.budget);
+  auto budget = std::make_shared<BudgetPlanner>(inner, c.name, counters, req.budget);
+  planner = budget;
+  cpu_seconds = [budget] { return budget->cpu_seconds(); };
+  page_faults = [budget] { return budget->page_faults(); };
   ss.setPlanner(planner);
+}
+
+namespace {
+
+nlohmann::json run_one(const Spec& spec, const Prepared& p, const PlannerSource& src,
+                       const PlannerConfig& c, std::uint32_t seed) {
+  const PlanRequest& req = p.request;
+  RunSetup setup(p, src, c);
+  og::SimpleSetup& ss = setup.ss;
+  Counters& counters = setup.counters;
+  const auto si = ss.getSpaceInformation();
+  const auto& planner = setup.planner;
 
   ot::Benchmark b(ss, spec.name + "." + p.problem->name);
   b.addPlanner(planner);
@@ -132,6 +170,8 @@ nlohmann::json run_one(const Spec& spec, const Prepared& p, const PlannerSource&
     run["map STRING"] = map_name;
     run["action STRING"] = p.problem->action;
     run["seed INTEGER"] = std::to_string(seed);
+    run["cpu time REAL"] = fmt::format("{:g}", setup.cpu_seconds());
+    run["solve page faults INTEGER"] = std::to_string(setup.page_faults());
     if (ss.haveExactSolutionPath()) {
       const Path path = poses_of(ss.getSolutionPath(), req.space);
       run["min clearance REAL"] = std::to_string(min_clearance(*p.space, path));

@@ -4,11 +4,14 @@
 
 #include <ompl/base/Planner.h>
 #include <ompl/base/SpaceInformation.h>
+#include <ompl/geometric/SimpleSetup.h>
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "detail/ompl_space.h"
 #include "manobra/planning/bench.h"
 #include "manobra/planning/bench_run.h"
 #include "manobra/planning/plan.h"
@@ -52,6 +55,21 @@ tl::expected<Prepared, std::vector<SpecError>> prepare(const Spec& spec, const P
 /// the planner's and the space's parameters (OMPL's common properties).
 std::vector<SpecError> check_planner(const Spec& spec, const Prepared& p, const PlannerSource& src,
                                      const PlannerConfig& c, Properties& common);
+
+/// One run's OMPL setup over a prepared problem: the space, manobra's validity and motion
+/// checkers (counting into `counters`), start, goal, objective, and the planner with its
+/// settings, wrapped so that it also stops on the problem's work budget.
+struct RunSetup {
+  RunSetup(const Prepared& p, const PlannerSource& src, const PlannerConfig& c);
+  SpaceKind kind;
+  planning::detail::Counters counters;
+  ompl::geometric::SimpleSetup ss;
+  ompl::base::PlannerPtr planner;
+  /// CPU time of the solving thread in the planner's last solve (s).
+  std::function<double()> cpu_seconds;
+  /// Page faults of the solving thread in that solve.
+  std::function<long()> page_faults;
+};
 
 /// Runs one Benchmark run in this (child) process and writes its JSON result to `fd`.
 /// Never returns: exits 0 after writing, 3 when the setup failed.
