@@ -6,8 +6,9 @@
 // p · δ, where δ (< 5e-7) is what was rounded away and p the straight part in turn radii. For
 // nearly aligned poses (the heading within 5e-7 rad of the tangent) more than four radii apart,
 // p · δ exceeds 2e-6 and the assert aborts the process (`dubinsLSL: Assertion fabs(p *
-// sin(alpha + t) + ca - cb) < 2 * DUBINS_EPS`, the mirrored RSR likewise). Planners compute
-// Dubins distances by the hundred thousand, so about 2 % of curve plans died that way.
+// sin(alpha + t) + ca - cb) < 2 * DUBINS_EPS`; the mirrored RSR has the same flaw). Planners
+// compute Dubins distances by the hundred thousand, so such a pair ends a curve plan now and
+// then, and the whole process with it.
 //
 // This space computes the words itself, with the same formulas and path types, but keeps every
 // arc exact (no rounding of near-full turns: the shortest word is then another one, a short
