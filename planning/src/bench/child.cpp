@@ -48,11 +48,13 @@ class BudgetPlanner final : public ob::Planner {
       return it > budget_.max_iterations ||
              counters_.checks.load(std::memory_order_relaxed) >= budget_.max_checks;
     });
-    const long faults0 = thread_faults();
+    const rusage u0 = thread_usage();
     const double t0 = thread_cpu_seconds();
     auto status = inner_->solve(ob::plannerOrTerminationCondition(ptc, budget));
     cpu_seconds_ = thread_cpu_seconds() - t0;
-    faults_ = thread_faults() - faults0;
+    const rusage u1 = thread_usage();
+    faults_ = (u1.ru_minflt + u1.ru_majflt) - (u0.ru_minflt + u0.ru_majflt);
+    switches_ = u1.ru_nivcsw - u0.ru_nivcsw;
     return status;
   }
   /// CPU time of the calling thread in the last solve (helper threads of PRM-like planners
@@ -60,6 +62,8 @@ class BudgetPlanner final : public ob::Planner {
   double cpu_seconds() const { return cpu_seconds_; }
   /// Page faults of the calling thread in the last solve.
   long page_faults() const { return faults_; }
+  /// Times the calling thread was preempted (involuntary context switches) in the last solve.
+  long preemptions() const { return switches_; }
   void clear() override {
     ob::Planner::clear();
     inner_->clear();
@@ -85,16 +89,17 @@ class BudgetPlanner final : public ob::Planner {
     ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
     return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
   }
-  static long thread_faults() {
+  static rusage thread_usage() {
     rusage u{};
     ::getrusage(RUSAGE_THREAD, &u);
-    return u.ru_minflt + u.ru_majflt;
+    return u;
   }
   ob::PlannerPtr inner_;
   Counters& counters_;
   Budget budget_;
   double cpu_seconds_ = 0.0;
   long faults_ = 0;
+  long switches_ = 0;
 };
 
 void write_all(int fd, const std::string& text) {
@@ -141,6 +146,7 @@ RunSetup::RunSetup(const Prepared& p, const PlannerSource& src, const PlannerCon
   planner = budget;
   cpu_seconds = [budget] { return budget->cpu_seconds(); };
   page_faults = [budget] { return budget->page_faults(); };
+  preemptions = [budget] { return budget->preemptions(); };
   ss.setPlanner(planner);
 }
 
@@ -172,6 +178,7 @@ nlohmann::json run_one(const Spec& spec, const Prepared& p, const PlannerSource&
     run["seed INTEGER"] = std::to_string(seed);
     run["cpu time REAL"] = fmt::format("{:g}", setup.cpu_seconds());
     run["solve page faults INTEGER"] = std::to_string(setup.page_faults());
+    run["solve preemptions INTEGER"] = std::to_string(setup.preemptions());
     if (ss.haveExactSolutionPath()) {
       const Path path = poses_of(ss.getSolutionPath(), req.space);
       run["min clearance REAL"] = std::to_string(min_clearance(*p.space, path));

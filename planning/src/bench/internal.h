@@ -69,6 +69,8 @@ struct RunSetup {
   std::function<double()> cpu_seconds;
   /// Page faults of the solving thread in that solve.
   std::function<long()> page_faults;
+  /// Involuntary context switches of the solving thread in that solve.
+  std::function<long()> preemptions;
 };
 
 /// Runs one Benchmark run in this (child) process and writes its JSON result to `fd`.
