@@ -76,6 +76,36 @@ TEST(WorldSpace, FclOnlyCheckingAsksFclAndStillPlansThroughTheDoor) {
   EXPECT_TRUE(path_free_exact(w.checker(), r.path, 0.02));
 }
 
+TEST(WorldSpace, FclOnlyMotionsAreSampledByFclEveryResolutionStep) {
+  const world::World w = room_with_door(0.25);
+  const WorldSpace fast(w.checker());
+  const WorldSpace fcl(w.checker(), 0.0, Checking::FclOnly);
+  EXPECT_EQ(fast.motion_checking(), MotionChecking::Clearance);
+  EXPECT_EQ(fcl.motion_checking(), MotionChecking::Sampled);
+  // A free straight motion of 3 m: clearance balls certify it with a few lookups, FCL alone
+  // checks a pose every resolution() along it.
+  PlanRequest req;
+  req.bounds = fcl.bounds();
+  req.start = {{1, 1, 1.5}, 0};
+  req.goal = {{4, 1, 1.5}, 0};
+  req.simplify = false;
+  const PlanResult by_fcl = plan(req, fcl);
+  const PlanResult by_field = plan(req, fast);
+  ASSERT_EQ(by_fcl.status, PlanStatus::Solved) << by_fcl.message;
+  ASSERT_EQ(by_field.status, PlanStatus::Solved) << by_field.message;
+  EXPECT_GE(static_cast<double>(by_fcl.checks), 3.0 / fcl.resolution());
+  EXPECT_LT(by_field.checks, 20u);
+  // Dubins curves through the door, FCL alone: the path is free by FCL at a finer step.
+  req.space = SpaceKind::DubinsAltitude;
+  req.turn_radius = 0.6;
+  req.start = {{2, 2, 1.0}, 0};
+  req.goal = {{8, 2, 2.0}, 0};
+  req.budget.max_checks = 2'000'000;
+  const PlanResult curved = plan(req, fcl);
+  ASSERT_EQ(curved.status, PlanStatus::Solved) << curved.message;
+  EXPECT_TRUE(path_free_exact(w.checker(), curved.path, 0.02));
+}
+
 TEST(WorldSpace, DubinsPathOverTheWorldIsFree) {
   const world::World w = room_with_door(0.2);
   const WorldSpace space(w.checker());
