@@ -46,7 +46,8 @@ tl::expected<Pose, std::string> parse_pose(const std::string& text) {
     return tl::unexpected("bad pose \"" + text + "\": give x,y,z or x,y,z,yaw");
   }
   Pose p{{(*v)[0], (*v)[1], (*v)[2]}, 0.0};
-  if (v->size() == 4) p.yaw = (*v)[3] * std::numbers::pi / 180.0;
+  // Degrees reduced to [-180, 180] first (exactly): 1e308° is a heading, not an infinite angle.
+  if (v->size() == 4) p.yaw = std::remainder((*v)[3], 360.0) * std::numbers::pi / 180.0;
   return p;
 }
 
@@ -82,8 +83,8 @@ tl::expected<WorldEvent, std::string> parse_event(const std::string& text) {
   while (in >> word) {
     if (word.rfind("t=", 0) == 0) {
       auto t = numbers(word.substr(2));
-      if (!t || t->size() != 1 || (*t)[0] < 0) {
-        return tl::unexpected("bad event \"" + text + "\": t= needs seconds ≥ 0");
+      if (!t || t->size() != 1 || (*t)[0] < 0 || (*t)[0] > 1e9) {
+        return tl::unexpected("bad event \"" + text + "\": t= needs seconds from 0 to 1e9");
       }
       e.t = static_cast<mission::Micros>(std::llround((*t)[0] * 1e6));
       have_t = true;

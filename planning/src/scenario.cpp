@@ -103,6 +103,11 @@ class Reader {
       error(n, fmt::format("{} must be seconds >= 0", what));
       return std::nullopt;
     }
+    // As a mission's own times (TIME, SECONDS): at most 10^9 s, so that microseconds fit.
+    if (*v > 1e9) {
+      error(n, fmt::format("{} must be at most 1000000000 seconds", what));
+      return std::nullopt;
+    }
     return static_cast<mission::Micros>(std::llround(*v * 1e6));
   }
 

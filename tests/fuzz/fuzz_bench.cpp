@@ -7,16 +7,14 @@
 
 #include "fuzz_check.h"
 #include "manobra/planning/bench.h"
+#include "spec_errors.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace manobra::planning::bench;
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   const auto r = parse_bench_spec(text, "fuzz.yaml", MANOBRA_SOURCE_DIR "/missions/bench");
   if (!r) {
-    FUZZ_CHECK(!r.error().empty());
-    for (const auto& e : r.error()) {
-      FUZZ_CHECK(e.file == "fuzz.yaml" && !e.message.empty() && e.line >= 0 && e.column >= 0);
-    }
+    check_spec_errors(r.error(), "fuzz.yaml");
     return 0;
   }
   FUZZ_CHECK(!r->problems.empty() && !r->planners.empty());

@@ -102,6 +102,14 @@ TEST(Scenario, TimeErrors) {
             "s.yaml:4:13: vanish must come after appear");
   EXPECT_EQ(error_of("obstacles:\n  - sphere: [0, 0, 0, 1]\n    appear: 5\n    vanish: -2\n"),
             "s.yaml:4:13: vanish must be seconds >= 0");
+  // Times beyond what microseconds hold once wrapped to a negative time (found by fuzzing).
+  EXPECT_EQ(error_of("obstacles:\n  - sphere: [0, 0, 0, 1]\n    appear: 1e300\n"),
+            "s.yaml:3:13: appear must be at most 1000000000 seconds");
+  EXPECT_EQ(error_of("obstacles:\n  - sphere: [0, 0, 0, 1]\n    appear: 1\n    vanish: 9.3e12\n"),
+            "s.yaml:4:13: vanish must be at most 1000000000 seconds");
+  auto edge = parse_scenario("obstacles:\n  - {sphere: [0, 0, 0, 1], appear: 1e9}\n", "s.yaml");
+  ASSERT_TRUE(edge);
+  EXPECT_EQ(edge->at(0).t, 1'000'000'000'000'000);
 }
 
 TEST(Scenario, EveryErrorIsReported) {

@@ -1,6 +1,7 @@
 // Binding a mission to a world: parsing of --start / --event, and every error path.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -22,6 +23,13 @@ TEST(Binding, ParsesPosesAndEvents) {
   EXPECT_TRUE(p->position.isApprox(Eigen::Vector3d(1, 2, 3)));
   EXPECT_NEAR(p->yaw, M_PI / 2, 1e-12);
   EXPECT_TRUE(parse_pose("1,2,3"));
+  // Any finite number of degrees is a heading; a huge one once gave an infinite yaw (fuzzing).
+  EXPECT_NEAR(parse_pose("1,2,3,450")->yaw, M_PI / 2, 1e-12);
+  EXPECT_NEAR(parse_pose("1,2,3,-270")->yaw, M_PI / 2, 1e-12);
+  const auto huge = parse_pose("1,2,3,1e308");
+  ASSERT_TRUE(huge);
+  EXPECT_TRUE(std::isfinite(huge->yaw));
+  EXPECT_LE(std::abs(huge->yaw), M_PI);
   EXPECT_FALSE(parse_pose("1,2"));
   EXPECT_FALSE(parse_pose("1,x,3"));
   EXPECT_FALSE(parse_pose("1,2,3,4,5"));
@@ -33,6 +41,9 @@ TEST(Binding, ParsesPosesAndEvents) {
   EXPECT_FALSE(parse_event("box=1,2,3,1,1,1"));
   EXPECT_FALSE(parse_event("t=1"));
   EXPECT_FALSE(parse_event("t=-1 box=1,2,3,1,1,1"));
+  // Seconds beyond what microseconds hold once wrapped to a negative time.
+  EXPECT_FALSE(parse_event("t=1e300 box=1,2,3,1,1,1"));
+  EXPECT_EQ(parse_event("t=1e9 box=1,2,3,1,1,1")->t, 1'000'000'000'000'000);
   EXPECT_FALSE(parse_event("t=1 box=1,2,3,1,0,1"));
   const auto bad = parse_event("t=1 sphere=1,2,3");
   ASSERT_FALSE(bad);
@@ -77,6 +88,35 @@ class BindingFiles : public ::testing::Test {
   mission::MissionModel with_start_;
   mission::MissionModel plain_;
 };
+
+TEST(Binding, ReadsTheNamedPointsSidecar) {
+  auto p = parse_points(R"({"points": {"home": [1, 2, 3], "far": [-1e3, 0.5, 0]}, "note": "x"})",
+                        "m.points.json");
+  ASSERT_TRUE(p) << p.error();
+  ASSERT_EQ(p->size(), 2U);
+  EXPECT_TRUE(p->at("home").isApprox(Eigen::Vector3d(1, 2, 3)));
+  EXPECT_TRUE(parse_points(R"({"points": {}})", "m.points.json")->empty());
+}
+
+TEST(Binding, PointsSidecarErrorsNameTheFileAndThePoint) {
+  const auto error = [](const std::string& text) {
+    auto p = parse_points(text, "m.points.json");
+    EXPECT_FALSE(p) << text;
+    return p ? std::string() : p.error();
+  };
+  EXPECT_EQ(error("{ not json").rfind("m.points.json: ", 0), 0U);
+  EXPECT_EQ(error("[1, 2, 3]"), R"(m.points.json: expected {"points": {"name": [x, y, z], ...}})");
+  EXPECT_EQ(error(R"({"points": [1, 2, 3]})"),
+            R"(m.points.json: expected {"points": {"name": [x, y, z], ...}})");
+  const std::string need = " must be [x, y, z] with three finite numbers";
+  EXPECT_EQ(error(R"({"points": {"a": [1, 2]}})"), "m.points.json: point \"a\"" + need);
+  EXPECT_EQ(error(R"({"points": {"b": [1, 2, 3, 4]}})"), "m.points.json: point \"b\"" + need);
+  EXPECT_EQ(error(R"({"points": {"c": [1, "2", 3]}})"), "m.points.json: point \"c\"" + need);
+  EXPECT_EQ(error(R"({"points": {"d": {"x": 1}}})"), "m.points.json: point \"d\"" + need);
+  const std::string overflow = error(R"({"points": {"e": [1e999, 0, 0]}})");
+  EXPECT_EQ(overflow.rfind("m.points.json: ", 0), 0U);
+  EXPECT_NE(overflow.find("overflow"), std::string::npos) << overflow;
+}
 
 TEST_F(BindingFiles, StartFromTheMissionVariables) {
   auto b = Binding::create(options(), with_start_);
