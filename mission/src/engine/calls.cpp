@@ -186,7 +186,7 @@ void Engine::guarded_execute(Index ti) {
       return;
     case CallStatus::Overran:
     case CallStatus::Stopped:
-      tr_[ti].exec_abandoned = true;
+      exec_abandoned_[ti] = 1;
       overrun(tn.maneuver, "execute", "the execute function of " + who,
               "it is not run again in this run", r.status == CallStatus::Stopped);
       return;

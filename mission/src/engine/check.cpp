@@ -6,11 +6,12 @@
 
 namespace manobra::mission {
 
+template <bool kGuarded>
 bool detail::Engine::test(Index ti) {
   auto& ts = tr_[ti];
   ++result.transition_checks;
   if (!ts.obj) return false;
-  if (guard_) return guarded_test(ti);
+  if constexpr (kGuarded) return guarded_test(ti);
   try {
     return ts.obj->test(ctx_);
   } catch (...) {
@@ -25,7 +26,7 @@ void detail::Engine::execute(Index ti, bool test_result) {
   const bool run = (tn.exec == ExecMode::WhenTrue && test_result) ||
                    (tn.exec == ExecMode::WhenFalse && !test_result);
   const ExecuteFunction& fn = m_.execute_of(tn);
-  if (!run || !fn || tr_[ti].exec_abandoned) return;
+  if (!run || !fn || (guard_ && exec_abandoned_[ti])) return;
   if (!sinks.empty()) {
     auto e = event("exec", tn.maneuver);
     e.transition = tn.name;
@@ -42,6 +43,7 @@ void detail::Engine::execute(Index ti, bool test_result) {
   }
 }
 
+template <bool kGuarded>
 Index detail::Engine::check_maneuver(Index mi, bool is_step) {
   const auto& mm = m_.maneuvers[mi];
   for (Index ti : m_.transitions_of(mm)) {
@@ -56,19 +58,22 @@ Index detail::Engine::check_maneuver(Index mi, bool is_step) {
     }
     if (!due) continue;
     ctx_.at_transition(mi, ti);
-    const bool ok = test(ti);
+    const bool ok = test<kGuarded>(ti);
     if (tn.exec != ExecMode::Never) execute(ti, ok);
     if (ok && tn.jump.kind != Jump::Kind::None) return fire(ti);
   }
   for (Index ai : m_.actions_of(mm)) {
     const Index sub = act_[ai].active_sub;
     if (sub == kNone) continue;
-    const Index changed = check_maneuver(sub, is_step);
+    const Index changed = check_maneuver<kGuarded>(sub, is_step);
     if (changed == kNone || changed == ai) continue;
     return changed;
   }
   return kNone;
 }
+
+template Index detail::Engine::check_maneuver<true>(Index, bool);
+template Index detail::Engine::check_maneuver<false>(Index, bool);
 
 Index detail::Engine::fire(Index ti) {
   const auto& tn = m_.transitions[ti];

@@ -73,8 +73,10 @@ detail::Engine::Engine(const MissionModel& model, RunOptions options)
       limit = kDefaultCallLimit;
     }
   }
-  if (limit && *limit > 0)
+  if (limit && *limit > 0) {
     guard_ = std::make_unique<CallGuard>(ctx_, *limit, std::min(*limit, kStopGrace));
+    exec_abandoned_.assign(model.transitions.size(), 0);
+  }
 }
 
 detail::Engine::~Engine() {
@@ -365,6 +367,7 @@ void detail::Engine::leave(Index mi) {
   for (Index ti : m_.transitions_of(mm)) tr_[ti].obj.reset();
 }
 
+template <bool kGuarded>
 void detail::Engine::step_maneuver(Index mi) {
   for (Index ai : m_.actions_of(m_.maneuvers[mi])) {
     auto& as = act_[ai];
@@ -372,7 +375,7 @@ void detail::Engine::step_maneuver(Index mi) {
       ctx_.at_action(mi, ai);
       ActionStatus st;
       ++result.action_steps;
-      if (guard_) {
+      if constexpr (kGuarded) {
         st = guarded_step(mi, ai);
       } else {
         try {
@@ -385,8 +388,17 @@ void detail::Engine::step_maneuver(Index mi) {
       }
       if (st != ActionStatus::Running) end_action(ai, st);
     }
-    if (as.active_sub != kNone) step_maneuver(as.active_sub);
+    if (as.active_sub != kNone) step_maneuver<kGuarded>(as.active_sub);
   }
+}
+
+void detail::Engine::process_guarded_instant(bool is_step) {
+  if (is_step)
+    for (Index s = 0; s < seq_active_.size(); ++s)
+      if (seq_active_[s] != kNone) step_maneuver<true>(seq_active_[s]);
+  min_due_ = kNever;
+  for (Index s = 0; s < seq_active_.size() && !finished; ++s)
+    if (seq_active_[s] != kNone) check_maneuver<true>(seq_active_[s], is_step);
 }
 
 Micros detail::Engine::next_instant() const {
@@ -413,12 +425,16 @@ StepStatus detail::Engine::step_once() {
   ++result.instants;
   publish_jobs();
   const bool is_step = now_ % opt_.step == 0;
-  if (is_step)
-    for (Index s = 0; s < seq_active_.size(); ++s)
-      if (seq_active_[s] != kNone) step_maneuver(seq_active_[s]);
-  min_due_ = kNever;
-  for (Index s = 0; s < seq_active_.size() && !finished; ++s)
-    if (seq_active_[s] != kNone) check_maneuver(seq_active_[s], is_step);
+  if (guard_) [[unlikely]] {
+    process_guarded_instant(is_step);
+  } else {
+    if (is_step)
+      for (Index s = 0; s < seq_active_.size(); ++s)
+        if (seq_active_[s] != kNone) step_maneuver<false>(seq_active_[s]);
+    min_due_ = kNever;
+    for (Index s = 0; s < seq_active_.size() && !finished; ++s)
+      if (seq_active_[s] != kNone) check_maneuver<false>(seq_active_[s], is_step);
+  }
   if (finished) return StepStatus::Finished;
   if (std::all_of(seq_active_.begin(), seq_active_.end(), [](Index i) { return i == kNone; })) {
     finish(RunOutcome::Completed, "every sequence reached END");

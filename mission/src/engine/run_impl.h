@@ -94,7 +94,6 @@ struct ActState {
 struct TrState {
   std::unique_ptr<Condition> obj;
   Micros next_due = 0;
-  bool exec_abandoned = false;  ///< its execute function overran once: never run again
 };
 
 class Engine {
@@ -135,9 +134,15 @@ class Engine {
   void start_action(Index maneuver, Index action);
   void end_action(Index action, ActionStatus status);
   void halt_action(Index action);
+  // Instantiated for runs with a call limit (kGuarded) and without: the check is made once per
+  // instant, the unguarded loops are the direct calls alone.
+  template <bool kGuarded>
   void step_maneuver(Index maneuver);
+  template <bool kGuarded>
   Index check_maneuver(Index maneuver, bool is_step);
+  template <bool kGuarded>
   bool test(Index transition);
+  [[gnu::noinline]] void process_guarded_instant(bool is_step);  ///< steps, then due checks
   void execute(Index transition, bool test_result);
   Index fire(Index transition);
   void publish_jobs();
@@ -162,7 +167,6 @@ class Engine {
   Clock* clock_ = nullptr;
   std::unique_ptr<WorkerPool> own_pool_;
   RunContext ctx_;
-  std::unique_ptr<CallGuard> guard_;  ///< set when calls have a limit; destroyed before ctx_
 
   std::vector<ManState> man_;
   std::vector<ActState> act_;
@@ -175,6 +179,10 @@ class Engine {
   Micros min_due_ = 0;  ///< earliest due time of a timed transition (may be stale-early)
   std::int64_t running_actions_ = 0;
   std::int64_t active_transitions_ = 0;
+
+  // Last, away from the state the instants use, and destroyed first (before ctx_).
+  std::unique_ptr<CallGuard> guard_;  ///< set when calls have a limit
+  std::vector<char> exec_abandoned_;  ///< with guard_: per transition, its execute overran
 };
 
 }  // namespace detail

@@ -137,6 +137,8 @@ void TimelineSink::on_event(const Event& e) {
     line = fmt::format("{}  {}{} exec {} (test {})", t, seq, e.maneuver, e.transition, e.status);
   } else if (k == "error") {
     line = fmt::format("{}  {}error in {}: {}", t, seq, e.maneuver, e.message);
+  } else if (k == "call_overrun") {
+    line = fmt::format("{}  {}call overrun in {}: {}", t, seq, e.maneuver, e.message);
   } else if (k == "mission_end") {
     line = fmt::format("{}  end: {} ({})", t, e.result, e.message);
   } else if (verbose_) {

@@ -105,6 +105,9 @@ class SignalRun : public ::testing::Test {
     return e;
   }
 
+  /// Runs kLong in real time, sends `sig` once it runs, and checks the clean end.
+  void stop_cleanly(int sig);
+
   fs::path dir_;
   pid_t pid_ = -1;
   SteadyClock::time_point started_;
@@ -131,23 +134,22 @@ void expect_clean_stop(const std::string& trace, const std::string& halted) {
       << trace;
 }
 
-TEST_F(SignalRun, SigintHaltsTheActionsWritesMissionEndAndExitsThree) {
+void SignalRun::stop_cleanly(int sig) {
   start(write("m.mis", kLong), {"--realtime", "--step", "0.05", "-q"});
   ASSERT_TRUE(wait_for_trace("\"action_start\""));
-  const Exit e = finish(SIGINT, 10);
-  ASSERT_TRUE(e.in_time) << "still running " << e.seconds << " s after SIGINT";
+  const Exit e = finish(sig, 10);
+  ASSERT_TRUE(e.in_time) << "still running " << e.seconds << " s after signal " << sig;
   EXPECT_EQ(e.code, 3) << output();
   expect_clean_stop(trace(), "wait");
+}
+
+TEST_F(SignalRun, SigintHaltsTheActionsWritesMissionEndAndExitsThree) {
+  stop_cleanly(SIGINT);
   EXPECT_NE(output().find("result: aborted"), std::string::npos) << output();
 }
 
 TEST_F(SignalRun, SigtermDoesTheSame) {
-  start(write("m.mis", kLong), {"--realtime", "--step", "0.05", "-q"});
-  ASSERT_TRUE(wait_for_trace("\"action_start\""));
-  const Exit e = finish(SIGTERM, 10);
-  ASSERT_TRUE(e.in_time) << "still running " << e.seconds << " s after SIGTERM";
-  EXPECT_EQ(e.code, 3) << output();
-  expect_clean_stop(trace(), "wait");
+  stop_cleanly(SIGTERM);
 }
 
 // A stuck step in one sequence, a 60 s wait in the other; a call limit of 60 s, so only the
@@ -190,6 +192,10 @@ TEST_F(SignalRun, AStuckStepDoesNotKeepTheProcessFromEnding) {
   const std::string out = output();
   EXPECT_NE(out.find("result: completed"), std::string::npos) << out;
   EXPECT_NE(out.find("errors: 1"), std::string::npos) << out;
+  EXPECT_NE(out.find("0.05  [other] call overrun in s: step of action stuck has not returned "
+                     "after 0.3 s"),
+            std::string::npos)
+      << out;
   EXPECT_NE(out.find("manobra: 1 call(s) into actions or transitions never returned (see the "
                      "trace's call_overrun events); exiting without waiting for them"),
             std::string::npos)
