@@ -92,7 +92,8 @@ TEST_F(Command, CrashHangAndOutOfMemoryAreResultsAndTheBatchGoesOn) {
   // What the child wrote before it died is kept (manobra run buffers its trace until the end).
   EXPECT_TRUE(jobs[0]["trace_tail"].is_array());
   EXPECT_NE(jobs[2]["output_tail"].dump().find("std::bad_alloc"), std::string::npos);
-  // hang ignores SIGTERM (its step never returns): SIGKILL after the grace.
+  // hang ignores SIGTERM (its step never returns, and a simulated run has no call limit unless
+  // given one): SIGKILL after the grace.
   EXPECT_EQ(jobs[1]["verdict"], "timed_out");
   EXPECT_EQ(jobs[1]["signal"], "SIGKILL");
   EXPECT_EQ(jobs[1]["failures"][0], "wall limit of 1.5 s exceeded; stopped by SIGKILL");
@@ -109,6 +110,27 @@ TEST_F(Command, CrashHangAndOutOfMemoryAreResultsAndTheBatchGoesOn) {
   // No child outlives the batch (the hanging one was killed, every one reaped).
   EXPECT_EQ(processes_mentioning((dir_ / "hang.mis").string()), 0);
   EXPECT_EQ(processes_mentioning((dir_ / "hog.mis").string()), 0);
+}
+
+TEST_F(Command, WithACallLimitAHangingStepFailsItsActionAndTheRunEndsByItself) {
+  // The engine abandons the step after 0.3 s of wall time: the action fails, `done` ends the
+  // mission, and manobra run exits without waiting for the step (no signal needed).
+  write("s.yaml",
+        "cases:\n  - mission: hang.mis\n    wall_limit: 20\n    args: [--call-limit, "
+        "'0.3']\n" +
+            plugin() + "    expect: {result: completed}\n");
+  const auto r = manobra("batch s.yaml --json r.json --out out");
+  EXPECT_EQ(r.exit, 0) << r.out << r.err;
+  const auto j = json_file("r.json")["jobs"][0];
+  EXPECT_EQ(j["verdict"], "passed") << j.dump();
+  EXPECT_EQ(j["exit_code"], 0) << j.dump();
+  EXPECT_EQ(j["result"], "completed") << j.dump();
+  EXPECT_EQ(j["signal"], "") << j.dump();  // it ended by itself: neither SIGTERM nor SIGKILL
+  EXPECT_LT(j["wall_time"].get<double>(), 20.0);
+  EXPECT_NE(j["output_tail"].dump().find("1 call(s) into actions or transitions never returned"),
+            std::string::npos)
+      << j.dump();
+  EXPECT_EQ(processes_mentioning((dir_ / "hang.mis").string()), 0);
 }
 
 TEST_F(Command, AStopByTermIsATimeoutWhenTheRunEndsCleanly) {

@@ -21,7 +21,8 @@ struct Crash final : Action {
   void halt(Context&) override {}
 };
 
-// Never returns from step: SIGTERM cannot stop the run, only SIGKILL ends it.
+// Never returns from step. Without a call limit (simulated runs by default) SIGTERM cannot stop
+// the run, only SIGKILL ends it; with --call-limit the engine abandons the step and goes on.
 struct Hang final : Action {
   void start(Context&) override {}
   ActionStatus step(Context&) override {
