@@ -119,28 +119,28 @@ TEST(FaultsBomb, ABombDeeperThanTheIncludeDepthStopsThere) {
   EXPECT_LE(r.diagnostics.size(), 1001u);
 }
 
+/// The load failed, its first diagnostic an <LF> at line:column whose message says `says`.
+void expect_first_lf(const LoadResult& r, std::uint32_t line, std::uint32_t column,
+                     std::string_view says) {
+  EXPECT_EQ(r.status, LoadStatus::Failed);
+  ASSERT_FALSE(r.diagnostics.empty());
+  EXPECT_EQ(r.diagnostics[0].code, Code::LF);
+  EXPECT_EQ(r.diagnostics[0].where.line, line);
+  EXPECT_EQ(r.diagnostics[0].where.column, column);
+  EXPECT_NE(r.diagnostics[0].message.find(says), std::string::npos) << all_lines(r);
+}
+
 TEST_F(Faults, NulBytesInAFileOnDiskAreLFAtTheirPlace) {
   const std::string text =
       "<MMAN=\"a\">\n  <TTRANS=\"always\" " + std::string(2, '\0') + "JPM=\"END\">\n</MMAN>\n";
-  const auto r = load_mission_file(write("nul.mis", text), builtins());
-  EXPECT_EQ(r.status, LoadStatus::Failed);
-  ASSERT_FALSE(r.diagnostics.empty());
-  EXPECT_EQ(r.diagnostics[0].code, Code::LF);
-  EXPECT_EQ(r.diagnostics[0].where.line, 2u);
-  EXPECT_EQ(r.diagnostics[0].where.column, 20u);
-  EXPECT_NE(r.diagnostics[0].message.find("NUL"), std::string::npos) << all_lines(r);
+  expect_first_lf(load_mission_file(write("nul.mis", text), builtins()), 2, 20, "NUL");
 }
 
 TEST_F(Faults, InvalidUtf8InAFileOnDiskIsLFAtItsPlace) {
-  const auto r = load_mission_file(
-      write("bad.mis", "<MMAN=\"a\">\n<TTRANS=\"always\" JPM=\"E\xC0\xAFND\">\n</MMAN>\n"),
-      builtins());
-  EXPECT_EQ(r.status, LoadStatus::Failed);
-  ASSERT_FALSE(r.diagnostics.empty());
-  EXPECT_EQ(r.diagnostics[0].code, Code::LF);
-  EXPECT_EQ(r.diagnostics[0].where.line, 2u);
-  EXPECT_EQ(r.diagnostics[0].where.column, 24u);
-  EXPECT_NE(r.diagnostics[0].message.find("0xC0"), std::string::npos) << all_lines(r);
+  // An overlong encoding of '/' (0xC0 0xAF) inside a target name.
+  const auto file =
+      write("bad.mis", "<MMAN=\"a\">\n<TTRANS=\"always\" JPM=\"E\xC0\xAFND\">\n</MMAN>\n");
+  expect_first_lf(load_mission_file(file, builtins()), 2, 24, "0xC0");
 }
 
 /// A binary file given as a mission: errors from its first byte, capped, each one line.
