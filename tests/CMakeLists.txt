@@ -7,3 +7,17 @@ add_subdirectory(cli)
 add_subdirectory(batch)
 add_subdirectory(bench)
 add_subdirectory(fuzz)  # replay of the fuzz corpora and regressions (tests/fuzz)
+
+# GoogleTest precompiled once per test executable (nlohmann/json too where tests read JSON):
+# parsing those headers is most of a test file's compile time.
+foreach(t mission_lang_tests manobra_engine_tests world_tests manobra_planning_tests
+          manobra_planning_cli_tests manobra_bench_tests)
+  if(TARGET ${t})
+    target_precompile_headers(${t} PRIVATE <gtest/gtest.h>)
+  endif()
+endforeach()
+foreach(t cli_lang_tests manobra_batch_tests)
+  if(TARGET ${t})
+    target_precompile_headers(${t} PRIVATE <gtest/gtest.h> <nlohmann/json.hpp>)
+  endif()
+endforeach()

@@ -15,6 +15,9 @@ using namespace manobra::mission;
 struct Crash final : Action {
   void start(Context&) override {}
   ActionStatus step(Context&) override {
+    // Die of the signal as an uninstrumented plugin would: under AddressSanitizer its own
+    // handler would otherwise report the fault and exit 1.
+    ::signal(SIGSEGV, SIG_DFL);
     ::raise(SIGSEGV);
     return ActionStatus::Failed;
   }

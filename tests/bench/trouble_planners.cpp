@@ -6,6 +6,7 @@
 #include <ompl/base/SpaceInformation.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstring>
 #include <list>
 #include <stdexcept>
@@ -27,6 +28,9 @@ class TroublePlanner final : public ob::Planner {
   ob::PlannerStatus solve(const ob::PlannerTerminationCondition&) override {
     switch (trouble_) {
       case Trouble::Segfault:
+        // Die of the signal as an uninstrumented plugin would: under AddressSanitizer its own
+        // handler would otherwise report the fault and exit 1.
+        std::signal(SIGSEGV, SIG_DFL);
         *g_target = 42;
         break;
       case Trouble::Throw:

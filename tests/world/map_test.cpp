@@ -89,15 +89,17 @@ TEST(Map, CastRayStopsAtThePillarAndHonoursUnknown) {
   const RayHit hit =
       room.castRay(Point(1, 2, 1), Eigen::Vector3d::UnitX(), 10.0, UnknownSpace::occupied);
   ASSERT_TRUE(hit.hit);
-  EXPECT_NEAR(hit.point.x(), 2.85, 1e-9);
-  EXPECT_NEAR(hit.distance, 1.85, 1e-9);
+  // OctoMap keeps voxel coordinates in float: exact to about 1e-7 m here, whatever the compiler.
+  constexpr double kFloat = 1e-6;
+  EXPECT_NEAR(hit.point.x(), 2.85, kFloat);
+  EXPECT_NEAR(hit.distance, 1.85, kFloat);
   Map open(0.1);
   open.setBox(Aabb{Point(0, 0, 0), Point(2, 1, 1)}, Occupancy::free);
   open.prune();
   const RayHit intoUnknown =
       open.castRay(Point(0.5, 0.5, 0.5), Eigen::Vector3d::UnitX(), 5.0, UnknownSpace::occupied);
   EXPECT_TRUE(intoUnknown.hit);
-  EXPECT_NEAR(intoUnknown.point.x(), 2.05, 1e-9);
+  EXPECT_NEAR(intoUnknown.point.x(), 2.05, kFloat);
   EXPECT_FALSE(
       open.castRay(Point(0.5, 0.5, 0.5), Eigen::Vector3d::UnitX(), 5.0, UnknownSpace::free).hit);
   EXPECT_FALSE(

@@ -44,7 +44,12 @@ Value value(const std::string& s) {
 class Db {
  public:
   explicit Db(const std::filesystem::path& file) {
-    if (sqlite3_open(file.c_str(), &db_) != SQLITE_OK) fail("cannot open");
+    if (sqlite3_open(file.c_str(), &db_) != SQLITE_OK) {
+      // A failed open still allocates the handle; the destructor will not run, so close it here.
+      const std::string why = db_ ? sqlite3_errmsg(db_) : "no database";
+      sqlite3_close(db_);
+      throw std::runtime_error("cannot open: " + why);
+    }
   }
   ~Db() { sqlite3_close(db_); }
   Db(const Db&) = delete;

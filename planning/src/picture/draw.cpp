@@ -379,6 +379,11 @@ tl::expected<void, std::string> write_picture(const PictureInput& in,
   cairo_surface_t* surface = ext == ".svg"
                                  ? cairo_svg_surface_create(file.c_str(), width, height)
                                  : cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height);
+  if (const cairo_status_t bad = cairo_surface_status(surface); bad != CAIRO_STATUS_SUCCESS) {
+    // An SVG surface on an unwritable path is an error surface: drawing on it would only leak.
+    cairo_surface_destroy(surface);
+    return tl::unexpected("cannot write " + file.string() + ": " + cairo_status_to_string(bad));
+  }
   cairo_t* cr = cairo_create(surface);
   Drawing(cr, in, spine).draw(l);
   cairo_status_t status = cairo_status(cr);

@@ -47,6 +47,21 @@ gtest_discover_tests(manobra_engine_tests DISCOVERY_TIMEOUT 60)
 # find_package(manobra) from a project outside the tree, against a fresh install.
 add_test(NAME mission.engine.find_package
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${MANOBRA_SOURCE_DIR}
+          -DCXX=${CMAKE_CXX_COMPILER} "-DSANITIZE=${MANOBRA_SANITIZE}"
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/export_work -P
           ${CMAKE_CURRENT_SOURCE_DIR}/export/export_test.cmake)
 set_tests_properties(mission.engine.find_package PROPERTIES TIMEOUT 300)
+
+# ThreadSanitizer builds (scripts/test.sh, stage tsan): the engine's concurrent parts (worker pool,
+# real-time clock, guarded calls, stop requests) without `manobra run` and its plugins, so that
+# the stage needs the mission library only. Its tests are named threads.<suite>.<test>.
+if(MANOBRA_SANITIZE MATCHES "thread")
+  add_executable(manobra_engine_thread_tests engine_util.cpp missions_test.cpp realtime_test.cpp
+    runtime_test.cpp schedule_test.cpp structure_test.cpp stuck_test.cpp timeline_test.cpp
+    workers_test.cpp)
+  target_link_libraries(manobra_engine_thread_tests PRIVATE manobra_warnings manobra_mission
+                                                            GTest::gtest_main)
+  target_compile_definitions(manobra_engine_thread_tests PRIVATE
+    MANOBRA_SOURCE_DIR="${MANOBRA_SOURCE_DIR}")
+  gtest_discover_tests(manobra_engine_thread_tests TEST_PREFIX "threads." DISCOVERY_TIMEOUT 60)
+endif()

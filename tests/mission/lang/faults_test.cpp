@@ -168,7 +168,7 @@ TEST_F(Faults, AnExecutableGivenAsAMissionIsRefusedCleanly) {
 
 TEST_F(Faults, AnImageGivenAsAMissionIsRefusedCleanly) {
   // A PNG: its signature, an IHDR chunk and bytes of every value.
-  std::string png("\x89PNG\r\n\x1a\n\0\0\0\x0dIHDR\0\0\0\x10\0\0\0\x10\x08\x06\0\0\0", 33);
+  std::string png("\x89PNG\r\n\x1a\n\0\0\0\x0dIHDR\0\0\0\x10\0\0\0\x10\x08\x06\0\0\0", 29);
   for (int round = 0; round < 64; ++round)
     for (int b = 0; b < 256; ++b) png += static_cast<char>((b * 37 + round) & 0xFF);
   expect_binary_refused(load_mission_file(write("picture.png", png), builtins()), "0x89");
