@@ -234,18 +234,36 @@ Case parse_case(SpecReader& r, const YAML::Node& node, const Case& defaults, boo
     if (auto t = r.number(v, "\"time_limit\"")) {
       if (*t < 0)
         r.error(v, "\"time_limit\" must be ≥ 0 (0: no limit)");
+      else if (*t > kMaxSeconds)
+        r.error(v, "\"time_limit\" must be at most 1e9 s");
       else
         c.time_limit = *t;
     }
   }
+  // Beyond these, the child's --until/--step microseconds or the RLIMIT_AS bytes would overflow.
   if (const auto v = node["step"]) {
-    if (auto t = r.positive(v, "\"step\"")) c.step = *t;
+    if (auto t = r.positive(v, "\"step\"")) {
+      if (*t > kMaxSeconds)
+        r.error(v, "\"step\" must be at most 1e9 s");
+      else
+        c.step = *t;
+    }
   }
   if (const auto v = node["wall_limit"]) {
-    if (auto t = r.positive(v, "\"wall_limit\"")) c.wall_limit = *t;
+    if (auto t = r.positive(v, "\"wall_limit\"")) {
+      if (*t > kMaxSeconds)
+        r.error(v, "\"wall_limit\" must be at most 1e9 s");
+      else
+        c.wall_limit = *t;
+    }
   }
   if (const auto v = node["memory_limit"]) {
-    if (auto t = r.unsigned_int(v, "\"memory_limit\" (MiB)")) c.memory_limit_mib = *t;
+    if (auto t = r.unsigned_int(v, "\"memory_limit\" (MiB)")) {
+      if (*t > kMaxMemoryMib)
+        r.error(v, "\"memory_limit\" must be at most 1073741824 MiB");
+      else
+        c.memory_limit_mib = *t;
+    }
   }
   if (const auto v = node["expect"]) parse_expect(r, v, c.expect);
   return c;

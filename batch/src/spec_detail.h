@@ -3,6 +3,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -11,6 +12,10 @@
 #include "manobra/batch/spec.h"
 
 namespace manobra::batch::detail {
+
+/// Upper bounds of a spec's times (as a mission's own) and memory limits (1 PiB).
+constexpr double kMaxSeconds = 1e9;
+constexpr std::uint64_t kMaxMemoryMib = std::uint64_t{1} << 30;
 
 struct SpecReader {
   std::string file;

@@ -195,6 +195,14 @@ TEST_F(SpecTest, ValueErrors) {
             "s.yaml:3:17: \"time_limit\" must be ≥ 0 (0: no limit)");
   EXPECT_EQ(error_of(head + "step: -0.1\n"),
             "s.yaml:3:11: \"step\" must be greater than 0 (got -0.1)");
+  // Beyond these the child's --until/--step microseconds and RLIMIT_AS bytes overflowed.
+  EXPECT_EQ(error_of(head + "time_limit: 1e300\n"),
+            "s.yaml:3:17: \"time_limit\" must be at most 1e9 s");
+  EXPECT_EQ(error_of(head + "step: 2e9\n"), "s.yaml:3:11: \"step\" must be at most 1e9 s");
+  EXPECT_EQ(error_of(head + "wall_limit: 1e10\n"),
+            "s.yaml:3:17: \"wall_limit\" must be at most 1e9 s");
+  EXPECT_EQ(error_of(head + "memory_limit: 17592186044416\n"),
+            "s.yaml:3:19: \"memory_limit\" must be at most 1073741824 MiB");
   EXPECT_EQ(error_of(head + "memory_limit: 1.5\n"),
             "s.yaml:3:19: \"memory_limit\" (MiB) must be a whole number ≥ 0 (got \"1.5\")");
   EXPECT_EQ(error_of(head + "start: [1, 2]\n"),

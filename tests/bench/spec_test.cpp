@@ -128,7 +128,11 @@ TEST_F(SpecTest, ScalarErrors) {
   EXPECT_EQ(errors_of("time_limit: -1\n" + p),
             "s.yaml:1:13: time_limit must be greater than 0 (got -1)");
   EXPECT_EQ(errors_of("memory_limit: 10\n" + p),
-            "s.yaml:1:15: memory_limit is in MiB and must be at least 64");
+            "s.yaml:1:15: memory_limit is in MiB and must be from 64 to 1073741824");
+  // Beyond these the default budgets, the wall limit and the child's address space overflowed.
+  EXPECT_EQ(errors_of("time_limit: 1e300\n" + p), "s.yaml:1:13: time_limit must be at most 1e9 s");
+  EXPECT_EQ(errors_of("memory_limit: 1e30\n" + p),
+            "s.yaml:1:15: memory_limit is in MiB and must be from 64 to 1073741824");
   EXPECT_EQ(errors_of("simplify: maybe\n" + p), "s.yaml:1:11: simplify must be true or false");
   EXPECT_EQ(errors_of("budget: 5\n" + p),
             "s.yaml:1:9: budget must be a map {checks: N, iterations: N}");

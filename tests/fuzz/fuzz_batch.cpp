@@ -1,7 +1,6 @@
 // Fuzz target: the batch spec reader (YAML or JSON cases and expectations). Relative paths
 // resolve against the shipped specs' directory, so the seeds' missions exist; nothing is
 // written. A spec read has named cases with seeds and positive limits; every error has a message.
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
@@ -22,7 +21,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (const auto& c : r->cases) {
     FUZZ_CHECK(!c.name.empty() && !c.mission.empty() && !c.seeds.empty());
     FUZZ_CHECK(c.time_limit >= 0 && c.step > 0 && c.wall_limit > 0);
-    FUZZ_CHECK(std::isfinite(c.time_limit) && std::isfinite(c.step) && std::isfinite(c.wall_limit));
+    // what the child's --until/--step microseconds and RLIMIT_AS bytes hold
+    FUZZ_CHECK(c.time_limit <= 1e9 && c.step <= 1e9 && c.wall_limit <= 1e9);
+    FUZZ_CHECK(c.memory_limit_mib <= (std::uint64_t{1} << 30));
   }
   return 0;
 }

@@ -19,6 +19,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   FUZZ_CHECK(!r->problems.empty() && !r->planners.empty());
   FUZZ_CHECK(r->runs > 0 && r->time_limit > 0 && r->memory_limit_mib > 0);
+  // what the default budgets (time_limit × 100 000), the wall limit and the address space hold
+  FUZZ_CHECK(r->time_limit <= 1e9 && r->memory_limit_mib <= double(std::uint64_t{1} << 30));
   for (const auto& p : r->problems) FUZZ_CHECK(!p.name.empty() && !p.action.empty());
   for (const auto& p : r->planners) {
     FUZZ_CHECK(!p.planner.empty() && !p.name.empty());

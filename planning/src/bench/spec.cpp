@@ -244,12 +244,19 @@ SpecResult parse_bench_spec(std::string_view text, const std::string& file,
       else
         spec.runs = static_cast<unsigned>(*v);
     }
+  // Beyond the upper bounds the budgets (time_limit × 100 000 checks), the wall limit or the
+  // address-space bytes would overflow.
   if (root["time_limit"])
-    if (auto v = r.positive(root["time_limit"], "time_limit")) spec.time_limit = *v;
+    if (auto v = r.positive(root["time_limit"], "time_limit")) {
+      if (*v > batch::detail::kMaxSeconds)
+        r.error(root["time_limit"], "time_limit must be at most 1e9 s");
+      else
+        spec.time_limit = *v;
+    }
   if (root["memory_limit"])
     if (auto v = r.positive(root["memory_limit"], "memory_limit")) {
-      if (*v < 64)
-        r.error(root["memory_limit"], "memory_limit is in MiB and must be at least 64");
+      if (*v < 64 || *v > static_cast<double>(batch::detail::kMaxMemoryMib))
+        r.error(root["memory_limit"], "memory_limit is in MiB and must be from 64 to 1073741824");
       else
         spec.memory_limit_mib = *v;
     }
