@@ -231,9 +231,10 @@ Runner setup_run(CLI::App& app) {
   auto* sub = &app;
   sub->add_option("MISSION", args->mission, "mission file")->required()->check(CLI::ExistingFile);
   sub->add_flag("--realtime", args->realtime, "run in wall time instead of simulated time");
+  // Bounded as the mission's own times are: beyond 1e9 s the microseconds would overflow.
   sub->add_option("--until", args->until, "time limit in seconds of mission time (0: none)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0.0, 1e9));
   sub->add_option("--step", args->step, "engine step in seconds")
       ->capture_default_str()
       ->check(CLI::Range(0.000001, 60.0));
@@ -244,7 +245,7 @@ Runner setup_run(CLI::App& app) {
                   "abandoned and reported (0: none; default: 1 with --realtime, none otherwise, "
                   "or the mission's CALL_LIMIT variable)")
       ->type_name("SECONDS")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0.0, 1e9));
   sub->add_option("--trace", args->trace, "write the trace (JSON Lines) to PATH")
       ->type_name("PATH");
   sub->add_option("--log", args->log, "load errors go here (default: beside the mission)")

@@ -77,6 +77,19 @@ TEST_F(Command, ClearanceAndCollisionFromTheChildsTrace) {
   EXPECT_EQ(jobs[4]["failures"][0], "1 collision(s), the first at 0 s");
 }
 
+// Built with AddressSanitizer, a child's memory limit is AddressSanitizer's RSS limit.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
 TEST_F(Command, CrashHangAndOutOfMemoryAreResultsAndTheBatchGoesOn) {
   write("s.yaml", "defaults:\n  wall_limit: 20\ncases:\n  - mission: crash.mis\n" + plugin() +
                       "  - mission: hang.mis\n    wall_limit: 1.5\n" + plugin() +
@@ -91,15 +104,22 @@ TEST_F(Command, CrashHangAndOutOfMemoryAreResultsAndTheBatchGoesOn) {
   EXPECT_EQ(jobs[0]["failures"][0], "crashed: SIGSEGV (Segmentation fault)");
   // What the child wrote before it died is kept (manobra run buffers its trace until the end).
   EXPECT_TRUE(jobs[0]["trace_tail"].is_array());
-  EXPECT_NE(jobs[2]["output_tail"].dump().find("std::bad_alloc"), std::string::npos);
+  if (kAddressSanitizer) {
+    // There the limit is AddressSanitizer's RSS limit (batch/src/runner.cpp): it ends the child
+    // itself, which the batch reports as it reports any failed run, and the batch goes on.
+    EXPECT_EQ(jobs[2]["verdict"], "error") << jobs[2].dump();
+    EXPECT_EQ(jobs[2]["failures"][0], "manobra run exited 1 (the trace has no mission_end)");
+  } else {
+    EXPECT_NE(jobs[2]["output_tail"].dump().find("std::bad_alloc"), std::string::npos);
+    EXPECT_EQ(jobs[2]["verdict"], "out_of_memory");
+    EXPECT_EQ(jobs[2]["failures"][0], "out of memory (limit 400 MiB); killed by SIGABRT");
+  }
   // hang ignores SIGTERM (its step never returns, and a simulated run has no call limit unless
   // given one): SIGKILL after the grace.
   EXPECT_EQ(jobs[1]["verdict"], "timed_out");
   EXPECT_EQ(jobs[1]["signal"], "SIGKILL");
   EXPECT_EQ(jobs[1]["failures"][0], "wall limit of 1.5 s exceeded; stopped by SIGKILL");
   EXPECT_GE(jobs[1]["wall_time"].get<double>(), 1.5);
-  EXPECT_EQ(jobs[2]["verdict"], "out_of_memory");
-  EXPECT_EQ(jobs[2]["failures"][0], "out of memory (limit 400 MiB); killed by SIGABRT");
   EXPECT_EQ(jobs[3]["verdict"], "error");
   EXPECT_EQ(jobs[3]["failures"][0], "manobra run exited 1 (the trace has no mission_end)");
   EXPECT_NE(jobs[3]["failures"].dump().find("unknown action \\\"wiat\\\""), std::string::npos)

@@ -34,12 +34,12 @@ struct Hang final : Action {
   void halt(Context&) override {}
 };
 
-// Allocates memory until it runs out (of address space), where nothing can catch it.
+// Allocates memory and uses it until it runs out, where nothing can catch it.
 void exhaust() noexcept {
   std::vector<std::unique_ptr<char[]>> blocks;
   for (int i = 0; i < 1024; ++i) {  // 64 GiB at most
     blocks.emplace_back(new char[64 << 20]);
-    static_cast<volatile char*>(blocks.back().get())[i] = 1;
+    std::memset(blocks.back().get(), i, 64 << 20);
   }
 }
 struct Hog final : Action {

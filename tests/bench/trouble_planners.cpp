@@ -1,5 +1,5 @@
 // A bench planner plugin whose planners fail for real, each in its own way, inside the child
-// that runs them: a null-pointer write (SIGSEGV), an uncaught logic_error (std::terminate,
+// that runs them: a write to the first page (SIGSEGV), an uncaught logic_error (std::terminate,
 // SIGABRT), an endless loop that ignores OMPL's termination condition (the wall limit), and
 // allocation until the memory limit refuses (std::bad_alloc).
 #include <ompl/base/Planner.h>
@@ -19,7 +19,9 @@ namespace ob = ompl::base;
 
 enum class Trouble { Segfault, Throw, Hang, Hog };
 
-int* volatile g_target = nullptr;  // read at run time: the write below really happens
+// An address in the never-mapped first page, read at run time: the write below really happens
+// and really faults (not null, so that UBSan's null check does not end the child first).
+int* volatile g_target = reinterpret_cast<int*>(64);  // NOLINT(performance-no-int-to-ptr)
 
 class TroublePlanner final : public ob::Planner {
  public:

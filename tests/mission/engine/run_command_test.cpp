@@ -112,6 +112,10 @@ TEST_F(RunCommand, UsageErrors) {
   const auto m = write("u.mis", R"(<MMAN="a"> <TTRANS="always" JPM="END"> </MMAN>)");
   EXPECT_EQ(manobra("run " + m + " --step 0").code, 2);
   EXPECT_EQ(manobra("run " + m + " --until -1").code, 2);
+  // Times whose microseconds would overflow are refused, not wrapped.
+  EXPECT_EQ(manobra("run " + m + " --until 1e300").code, 2);
+  EXPECT_EQ(manobra("run " + m + " --until inf").code, 2);
+  EXPECT_EQ(manobra("run " + m + " --call-limit 1e300").code, 2);
   EXPECT_EQ(manobra("run " + path("missing.mis")).code, 2);
   EXPECT_EQ(manobra("run " + m + " --plugin " + path("missing.so")).code, 2);
 }
