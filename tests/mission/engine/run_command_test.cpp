@@ -19,7 +19,9 @@ struct Output {
 
 Output manobra(const std::string& args) {
   Output out;
-  const std::string cmd = std::string(MANOBRA_EXE) + " " + args + " 2>&1";
+  // Appended piece by piece: GCC 12's -Warray-bounds misfires on a chain of + here.
+  std::string cmd = MANOBRA_EXE;
+  cmd.append(" ").append(args).append(" 2>&1");
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return out;
   char buf[4096];
