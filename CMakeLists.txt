@@ -18,6 +18,14 @@ add_library(manobra_warnings INTERFACE)
 target_compile_options(manobra_warnings INTERFACE -Wall -Wextra -Wpedantic)
 if(MANOBRA_WERROR)
   target_compile_options(manobra_warnings INTERFACE -Werror)
+  # GCC 12's flow warnings misfire inside libstdc++'s std::string at -O2 (GCC bugs 105329,
+  # 105651): whether `std::string(PATH) + "..."` warns depends on the length of the build path.
+  # They stay warnings there, never errors, so a build does not fail by where it was cloned.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
+     AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(manobra_warnings INTERFACE -Wno-error=array-bounds
+                           -Wno-error=stringop-overflow -Wno-error=restrict)
+  endif()
 endif()
 
 # Sanitizers for every target of the build (manobra's own code; system libraries stay as they are):

@@ -27,7 +27,9 @@ inline std::string slurp(const fs::path& p) {
 }
 
 inline std::string maps_dir() {
-  return std::string(MANOBRA_SOURCE_DIR) + "/maps";
+  std::string dir = MANOBRA_SOURCE_DIR;
+  dir.append("/maps");
+  return dir;
 }
 
 /// One problem over the shipped maze (home to the maze's first corner region), quick to plan.
