@@ -3,7 +3,9 @@
 // with FCL alone.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <sstream>
 
@@ -22,6 +24,14 @@ namespace {
 namespace fs = std::filesystem;
 
 const fs::path kSource = MANOBRA_SOURCE_DIR;
+
+/// The trace identities of the shipped missions (see trace_id).
+const std::map<std::string, std::string> kPinned = {
+    {"warehouse", "5f1521de05958b5f"},       {"forest_events", "1c7aa9a00281d5f5"},
+    {"forest_scenario", "1c7aa9a00281d5f5"}, {"forest", "dc12ec11ad26105d"},
+    {"urban", "c1af6b820d9e3ca5"},           {"geb079", "e22ce8afda733dcd"},
+    {"tunnel", "274a79d7e12a8c28"},
+};
 
 struct ShippedRun {
   mission::RunResult result;
@@ -67,6 +77,19 @@ ShippedRun run_shipped(const std::string& mission, const std::string& map,
   return run_bound(mission, options);
 }
 
+/// The trace's identity (FNV-1a 64 as hex). The shipped missions' traces are pinned: a change of
+/// layout must leave them byte-identical; a change of behaviour updates the pin on purpose.
+std::string trace_id(const ShippedRun& r) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (const unsigned char c : r.jsonl) {
+    h ^= c;
+    h *= 0x100000001b3ull;
+  }
+  char out[17];
+  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
+  return out;
+}
+
 int count(const ShippedRun& r, std::string_view event, std::string_view maneuver = {}) {
   int n = 0;
   for (const auto& e : r.events) {
@@ -103,6 +126,7 @@ double arrival(const ShippedRun& r, std::string_view maneuver, int nth = 0) {
 
 TEST(ShippedMissions, WarehousePatrolSweepsTwoAislesWithSuctionAndComesHome) {
   const ShippedRun r = run_shipped("warehouse_patrol.mis", "warehouse.bt");
+  EXPECT_EQ(trace_id(r), kPinned.at("warehouse"));
   EXPECT_EQ(r.result.outcome, mission::RunOutcome::Completed) << r.result.message;
   for (const char* m : {"to_aisle", "aisle_1", "aisle_1/suction_on", "turn", "aisle_2",
                         "aisle_2/suction_on", "out", "home"}) {
@@ -124,6 +148,7 @@ TEST(ShippedMissions, ForestTransitReplansAndDetoursAroundObstacles) {
   const std::vector<std::string> events = {"t=8 box=17,10.3,16,2,2,2",
                                            "t=31 box=38.6,44.7,4.7,2,2,2"};
   const ShippedRun r = run_shipped("forest_transit.mis", "forest.bt", events);
+  EXPECT_EQ(trace_id(r), kPinned.at("forest_events"));
   EXPECT_EQ(r.result.outcome, mission::RunOutcome::Completed) << r.result.message;
   EXPECT_EQ(count(r, "replan", "to_clearing"), 1);
   EXPECT_TRUE(visited(r, "detour"));
@@ -138,6 +163,7 @@ TEST(ShippedMissions, ForestTransitScenarioFileReplansAndDetours) {
   // appears and vanishes again. The run replans and detours as with the --event boxes.
   const ShippedRun r = run_shipped("forest_transit.mis", "forest.bt", {},
                                    kSource / "missions/planning/forest_transit.scenario.yaml");
+  EXPECT_EQ(trace_id(r), kPinned.at("forest_scenario"));
   EXPECT_EQ(r.result.outcome, mission::RunOutcome::Completed) << r.result.message;
   EXPECT_EQ(count(r, "replan", "to_clearing"), 1);
   EXPECT_TRUE(visited(r, "detour"));
@@ -147,6 +173,7 @@ TEST(ShippedMissions, ForestTransitScenarioFileReplansAndDetours) {
 
 TEST(ShippedMissions, ForestTransitWithoutObstaclesFliesStraightOn) {
   const ShippedRun r = run_shipped("forest_transit.mis", "forest.bt");
+  EXPECT_EQ(trace_id(r), kPinned.at("forest"));
   EXPECT_EQ(r.result.outcome, mission::RunOutcome::Completed) << r.result.message;
   EXPECT_EQ(count(r, "replan"), 0);
   EXPECT_FALSE(visited(r, "detour"));
@@ -155,6 +182,7 @@ TEST(ShippedMissions, ForestTransitWithoutObstaclesFliesStraightOn) {
 
 TEST(ShippedMissions, UrbanSurveyRunsRouteAndPayloadInParallel) {
   const ShippedRun r = run_shipped("urban_survey.mis", "urban.bt");
+  EXPECT_EQ(trace_id(r), kPinned.at("urban"));
   EXPECT_EQ(r.result.outcome, mission::RunOutcome::Completed) << r.result.message;
   for (const char* m : {"out", "back", "standby", "record", "wait_corner", "drop", "rearm"}) {
     EXPECT_TRUE(visited(r, m)) << m;
@@ -180,6 +208,7 @@ TEST(ShippedMissions, Geb079CorridorOverTheRealMap) {
   options.vehicle = (kSource / "missions/planning/geb079_drone.yaml").string();
   options.points = kSource / "maps/geb079.points.json";
   const ShippedRun r = run_bound("geb079_corridor.mis", options);
+  EXPECT_EQ(trace_id(r), kPinned.at("geb079"));
   EXPECT_EQ(r.result.outcome, mission::RunOutcome::Completed) << r.result.message;
   for (const char* m : {"approach", "traverse", "return"}) EXPECT_TRUE(visited(r, m)) << m;
   EXPECT_EQ(count(r, "arrived"), 3);
@@ -189,6 +218,7 @@ TEST(ShippedMissions, Geb079CorridorOverTheRealMap) {
 
 TEST(ShippedMissions, TunnelInspectionCompletes) {
   const ShippedRun r = run_shipped("tunnel_inspection.mis", "tunnel.bt");
+  EXPECT_EQ(trace_id(r), kPinned.at("tunnel"));
   EXPECT_EQ(r.result.outcome, mission::RunOutcome::Completed) << r.result.message;
   EXPECT_EQ(count(r, "collision"), 0);
 }
