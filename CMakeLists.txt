@@ -66,10 +66,13 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 include(GNUInstallDirs)
 
+# The floors: support → mission, world → planning → batch, benchmark → cli.
+add_subdirectory(support)
 add_subdirectory(mission)
 add_subdirectory(world)
 add_subdirectory(planning)
 add_subdirectory(batch)
+add_subdirectory(benchmark)
 add_subdirectory(cli)
 
 if(MANOBRA_BUILD_TESTS)
@@ -79,7 +82,8 @@ if(MANOBRA_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
+# Google Benchmark programs (perf/): never run as tests; their figures go in the docs.
 if(MANOBRA_BUILD_BENCH)
   find_package(benchmark REQUIRED)
-  add_subdirectory(bench)
+  add_subdirectory(perf)
 endif()

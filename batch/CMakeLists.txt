@@ -1,6 +1,5 @@
 # manobra::batch — batch mission tests: specs, child `manobra run` processes, verdicts, reports,
 # sharding. Knows nothing of the engine's internals: it reads the children's traces.
-find_package(yaml-cpp REQUIRED)
 add_library(manobra_batch
   src/spec.cpp
   src/spec_cases.cpp
@@ -13,5 +12,5 @@ add_library(manobra_batch
 add_library(manobra::batch ALIAS manobra_batch)
 target_include_directories(manobra_batch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(manobra_batch
-  PUBLIC tl::expected nlohmann_json::nlohmann_json
-  PRIVATE manobra_warnings fmt::fmt yaml-cpp)
+  PUBLIC manobra_support tl::expected
+  PRIVATE manobra_warnings fmt::fmt nlohmann_json::nlohmann_json)

@@ -14,5 +14,5 @@ target_link_libraries(manobra PRIVATE manobra_warnings manobra_mission manobra_w
                                       nlohmann_json::nlohmann_json)
 target_link_libraries(manobra PRIVATE manobra_batch)
 target_link_libraries(manobra PRIVATE manobra_planning)
-target_link_libraries(manobra PRIVATE manobra_bench)
+target_link_libraries(manobra PRIVATE manobra_benchmark manobra_support)
 install(TARGETS manobra RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -16,6 +16,8 @@
 #include "manobra/batch/runner.h"
 #include "manobra/batch/shard.h"
 #include "manobra/batch/spec.h"
+#include "manobra/support/files.h"
+#include "manobra/support/text.h"
 
 namespace manobra::cli {
 
@@ -60,7 +62,7 @@ bool write_file(const std::string& path, const std::string& text) {
 
 bool write_outputs(const BatchArgs& a, const Results& r) {
   bool ok = true;
-  if (!a.json.empty()) ok = write_file(a.json, to_json(r).dump(2) + "\n") && ok;
+  if (!a.json.empty()) ok = write_file(a.json, to_json(r)) && ok;
   if (!a.junit.empty()) ok = write_file(a.junit, to_junit(r)) && ok;
   return ok;
 }
@@ -163,7 +165,7 @@ int run_batch(const BatchArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
   Results r;
   r.spec = a.spec;
-  r.spec_hash = hex64(spec->hash);
+  r.spec_hash = support::hex64(spec->hash);
   for (const auto& c : spec->cases) r.cases.push_back(c.name);
   r.total_jobs = every.size();
   r.shard = *shard;
@@ -186,17 +188,12 @@ int run_batch(const BatchArgs& a) {
 int run_merge(const BatchArgs& a) {
   std::vector<Results> shards;
   for (const auto& path : a.merge_inputs) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-      std::cerr << "manobra batch merge: cannot read " << path << '\n';
+    const auto text = support::read_file(path);
+    if (!text) {
+      std::cerr << "manobra batch merge: " << support::format_file_error(text.error()) << '\n';
       return 2;
     }
-    const auto j = nlohmann::json::parse(in, nullptr, false);
-    if (j.is_discarded()) {
-      std::cerr << "manobra batch merge: " << path << ": not JSON\n";
-      return 2;
-    }
-    auto r = results_from_json(j);
+    auto r = results_from_json(*text);
     if (!r) {
       std::cerr << "manobra batch merge: " << path << ": " << r.error() << '\n';
       return 2;

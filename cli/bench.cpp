@@ -1,7 +1,5 @@
 // manobra bench SPEC [--log PATH] [--db PATH] [--report DIR]: planner benchmarks; the work is
-// in manobra_bench (planning/src/bench).
-#include "manobra/planning/bench.h"
-
+// in manobra::benchmark (benchmark/).
 #include <fmt/format.h>
 #include <signal.h>
 #include <unistd.h>
@@ -13,14 +11,15 @@
 #include <iostream>
 
 #include "commands.h"
-#include "manobra/planning/bench_run.h"
+#include "manobra/benchmark/run.h"
+#include "manobra/benchmark/spec.h"
 
 namespace manobra::cli {
 
 namespace {
 
 namespace fs = std::filesystem;
-using namespace manobra::planning::bench;
+using namespace manobra::benchmark;
 
 std::atomic<bool> g_bench_stop{false};
 extern "C" void on_bench_stop(int) {
@@ -144,7 +143,7 @@ std::string summary(const BenchResults& r) {
 int run_bench_command(const BenchArgs& a) {
   auto spec = load_bench_spec(a.spec);
   if (!spec) {
-    for (const auto& e : spec.error()) std::cerr << batch::format_error(e) << '\n';
+    for (const auto& e : spec.error()) std::cerr << support::format_error(e) << '\n';
     return 2;
   }
   if (a.seed) spec->seed = *a.seed;
@@ -171,7 +170,7 @@ int run_bench_command(const BenchArgs& a) {
   ::sigaction(SIGINT, &old_int, nullptr);
   ::sigaction(SIGTERM, &old_term, nullptr);
   if (!r) {
-    for (const auto& e : r.error()) std::cerr << batch::format_error(e) << '\n';
+    for (const auto& e : r.error()) std::cerr << support::format_error(e) << '\n';
     return 2;
   }
   for (const auto& s : r->skipped) std::cerr << "skipped " << s << '\n';

@@ -8,7 +8,7 @@ target_include_directories(manobra_world PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(manobra_world
-  PUBLIC Eigen3::Eigen Threads::Threads tl::expected
+  PUBLIC manobra_support Eigen3::Eigen Threads::Threads tl::expected
   PRIVATE manobra_warnings fmt::fmt nlohmann_json::nlohmann_json yaml-cpp)
 target_include_directories(manobra_world SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(manobra_world PRIVATE ${OCTOMAP_LIBRARIES} fcl)

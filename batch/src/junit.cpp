@@ -4,37 +4,11 @@
 #include <map>
 
 #include "manobra/batch/report.h"
+#include "manobra/support/text.h"
 
 namespace manobra::batch {
 
-std::string xml_escape(std::string_view s) {
-  std::string out;
-  out.reserve(s.size());
-  for (const char ch : s) {
-    const auto c = static_cast<unsigned char>(ch);
-    switch (ch) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        if (c < 0x20 && ch != '\n' && ch != '\t' && ch != '\r') break;  // not allowed in XML 1.0
-        out += ch;
-    }
-  }
-  return out;
-}
+using support::xml_escape;
 
 namespace {
 

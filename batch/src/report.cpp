@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <set>
 
 namespace manobra::batch {
@@ -39,7 +40,9 @@ Totals totals(const std::vector<JobResult>& results) {
   return t;
 }
 
-nlohmann::json to_json(const Results& r) {
+namespace {
+
+json results_json(const Results& r) {
   json jobs = json::array();
   for (const auto& j : r.jobs) {
     json o;
@@ -80,8 +83,6 @@ nlohmann::json to_json(const Results& r) {
               {"jobs", std::move(jobs)}};
 }
 
-namespace {
-
 struct Reader {
   std::string error;
   template <typename T>
@@ -100,9 +101,7 @@ struct Reader {
   }
 };
 
-}  // namespace
-
-tl::expected<Results, std::string> results_from_json(const json& j) {
+tl::expected<Results, std::string> results_from(const json& j) {
   Reader rd;
   Results r;
   if (rd.get<std::string>(j, "format", "") != "manobra-batch-results" && rd.error.empty())
@@ -151,6 +150,8 @@ tl::expected<Results, std::string> results_from_json(const json& j) {
   return r;
 }
 
+}  // namespace
+
 std::string summary_table(const Results& r) {
   struct Row {
     std::vector<const JobResult*> jobs;
@@ -181,6 +182,21 @@ std::string summary_table(const Results& r) {
       "memory, {} error(s)\n",
       t.jobs, t.passed, t.failed, t.crashed, t.timed_out, t.out_of_memory, t.errors);
   return out;
+}
+
+std::string to_json(const Results& r) {
+  // One policy for bytes that are not UTF-8: U+FFFD, so that the file stays valid JSON.
+  return results_json(r).dump(2, ' ', false, json::error_handler_t::replace) + "\n";
+}
+
+tl::expected<Results, std::string> results_from_json(std::string_view text) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    return tl::unexpected(fmt::format("not JSON ({})", e.what()));
+  }
+  return results_from(j);
 }
 
 tl::expected<Results, std::string> merge(const std::vector<Results>& shards) {

@@ -13,10 +13,11 @@
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 
 #include "manobra/batch/verdict.h"
+#include "manobra/support/files.h"
+#include "manobra/support/process.h"
+#include "manobra/support/text.h"
 
 namespace manobra::batch {
 
@@ -26,11 +27,10 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+/// A child's trace or output: whole, up to 1 GiB (empty when it cannot be read: the verdict
+/// then says the trace has no mission_end).
 std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return support::read_file(p, std::uint64_t{1} << 30).value_or(std::string());
 }
 
 std::vector<std::string> last_lines(std::string_view text, std::size_t n) {
@@ -134,10 +134,7 @@ pid_t spawn(const std::vector<std::string>& args, const fs::path& output, std::u
     for (const int s : {SIGINT, SIGTERM, SIGPIPE, SIGCHLD}) ::signal(s, SIG_DFL);
     if (::dup2(in, 0) < 0 || ::dup2(out, 1) < 0 || ::dup2(out, 2) < 0) ::_exit(126);
     ::syscall(SYS_close_range, 3u, ~0u, 0u);  // nothing else leaks into the child
-    if (kAddressSpaceLimit && mem_mib > 0) {
-      const rlimit lim{static_cast<rlim_t>(mem_mib) << 20, static_cast<rlim_t>(mem_mib) << 20};
-      ::setrlimit(RLIMIT_AS, &lim);
-    }
+    if (kAddressSpaceLimit) support::set_address_space_limit(mem_mib << 20);
     ::execve(argv[0], argv.data(), envp.data());
     const char msg[] = "manobra batch: cannot execute the runner\n";
     [[maybe_unused]] const auto w = ::write(2, msg, sizeof msg - 1);
@@ -150,11 +147,6 @@ pid_t spawn(const std::vector<std::string>& args, const fs::path& output, std::u
 }
 
 }  // namespace
-
-std::string signal_name(int sig) {
-  if (const char* abbrev = ::sigabbrev_np(sig)) return std::string("SIG") + abbrev;
-  return fmt::format("signal {}", sig);
-}
 
 std::vector<std::string> child_arguments(const Case& c, std::uint64_t seed,
                                          const std::string& executable, const fs::path& trace,
@@ -188,7 +180,7 @@ JobResult judge(const Case& c, const Job& job, int status, bool killed_for_time,
   r.job = job;
   r.trace_tail = last_lines(trace, tail_lines);
   r.output_tail = last_lines(output, tail_lines);
-  r.trace_hash = hex64(fnv1a(trace));
+  r.trace_hash = support::hex64(support::fnv1a(trace));
   r.trace_bytes = trace.size();
   const auto facts = read_trace(trace);
   if (facts) {
@@ -199,7 +191,7 @@ JobResult judge(const Case& c, const Job& job, int status, bool killed_for_time,
   if (facts)
     for (const auto& e : facts->errors) oom_in_trace = oom_in_trace || mentions_oom(e);
   const bool oom = c.memory_limit_mib > 0 && (mentions_oom(output) || oom_in_trace);
-  if (WIFSIGNALED(status)) r.signal = signal_name(WTERMSIG(status));
+  if (WIFSIGNALED(status)) r.signal = support::signal_name(WTERMSIG(status));
   if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
 
   if (killed_for_time) {

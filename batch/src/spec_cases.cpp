@@ -1,6 +1,7 @@
 // A case (and the defaults, which take the same keys but name no mission).
 #include <fmt/format.h>
 
+#include <charconv>
 #include <cmath>
 
 #include "spec_detail.h"
@@ -19,9 +20,16 @@ bool valid_name(const std::string& s) {
   return s != "." && s != "..";
 }
 
-std::vector<std::uint64_t> parse_seeds(SpecReader& r, const YAML::Node& n) {
+/// Decimal digits only, within 64 bits.
+bool whole_number(std::string_view s, std::uint64_t& out) {
+  if (s.empty() || s.find_first_not_of("0123456789") != std::string_view::npos) return false;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+  return ec == std::errc() && end == s.data() + s.size();
+}
+
+std::vector<std::uint64_t> parse_seeds(support::Reader& r, const support::Node& n) {
   std::vector<std::uint64_t> out;
-  const auto range = [&](const YAML::Node& at, std::uint64_t from, std::uint64_t to) {
+  const auto range = [&](const support::Node& at, std::uint64_t from, std::uint64_t to) {
     if (from > to) {
       r.error(at, fmt::format("seed range {}..{} is empty (from > to)", from, to));
     } else if (to - from >= kMaxSeeds) {
@@ -33,11 +41,11 @@ std::vector<std::uint64_t> parse_seeds(SpecReader& r, const YAML::Node& n) {
       }
     }
   };
-  if (n.IsSequence()) {
+  if (n.is_sequence()) {
     if (n.size() == 0) r.error(n, "\"seeds\" is an empty list");
-    for (const auto& item : n)
+    for (const auto& item : n.items())
       if (auto s = r.unsigned_int(item, "a seed")) out.push_back(*s);
-  } else if (n.IsMap()) {
+  } else if (n.is_map()) {
     r.check_keys(n, {"from", "to"}, "a seed range");
     if (!n["from"] || !n["to"]) {
       r.error(n, "a seed range needs \"from\" and \"to\" (both included)");
@@ -46,19 +54,14 @@ std::vector<std::uint64_t> parse_seeds(SpecReader& r, const YAML::Node& n) {
     const auto from = r.unsigned_int(n["from"], "\"from\"");
     const auto to = r.unsigned_int(n["to"], "\"to\"");
     if (from && to) range(n, *from, *to);
-  } else if (n.IsScalar()) {
-    const std::string s = n.Scalar();
+  } else if (n.is_scalar()) {
+    const std::string s = n.scalar();
     const auto dots = s.find("..");
     if (dots == std::string::npos) {
       if (auto v = r.unsigned_int(n, "\"seeds\"")) out.push_back(*v);
     } else {
-      YAML::Node a(s.substr(0, dots)), b(s.substr(dots + 2));
       std::uint64_t from = 0, to = 0;
-      const bool ok = !a.Scalar().empty() && !b.Scalar().empty() &&
-                      a.Scalar().find_first_not_of("0123456789") == std::string::npos &&
-                      b.Scalar().find_first_not_of("0123456789") == std::string::npos &&
-                      YAML::convert<std::uint64_t>::decode(a, from) &&
-                      YAML::convert<std::uint64_t>::decode(b, to);
+      const bool ok = whole_number(s.substr(0, dots), from) && whole_number(s.substr(dots + 2), to);
       if (!ok)
         r.error(n, fmt::format("\"seeds\" \"{}\" is not a range FROM..TO of whole numbers", s));
       else
@@ -70,12 +73,12 @@ std::vector<std::uint64_t> parse_seeds(SpecReader& r, const YAML::Node& n) {
   return out;
 }
 
-std::string parse_start(SpecReader& r, const YAML::Node& n) {
+std::string parse_start(support::Reader& r, const support::Node& n) {
   std::vector<std::string> parts;
-  if (n.IsSequence()) {
-    for (const auto& item : n) parts.push_back(item.IsScalar() ? item.Scalar() : "?");
-  } else if (n.IsScalar()) {
-    std::string s = n.Scalar();
+  if (n.is_sequence()) {
+    for (const auto& item : n.items()) parts.push_back(item.is_scalar() ? item.scalar() : "?");
+  } else if (n.is_scalar()) {
+    std::string s = n.scalar();
     std::size_t from = 0;
     while (true) {
       const auto comma = s.find(',', from);
@@ -89,8 +92,8 @@ std::string parse_start(SpecReader& r, const YAML::Node& n) {
   for (auto& p : parts) {
     p.erase(0, p.find_first_not_of(' '));
     p.erase(p.find_last_not_of(' ') + 1);
-    double v = 0;
-    ok = ok && YAML::convert<double>::decode(YAML::Node(p), v) && std::isfinite(v);
+    const auto v = support::decode_number(p);
+    ok = ok && v && std::isfinite(*v);
     joined += (joined.empty() ? "" : ",") + p;
   }
   if (!ok) {
@@ -100,16 +103,16 @@ std::string parse_start(SpecReader& r, const YAML::Node& n) {
   return joined;
 }
 
-TraceCondition parse_condition(SpecReader& r, const YAML::Node& n) {
+TraceCondition parse_condition(support::Reader& r, const support::Node& n) {
   TraceCondition c;
-  if (!n.IsMap()) {
+  if (!n.is_map()) {
     r.error(n, "a trace condition is a map: {event: NAME, KEY: VALUE…, before: T, after: T}");
     return c;
   }
   if (!n["event"]) r.error(n, "a trace condition needs \"event\" (the trace's event name)");
-  for (const auto& kv : n) {
-    const std::string key = kv.first.Scalar();
-    const YAML::Node& v = kv.second;
+  for (const auto& kv : n.entries()) {
+    const std::string key = kv.key.scalar();
+    const support::Node& v = kv.value;
     if (key == "event") {
       if (auto t = r.text(v, "\"event\"")) c.event = *t;
     } else if (key == "before") {
@@ -118,8 +121,8 @@ TraceCondition parse_condition(SpecReader& r, const YAML::Node& n) {
       c.after = r.number(v, "\"after\"");
     } else if (key == "absent") {
       c.absent = r.boolean(v, "\"absent\"").value_or(false);
-    } else if (v.IsScalar()) {
-      c.match.emplace_back(key, v.Scalar());
+    } else if (v.is_scalar()) {
+      c.match.emplace_back(key, v.scalar());
     } else {
       r.error(v, fmt::format("trace key \"{}\" must be matched by a single value", key));
     }
@@ -133,8 +136,8 @@ TraceCondition parse_condition(SpecReader& r, const YAML::Node& n) {
   return c;
 }
 
-void parse_expect(SpecReader& r, const YAML::Node& n, Expectations& e) {
-  if (!n.IsMap()) {
+void parse_expect(support::Reader& r, const support::Node& n, Expectations& e) {
+  if (!n.is_map()) {
     r.error(n, "\"expect\" must be a map of expectations");
     return;
   }
@@ -142,8 +145,8 @@ void parse_expect(SpecReader& r, const YAML::Node& n, Expectations& e) {
                {"result", "visited", "not_visited", "max_mission_time", "min_clearance",
                 "no_collision", "trace"},
                "\"expect\"");
-  if (const auto v = n["result"]) {
-    const auto t = v.IsScalar() ? v.Scalar() : std::string();
+  if (const auto& v = n["result"]) {
+    const auto t = v.is_scalar() ? v.scalar() : std::string();
     if (t == "completed" || t == "aborted" || t == "timeout" || t == "failed")
       e.result = t;
     else if (t == "any")
@@ -153,45 +156,46 @@ void parse_expect(SpecReader& r, const YAML::Node& n, Expectations& e) {
                              "(got \"{}\")",
                              t));
   }
-  if (const auto v = n["visited"]) e.visited = r.texts(v, "\"visited\"");
-  if (const auto v = n["not_visited"]) e.not_visited = r.texts(v, "\"not_visited\"");
-  if (const auto v = n["max_mission_time"])
+  if (const auto& v = n["visited"]) e.visited = r.texts(v, "\"visited\"");
+  if (const auto& v = n["not_visited"]) e.not_visited = r.texts(v, "\"not_visited\"");
+  if (const auto& v = n["max_mission_time"])
     e.max_mission_time = r.positive(v, "\"max_mission_time\"");
-  if (const auto v = n["min_clearance"]) e.min_clearance = r.number(v, "\"min_clearance\"");
-  if (const auto v = n["no_collision"])
+  if (const auto& v = n["min_clearance"]) e.min_clearance = r.number(v, "\"min_clearance\"");
+  if (const auto& v = n["no_collision"])
     e.no_collision = r.boolean(v, "\"no_collision\"").value_or(false);
-  if (const auto v = n["trace"]) {
-    if (!v.IsSequence()) {
+  if (const auto& v = n["trace"]) {
+    if (!v.is_sequence()) {
       r.error(v, "\"trace\" must be a list of trace conditions");
     } else {
       e.trace.clear();
-      for (const auto& item : v) e.trace.push_back(parse_condition(r, item));
+      for (const auto& item : v.items()) e.trace.push_back(parse_condition(r, item));
     }
   }
 }
 
 }  // namespace
 
-Case parse_case(SpecReader& r, const YAML::Node& node, const Case& defaults, bool is_defaults) {
+Case parse_case(support::Reader& r, const support::Node& node, const Case& defaults,
+                bool is_defaults) {
   Case c = defaults;
-  const auto m = node.Mark();
-  c.where = m.is_null() ? r.file : fmt::format("{}:{}:{}", r.file, m.line + 1, m.column + 1);
-  std::vector<std::string> keys{"map",    "vehicle",    "start",        "seeds",
-                                "events", "plugins",    "args",         "time_limit",
-                                "step",   "wall_limit", "memory_limit", "expect"};
+  const auto m = node.mark();
+  c.where = m.line == 0 ? r.file() : fmt::format("{}:{}:{}", r.file(), m.line, m.column);
+  std::vector<std::string_view> keys{"map",    "vehicle",    "start",        "seeds",
+                                     "events", "plugins",    "args",         "time_limit",
+                                     "step",   "wall_limit", "memory_limit", "expect"};
   if (!is_defaults) {
     keys.push_back("name");
     keys.push_back("mission");
   }
   r.check_keys(node, keys, is_defaults ? "\"defaults\"" : "a case");
   if (!is_defaults) {
-    if (const auto v = node["mission"]) {
+    if (const auto& v = node["mission"]) {
       if (auto p = r.existing_file(v, "mission")) c.mission = *p;
     } else {
       r.error(node, "a case needs \"mission\" (a mission file)");
     }
-    if (const auto v = node["name"]) {
-      const auto t = v.IsScalar() ? v.Scalar() : std::string();
+    if (const auto& v = node["name"]) {
+      const auto t = v.is_scalar() ? v.scalar() : std::string();
       if (valid_name(t))
         c.name = t;
       else
@@ -202,10 +206,10 @@ Case parse_case(SpecReader& r, const YAML::Node& node, const Case& defaults, boo
         r.error(node, "the mission's file name is not a valid case name; give \"name\"");
     }
   }
-  if (const auto v = node["map"]) {
+  if (const auto& v = node["map"]) {
     if (auto p = r.existing_file(v, "map")) c.map = *p;
   }
-  if (const auto v = node["vehicle"]) {
+  if (const auto& v = node["vehicle"]) {
     if (auto t = r.text(v, "\"vehicle\"")) {
       // A kind (a bare word) or a file.
       const bool file_like = t->find('/') != std::string::npos || t->find('.') != std::string::npos;
@@ -216,20 +220,20 @@ Case parse_case(SpecReader& r, const YAML::Node& node, const Case& defaults, boo
       }
     }
   }
-  if (const auto v = node["start"]) c.start = parse_start(r, v);
-  if (const auto v = node["seeds"]) c.seeds = parse_seeds(r, v);
-  if (const auto v = node["events"]) c.events = r.texts(v, "\"events\"");
-  if (const auto v = node["plugins"]) {
+  if (const auto& v = node["start"]) c.start = parse_start(r, v);
+  if (const auto& v = node["seeds"]) c.seeds = parse_seeds(r, v);
+  if (const auto& v = node["events"]) c.events = r.texts(v, "\"events\"");
+  if (const auto& v = node["plugins"]) {
     c.plugins.clear();
-    if (v.IsSequence()) {
-      for (const auto& item : v)
+    if (v.is_sequence()) {
+      for (const auto& item : v.items())
         if (auto p = r.existing_file(item, "plugin")) c.plugins.push_back(*p);
     } else if (auto p = r.existing_file(v, "plugin")) {
       c.plugins.push_back(*p);
     }
   }
-  if (const auto v = node["args"]) c.args = r.texts(v, "\"args\"");
-  if (const auto v = node["time_limit"]) {
+  if (const auto& v = node["args"]) c.args = r.texts(v, "\"args\"");
+  if (const auto& v = node["time_limit"]) {
     // 0: no mission-time limit (as `manobra run --until 0`).
     if (auto t = r.number(v, "\"time_limit\"")) {
       if (*t < 0)
@@ -241,7 +245,7 @@ Case parse_case(SpecReader& r, const YAML::Node& node, const Case& defaults, boo
     }
   }
   // Beyond these, the child's --until/--step microseconds or the RLIMIT_AS bytes would overflow.
-  if (const auto v = node["step"]) {
+  if (const auto& v = node["step"]) {
     if (auto t = r.positive(v, "\"step\"")) {
       if (*t > kMaxSeconds)
         r.error(v, "\"step\" must be at most 1e9 s");
@@ -249,7 +253,7 @@ Case parse_case(SpecReader& r, const YAML::Node& node, const Case& defaults, boo
         c.step = *t;
     }
   }
-  if (const auto v = node["wall_limit"]) {
+  if (const auto& v = node["wall_limit"]) {
     if (auto t = r.positive(v, "\"wall_limit\"")) {
       if (*t > kMaxSeconds)
         r.error(v, "\"wall_limit\" must be at most 1e9 s");
@@ -257,7 +261,7 @@ Case parse_case(SpecReader& r, const YAML::Node& node, const Case& defaults, boo
         c.wall_limit = *t;
     }
   }
-  if (const auto v = node["memory_limit"]) {
+  if (const auto& v = node["memory_limit"]) {
     if (auto t = r.unsigned_int(v, "\"memory_limit\" (MiB)")) {
       if (*t > kMaxMemoryMib)
         r.error(v, "\"memory_limit\" must be at most 1073741824 MiB");
@@ -265,7 +269,7 @@ Case parse_case(SpecReader& r, const YAML::Node& node, const Case& defaults, boo
         c.memory_limit_mib = *t;
     }
   }
-  if (const auto v = node["expect"]) parse_expect(r, v, c.expect);
+  if (const auto& v = node["expect"]) parse_expect(r, v, c.expect);
   return c;
 }
 

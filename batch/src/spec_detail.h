@@ -1,15 +1,10 @@
-// Shared by the spec parser's files: located errors over yaml-cpp nodes.
+// Shared by the spec parser's files.
 #pragma once
 
-#include <yaml-cpp/yaml.h>
-
 #include <cstdint>
-#include <filesystem>
-#include <optional>
-#include <string>
-#include <vector>
 
 #include "manobra/batch/spec.h"
+#include "manobra/support/reader.h"
 
 namespace manobra::batch::detail {
 
@@ -17,29 +12,8 @@ namespace manobra::batch::detail {
 constexpr double kMaxSeconds = 1e9;
 constexpr std::uint64_t kMaxMemoryMib = std::uint64_t{1} << 30;
 
-struct SpecReader {
-  std::string file;
-  std::filesystem::path base;
-  std::vector<SpecError> errors;
-
-  void error(const YAML::Node& at, std::string message);
-  void error(const YAML::Mark& at, std::string message);
-
-  /// Each key of `map` must be one of `allowed` (an error names the others).
-  void check_keys(const YAML::Node& map, const std::vector<std::string>& allowed,
-                  const std::string& what);
-
-  std::optional<std::string> text(const YAML::Node& n, const std::string& what);
-  std::optional<double> number(const YAML::Node& n, const std::string& what);
-  std::optional<double> positive(const YAML::Node& n, const std::string& what);
-  std::optional<bool> boolean(const YAML::Node& n, const std::string& what);
-  std::optional<std::uint64_t> unsigned_int(const YAML::Node& n, const std::string& what);
-  std::vector<std::string> texts(const YAML::Node& n, const std::string& what);
-  /// An existing file, relative to `base`; returned absolute and normal.
-  std::optional<std::string> existing_file(const YAML::Node& n, const std::string& what);
-};
-
 /// Case fields over `defaults` (already parsed).
-Case parse_case(SpecReader& r, const YAML::Node& node, const Case& defaults, bool is_defaults);
+Case parse_case(support::Reader& r, const support::Node& node, const Case& defaults,
+                bool is_defaults);
 
 }  // namespace manobra::batch::detail

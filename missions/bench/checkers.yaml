@@ -5,7 +5,7 @@
 # iterations only (the check budget is out of reach), so both columns stop after the same
 # planner work. The shared maps are used when ../shared/maps is there.
 #   manobra bench missions/bench/checkers.yaml --db out/checkers.db --report out/checkers
-#   build/bench/planning/checkers_table out/checkers.db      # the field / FCL table
+#   build/benchmark/checkers_table out/checkers.db      # the field / FCL table
 name: checkers
 seed: 1
 runs: 5

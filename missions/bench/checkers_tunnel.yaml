@@ -5,7 +5,7 @@
 # objective integrates comes from the distance field in both columns (FCL alone has no cheap
 # distance; only validity and motion checking differ).
 #   manobra bench missions/bench/checkers_tunnel.yaml --db out/checkers_tunnel.db
-#   build/bench/planning/checkers_table out/checkers_tunnel.db
+#   build/benchmark/checkers_table out/checkers_tunnel.db
 name: checkers_tunnel
 seed: 1
 runs: 3

@@ -38,4 +38,5 @@ if(TARGET manobra_world)
   target_sources(manobra_planning PRIVATE scenario.cpp)
   target_link_libraries(manobra_planning PRIVATE yaml-cpp)
 endif()
-target_include_directories(manobra_planning PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(manobra_planning PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                                                 ${CMAKE_CURRENT_SOURCE_DIR}/../ompl/include)

@@ -146,7 +146,8 @@ tl::expected<std::unique_ptr<Binding>, std::string> Binding::create(
     auto more = load_scenario(*options.scenario);
     if (!more) {
       std::string all;
-      for (const auto& e : more.error()) all += (all.empty() ? "" : "\n") + e;
+      for (const auto& e : more.error())
+        all += (all.empty() ? "" : "\n") + support::format_error(e);
       return tl::unexpected(all);
     }
     events.insert(events.end(), more->begin(), more->end());

@@ -1,5 +1,5 @@
 // State spaces, conversions, validity and motion checkers, objective.
-#include "detail/ompl_space.h"
+#include "manobra/planning/ompl/ompl_space.h"
 
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/objectives/StateCostIntegralObjective.h>

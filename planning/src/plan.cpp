@@ -14,8 +14,8 @@
 #include <exception>
 #include <mutex>
 
-#include "detail/ompl_space.h"
-#include "detail/planner_factory.h"
+#include "manobra/planning/ompl/ompl_space.h"
+#include "manobra/planning/ompl/planner_factory.h"
 #include "manobra/planning/planners.h"
 
 namespace manobra::planning {

@@ -46,7 +46,7 @@
 #include <array>
 #include <functional>
 
-#include "detail/planner_factory.h"
+#include "manobra/planning/ompl/planner_factory.h"
 
 namespace manobra::planning {
 namespace {

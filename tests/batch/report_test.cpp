@@ -84,32 +84,56 @@ Results sample() {
   return r;
 }
 
+/// The results file as JSON (tests look inside it; the library speaks text).
+nlohmann::json json_of(const Results& r) {
+  return nlohmann::json::parse(to_json(r));
+}
+
+std::string from_edited(const nlohmann::json& j) {
+  const auto r = results_from_json(j.dump());
+  return r ? std::string("(read)") : r.error();
+}
+
 TEST(Json, RoundTrips) {
   const Results r = sample();
   const auto back = results_from_json(to_json(r));
   ASSERT_TRUE(back) << back.error();
   EXPECT_EQ(to_json(*back), to_json(r));
-  const auto j = to_json(r);
+  EXPECT_EQ(to_json(r).back(), '\n');
+  const auto j = json_of(r);
   EXPECT_EQ(j["totals"]["passed"], 1);
   EXPECT_EQ(j["totals"]["timed_out"], 1);
   EXPECT_EQ(j["jobs"][2]["signal"], "SIGSEGV");
 }
 
 TEST(Json, ErrorsNameTheField) {
-  auto j = to_json(sample());
+  auto j = json_of(sample());
   j["jobs"][1].erase("seed");
-  EXPECT_EQ(results_from_json(j).error(), "jobs[1].seed is missing");
-  j = to_json(sample());
+  EXPECT_EQ(from_edited(j), "jobs[1].seed is missing");
+  j = json_of(sample());
   j["jobs"][0]["verdict"] = "fine";
-  EXPECT_EQ(results_from_json(j).error(), "jobs[0].verdict is not a verdict");
-  j = to_json(sample());
+  EXPECT_EQ(from_edited(j), "jobs[0].verdict is not a verdict");
+  j = json_of(sample());
   j["shard"]["count"] = "two";
-  EXPECT_EQ(results_from_json(j).error(), "shard.count has the wrong type");
-  j = to_json(sample());
+  EXPECT_EQ(from_edited(j), "shard.count has the wrong type");
+  j = json_of(sample());
   j["jobs"][0]["case"] = "z";
-  EXPECT_EQ(results_from_json(j).error(), "jobs[0].case \"z\" is not among cases");
-  EXPECT_EQ(results_from_json(nlohmann::json{{"format", "x"}}).error(),
+  EXPECT_EQ(from_edited(j), "jobs[0].case \"z\" is not among cases");
+  EXPECT_EQ(from_edited(nlohmann::json{{"format", "x"}}),
             "not a manobra batch results file (format)");
+  EXPECT_EQ(results_from_json("{\"jobs\": [").error().rfind("not JSON (", 0), 0u);
+}
+
+TEST(Json, BytesThatAreNotUtf8BecomeReplacementCharacters) {
+  // A child's trace cut inside "túnel" by a kill: the results file stays valid JSON.
+  Results r = sample();
+  r.jobs[0].trace_tail = {std::string("{\"action\":\"t\xc3")};
+  r.jobs[0].failures = {std::string("bad \xff byte")};
+  const std::string text = to_json(r);
+  const auto j = nlohmann::json::parse(text);
+  EXPECT_EQ(j["jobs"][0]["trace_tail"][0], "{\"action\":\"t\xef\xbf\xbd");
+  EXPECT_EQ(j["jobs"][0]["failures"][0], "bad \xef\xbf\xbd byte");
+  EXPECT_TRUE(results_from_json(text));
 }
 
 TEST(Junit, IsWellFormedEscapedAndCounted) {
@@ -172,7 +196,7 @@ TEST(Merge, ShardsBackIntoTheWhole) {
   std::swap(parts[0], parts[2]);
   const auto m = merge(parts);
   ASSERT_TRUE(m) << m.error();
-  EXPECT_EQ(to_json(*m)["jobs"], to_json(r)["jobs"]);
+  EXPECT_EQ(json_of(*m)["jobs"], json_of(r)["jobs"]);
   EXPECT_EQ(m->shard.count, 1u);
   EXPECT_DOUBLE_EQ(m->wall_time, 3 * r.wall_time);
 }

@@ -2,6 +2,7 @@
 #include "manobra/batch/spec.h"
 
 #include "batch_test_util.h"
+#include "manobra/support/text.h"
 
 namespace manobra::batch::test {
 namespace {
@@ -116,13 +117,14 @@ TEST_F(SpecTest, LoadSpecResolvesPathsFromTheSpecDirectory) {
   const auto r = load_spec(dir_ / "specs/s.yaml");
   ASSERT_TRUE(r);
   EXPECT_EQ(r->cases[0].mission, (dir_ / "m.mis").string());
-  EXPECT_EQ(r->hash, fnv1a("cases:\n  - mission: ../m.mis\n"));
+  EXPECT_EQ(r->hash, support::fnv1a("cases:\n  - mission: ../m.mis\n"));
 }
 
 TEST_F(SpecTest, UnreadableFile) {
   const auto r = load_spec(dir_ / "nope.yaml");
   ASSERT_FALSE(r);
-  EXPECT_EQ(format_error(r.error()[0]), (dir_ / "nope.yaml").string() + ": cannot read");
+  EXPECT_EQ(format_error(r.error()[0]),
+            (dir_ / "nope.yaml").string() + ": cannot open: No such file or directory");
 }
 
 TEST_F(SpecTest, SyntaxErrorsNameLineAndColumn) {

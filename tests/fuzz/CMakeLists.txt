@@ -11,7 +11,7 @@ set(fuzz_libs_value manobra_mission)
 set(fuzz_libs_octomap manobra_world)
 set(fuzz_libs_vehicle manobra_world)
 set(fuzz_libs_batch manobra_batch)
-set(fuzz_libs_bench manobra_bench)
+set(fuzz_libs_bench manobra_benchmark)
 set(fuzz_libs_scenario manobra_planning)
 set(fuzz_libs_points manobra_planning nlohmann_json::nlohmann_json)
 

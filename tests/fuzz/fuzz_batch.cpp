@@ -7,6 +7,7 @@
 
 #include "fuzz_check.h"
 #include "manobra/batch/spec.h"
+#include "manobra/support/text.h"
 #include "spec_errors.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -17,7 +18,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     check_spec_errors(r.error(), "fuzz.yaml");
     return 0;
   }
-  FUZZ_CHECK(r->hash == fnv1a(text));
+  FUZZ_CHECK(r->hash == manobra::support::fnv1a(text));
   for (const auto& c : r->cases) {
     FUZZ_CHECK(!c.name.empty() && !c.mission.empty() && !c.seeds.empty());
     FUZZ_CHECK(c.time_limit >= 0 && c.step > 0 && c.wall_limit > 0);

@@ -6,11 +6,11 @@
 #include <string_view>
 
 #include "fuzz_check.h"
-#include "manobra/planning/bench.h"
+#include "manobra/benchmark/spec.h"
 #include "spec_errors.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  using namespace manobra::planning::bench;
+  using namespace manobra::benchmark;
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   const auto r = parse_bench_spec(text, "fuzz.yaml", MANOBRA_SOURCE_DIR "/missions/bench");
   if (!r) {

@@ -13,7 +13,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto r = manobra::planning::parse_scenario(text, "fuzz.yaml");
   if (!r) {
     FUZZ_CHECK(!r.error().empty());
-    for (const auto& e : r.error()) FUZZ_CHECK(e.starts_with("fuzz.yaml"));
+    for (const auto& e : r.error()) FUZZ_CHECK(e.file == "fuzz.yaml" && !e.message.empty());
     return 0;
   }
   for (const auto& e : *r) FUZZ_CHECK(e.t >= 0);

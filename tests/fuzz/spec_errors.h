@@ -1,4 +1,4 @@
-// Shared by the batch and bench spec targets (both report batch::SpecError): every error names
+// Shared by the batch and bench spec targets (both report support::LocatedError): every error names
 // the fuzzed file, has a message and a position (0 when it concerns the whole file).
 #pragma once
 
@@ -6,13 +6,13 @@
 #include <vector>
 
 #include "fuzz_check.h"
-#include "manobra/batch/spec.h"
+#include "manobra/support/located.h"
 
-inline void check_spec_errors(const std::vector<manobra::batch::SpecError>& errors,
+inline void check_spec_errors(const manobra::support::LocatedErrors& errors,
                               std::string_view file) {
   FUZZ_CHECK(!errors.empty());
   for (const auto& e : errors) {
     FUZZ_CHECK(e.file == file && !e.message.empty() && e.line >= 0 && e.column >= 0);
-    FUZZ_CHECK(!manobra::batch::format_error(e).empty());
+    FUZZ_CHECK(!manobra::support::format_error(e).empty());
   }
 }

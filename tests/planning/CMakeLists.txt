@@ -17,6 +17,7 @@ gtest_discover_tests(manobra_planning_tests DISCOVERY_TIMEOUT 60)
 # the curve space's own Dubins words (planning/src/detail): needs OMPL's headers
 add_executable(manobra_planning_dubins_tests dubins_test.cpp)
 target_include_directories(manobra_planning_dubins_tests PRIVATE ${MANOBRA_SOURCE_DIR}/planning/src)
+target_link_libraries(manobra_planning_dubins_tests PRIVATE manobra_planning_ompl)
 target_include_directories(manobra_planning_dubins_tests SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(manobra_planning_dubins_tests PRIVATE manobra_planning manobra_warnings
   ${OMPL_LIBRARIES} GTest::gtest_main)

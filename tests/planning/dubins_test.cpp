@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "detail/dubins_space.h"
-#include "detail/ompl_space.h"
+#include "manobra/planning/ompl/ompl_space.h"
 
 namespace manobra::planning {
 namespace {

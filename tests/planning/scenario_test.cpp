@@ -14,8 +14,8 @@ std::string error_of(const std::string& text) {
   auto r = parse_scenario(text, "s.yaml");
   EXPECT_FALSE(r) << text;
   if (r) return {};
-  EXPECT_EQ(r.error().size(), 1U) << r.error()[0];
-  return r.error()[0];
+  EXPECT_EQ(r.error().size(), 1U) << support::format_errors(r.error());
+  return support::format_error(r.error()[0]);
 }
 
 TEST(Scenario, BoxesAndSpheresAppearAndVanish) {
@@ -27,7 +27,7 @@ TEST(Scenario, BoxesAndSpheresAppearAndVanish) {
     vanish: 20
 )",
                           "s.yaml");
-  ASSERT_TRUE(r) << r.error()[0];
+  ASSERT_TRUE(r) << support::format_error(r.error()[0]);
   ASSERT_EQ(r->size(), 3U);
   const WorldEvent& box = (*r)[0];
   EXPECT_EQ(box.t, 12'500'000);
@@ -60,8 +60,10 @@ TEST(Scenario, TopLevelMustBeAMapWithObstacles) {
   auto both = parse_scenario("other: 1\n", "s.yaml");
   ASSERT_FALSE(both);
   ASSERT_EQ(both.error().size(), 2U);
-  EXPECT_EQ(both.error()[0], "s.yaml:1:1: unknown key \"other\" in a scenario (known: obstacles)");
-  EXPECT_EQ(both.error()[1], "s.yaml:1:1: a scenario needs obstacles: [...]");
+  EXPECT_EQ(support::format_error(both.error()[0]),
+            "s.yaml:1:1: unknown key \"other\" in a scenario (known: obstacles)");
+  EXPECT_EQ(support::format_error(both.error()[1]),
+            "s.yaml:1:1: a scenario needs obstacles: [...]");
   EXPECT_EQ(error_of("obstacles: 3\n"), "s.yaml:1:12: obstacles must be a list");
 }
 
@@ -118,21 +120,22 @@ TEST(Scenario, EveryErrorIsReported) {
       "s.yaml");
   ASSERT_FALSE(r);
   ASSERT_EQ(r.error().size(), 2U);
-  EXPECT_EQ(r.error()[0], "s.yaml:2:10: box sizes must be positive");
-  EXPECT_EQ(r.error()[1],
+  EXPECT_EQ(support::format_error(r.error()[0]), "s.yaml:2:10: box sizes must be positive");
+  EXPECT_EQ(support::format_error(r.error()[1]),
             "s.yaml:4:5: an obstacle needs appear: SECONDS (the mission time it appears)");
 }
 
 TEST(Scenario, MissingFileIsAnError) {
   auto r = load_scenario("/nonexistent/s.yaml");
   ASSERT_FALSE(r);
-  EXPECT_EQ(r.error().at(0), "/nonexistent/s.yaml: cannot read");
+  EXPECT_EQ(support::format_error(r.error().at(0)),
+            "/nonexistent/s.yaml: cannot open: No such file or directory");
 }
 
 TEST(Scenario, ShippedForestScenarioLoads) {
   auto r = load_scenario(std::filesystem::path(MANOBRA_SOURCE_DIR) /
                          "missions/planning/forest_transit.scenario.yaml");
-  ASSERT_TRUE(r) << r.error()[0];
+  ASSERT_TRUE(r) << support::format_error(r.error()[0]);
   ASSERT_EQ(r->size(), 4U);
   EXPECT_EQ((*r)[0].t, 8'000'000);
   EXPECT_EQ((*r)[1].t, 31'000'000);

@@ -2,8 +2,8 @@
 // summary table, and merging shard results.
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 #include <tl/expected.hpp>
 #include <vector>
 
@@ -30,15 +30,16 @@ struct Results {
   double wall_time = 0;            ///< seconds (sum over shards after a merge)
 };
 
-nlohmann::json to_json(const Results& r);
-/// Error: what is missing or mistyped, with the JSON path (`jobs[3].seed`).
-tl::expected<Results, std::string> results_from_json(const nlohmann::json& j);
+/// The results file's text: JSON, two-space indented, ending in a newline. Bytes that are not
+/// UTF-8 (a child's output cut mid-character) are written as U+FFFD.
+std::string to_json(const Results& r);
+/// Error: not JSON (with the place), or what is missing or mistyped, with the JSON path
+/// (`jobs[3].seed`).
+tl::expected<Results, std::string> results_from_json(std::string_view text);
 
 /// JUnit XML: one <testsuite> per case, one <testcase> per job; <failure> for unmet
 /// expectations, <error> for crashes, timeouts, out of memory and errors.
 std::string to_junit(const Results& r);
-/// Text made safe for XML attributes and text (escapes; control characters dropped).
-std::string xml_escape(std::string_view s);
 
 /// A plain table: per case, runs, passed, failed, crashed, timed out, oom, errors, wall time.
 std::string summary_table(const Results& r);

@@ -45,7 +45,4 @@ std::vector<JobResult> run_jobs(const Spec& spec, const std::vector<Job>& jobs,
 JobResult judge(const Case& c, const Job& job, int wait_status, bool killed_for_time,
                 std::string_view trace, std::string_view output, std::size_t tail_lines);
 
-/// "SIGSEGV", "SIGKILL", … ("signal N" when unnamed).
-std::string signal_name(int sig);
-
 }  // namespace manobra::batch

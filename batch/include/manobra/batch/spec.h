@@ -12,6 +12,8 @@
 #include <tl/expected.hpp>
 #include <vector>
 
+#include "manobra/support/located.h"
+
 namespace manobra::batch {
 
 /// One trace condition: an event matching `event` and every `match` key fired (or, with
@@ -57,20 +59,12 @@ struct Case {
 struct Spec {
   std::string file;  ///< as given
   std::vector<Case> cases;
-  std::uint64_t hash = 0;  ///< FNV-1a of the spec's bytes (merge checks shards share a spec)
+  std::uint64_t hash =
+      0;  ///< support::fnv1a of the spec's bytes (merge checks shards share a spec)
 };
 
-struct SpecError {
-  std::string file;
-  int line = 0;    ///< 1-based; 0 when the error concerns the whole file
-  int column = 0;  ///< 1-based
-  std::string message;
-};
-
-/// "file:line:col: message" (or "file: message").
-std::string format_error(const SpecError& e);
-
-using SpecResult = tl::expected<Spec, std::vector<SpecError>>;
+/// Every error of the file, located (support::format_error prints them).
+using SpecResult = tl::expected<Spec, support::LocatedErrors>;
 
 /// Parses `text` as the spec `file`; relative paths resolve against `base_dir`.
 SpecResult parse_spec(std::string_view text, const std::string& file,
@@ -78,9 +72,5 @@ SpecResult parse_spec(std::string_view text, const std::string& file,
 
 /// Reads and parses a spec file; relative paths resolve against its directory.
 SpecResult load_spec(const std::filesystem::path& file);
-
-/// FNV-1a 64 of bytes, as 16 hex digits: used for spec and trace identities.
-std::uint64_t fnv1a(std::string_view bytes);
-std::string hex64(std::uint64_t v);
 
 }  // namespace manobra::batch

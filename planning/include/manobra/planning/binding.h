@@ -24,6 +24,7 @@
 #include "manobra/mission/services.h"
 #include "manobra/planning/flight.h"
 #include "manobra/planning/picture.h"
+#include "manobra/support/located.h"
 
 namespace manobra::planning {
 
@@ -44,9 +45,9 @@ struct BindingOptions {
 ///     - sphere: [x, y, z, radius]
 ///       appear: 5
 /// Errors name the file, line and column ("file:line:column: message"), every one found.
-tl::expected<std::vector<WorldEvent>, std::vector<std::string>> parse_scenario(
+tl::expected<std::vector<WorldEvent>, support::LocatedErrors> parse_scenario(
     std::string_view text, const std::string& name);
-tl::expected<std::vector<WorldEvent>, std::vector<std::string>> load_scenario(
+tl::expected<std::vector<WorldEvent>, support::LocatedErrors> load_scenario(
     const std::filesystem::path& file);
 
 /// Named points of a map: the sidecar FILE.points.json, {"points": {"name": [x, y, z], …}} (finite

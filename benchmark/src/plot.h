@@ -1,0 +1,34 @@
+// Charts of the bench report, drawn once with cairo onto any surface (SVG or PNG).
+// Internal to benchmark/src.
+#pragma once
+
+#include <cairo.h>
+
+#include <filesystem>
+#include <string>
+#include <tl/expected.hpp>
+#include <vector>
+
+namespace manobra::benchmark::detail {
+
+struct Chart {
+  enum class Kind { Box, Bar };
+  Kind kind = Kind::Box;
+  std::string title;
+  std::string y_label;                      ///< with its unit, e.g. "solve time (s)"
+  std::vector<std::string> names;           ///< one per planner (x axis)
+  std::vector<std::vector<double>> values;  ///< Box: samples per planner; Bar: one value each
+  std::vector<std::string> notes;           ///< under each name, e.g. "n=8"
+  double y_max_hint = 0;                    ///< Bar: the axis top (100 for percentages)
+};
+
+constexpr double kChartWidth = 760;
+constexpr double kChartHeight = 440;
+
+/// Draws `chart` into a kChartWidth × kChartHeight area of `cr`.
+void draw_chart(cairo_t* cr, const Chart& chart);
+
+/// `stem`.svg and `stem`.png (the PNG at twice the size); error: what failed.
+tl::expected<void, std::string> save_chart(const Chart& chart, const std::filesystem::path& stem);
+
+}  // namespace manobra::benchmark::detail

@@ -1,0 +1,20 @@
+# manobra::support — the ground floor every module stands on: located errors and readers (YAML and
+# JSON through one located tree), bounded file reading, atomic writes, text helpers, child
+# processes. Knows nothing of missions, maps or planning. yaml-cpp stays inside src/.
+find_package(yaml-cpp REQUIRED)
+add_library(manobra_support
+  src/located.cpp
+  src/tree.cpp
+  src/reader.cpp
+  src/files.cpp
+  src/text.cpp
+  src/process.cpp
+)
+add_library(manobra::support ALIAS manobra_support)
+set_target_properties(manobra_support PROPERTIES EXPORT_NAME support POSITION_INDEPENDENT_CODE ON)
+target_include_directories(manobra_support PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(manobra_support
+  PUBLIC tl::expected
+  PRIVATE $<BUILD_INTERFACE:manobra_warnings> fmt::fmt yaml-cpp)

@@ -1,0 +1,22 @@
+# tests of manobra bench: spec errors, real OMPL Benchmark runs in child processes over the
+# shipped maze, crash isolation with a plugin of failing planners, the database against
+# ompl_benchmark_statistics, the report and the command.
+find_package(SQLite3 REQUIRED)
+add_library(manobra_benchmark_trouble_planners MODULE trouble_planners.cpp)
+target_include_directories(manobra_benchmark_trouble_planners SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(manobra_benchmark_trouble_planners PRIVATE manobra_warnings ${OMPL_LIBRARIES})
+
+add_executable(manobra_benchmark_tests
+  spec_test.cpp
+  run_test.cpp
+  crash_test.cpp
+  output_test.cpp
+)
+target_link_libraries(manobra_benchmark_tests PRIVATE manobra_warnings manobra_benchmark GTest::gmock
+                                                  GTest::gtest_main SQLite::SQLite3)
+add_dependencies(manobra_benchmark_tests manobra manobra_benchmark_trouble_planners)
+target_compile_definitions(manobra_benchmark_tests PRIVATE
+  MANOBRA_EXE="$<TARGET_FILE:manobra>"
+  TROUBLE_PLANNERS="$<TARGET_FILE:manobra_benchmark_trouble_planners>"
+  MANOBRA_SOURCE_DIR="${MANOBRA_SOURCE_DIR}")
+gtest_discover_tests(manobra_benchmark_tests TEST_PREFIX "benchmark." DISCOVERY_TIMEOUT 60)
