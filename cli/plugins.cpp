@@ -13,8 +13,11 @@ void add_plugin_option(CLI::App* sub, std::vector<std::string>& paths) {
 
 bool make_registry(const std::vector<std::string>& paths, mission::Registry& registry,
                    std::ostream& err) {
-  mission::register_builtins(registry);
-  planning::register_planning(registry);
+  if (mission::register_builtins(registry) != mission::RegisterStatus::Ok ||
+      planning::register_planning(registry) != mission::RegisterStatus::Ok) {
+    err << "manobra: the built-in actions and transitions did not register\n";
+    return false;
+  }
   bool ok = true;
   for (const auto& path : paths) {
     const auto loaded = mission::load_plugin(path, registry);

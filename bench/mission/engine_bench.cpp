@@ -2,6 +2,7 @@
 // and 10 000 parallel sequences. One iteration = one engine step (all sequences).
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
 #include <memory>
 #include <string>
 
@@ -27,7 +28,7 @@ class Never final : public Condition {
 
 Registry bench_registry() {
   Registry r;
-  register_builtins(r);
+  if (register_builtins(r) != RegisterStatus::Ok) std::abort();
   ActionEntry spin;
   spin.name = "spin";
   spin.factory = [] { return std::make_unique<Spin>(); };

@@ -50,7 +50,7 @@ double peak_rss_mib() {
 
 void Load(benchmark::State& state) {
   Registry registry;
-  register_builtins(registry);
+  if (register_builtins(registry) != RegisterStatus::Ok) state.SkipWithError("built-ins");
   MemorySource source;
   const std::string text = generate(static_cast<int>(state.range(0)));
   source.add("generated.mis", text);

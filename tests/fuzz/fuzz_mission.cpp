@@ -19,7 +19,7 @@ namespace {
 const manobra::mission::Registry& registry() {
   static const manobra::mission::Registry r = [] {
     manobra::mission::Registry reg;
-    manobra::mission::register_builtins(reg);
+    (void)manobra::mission::register_builtins(reg);
     (void)manobra::planning::register_planning(reg);
     return reg;
   }();

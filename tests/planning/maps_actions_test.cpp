@@ -78,7 +78,7 @@ TEST_P(EveryAction, ReachesItsGoalWithoutCollision) {
   const MapCase& c = GetParam();
   const fs::path source = MANOBRA_SOURCE_DIR;
   mission::Registry registry;
-  mission::register_builtins(registry);
+  ASSERT_EQ(mission::register_builtins(registry), mission::RegisterStatus::Ok);
   ASSERT_EQ(register_planning(registry), mission::RegisterStatus::Ok);
   // A first load only to bind the map (the mission text needs the heading found on it).
   auto probe =

@@ -131,7 +131,7 @@ TEST_F(PictureTest, BoundRunLeavesPlannedFlownEventsAndPoints) {
   ASSERT_TRUE(testing::room_map().save(dir_ / "room.bt"));
   std::ofstream(dir_ / "room.points.json") << R"({"points": {"far_corner": [9, 1, 1]}})";
   mission::Registry registry;
-  mission::register_builtins(registry);
+  ASSERT_EQ(mission::register_builtins(registry), mission::RegisterStatus::Ok);
   ASSERT_EQ(register_planning(registry), mission::RegisterStatus::Ok);
   const auto loaded = mission::load_mission_text(R"(<MMAN="go">
   <MAC="goto" X="3.5" Y="4.5" Z="1.5" SPEED="2"></MAC>

@@ -37,7 +37,7 @@ TEST(RealTime, PlanningDoesNotDelayDueTransitionChecks) {
   world::World w = testing::room();
   Flight flight(w, {{2, 2, 1.5}, 0});
   mission::Registry registry;
-  mission::register_builtins(registry);
+  ASSERT_EQ(mission::register_builtins(registry), mission::RegisterStatus::Ok);
   ASSERT_EQ(register_planning(registry), mission::RegisterStatus::Ok);
   auto loaded = mission::load_mission_text(R"(<MMAN="go">
   <MAC="tunnel" X="8" Y="2" Z="1.5" SPEED="3" TIME_LIMIT="60"></MAC>

@@ -85,7 +85,7 @@ inline Outcome fly_in_room(const std::string& text, FlyOptions o = {}) {
   world::World w = room();
   Flight flight(w, o.start, std::move(o.points), std::move(o.events));
   mission::Registry registry;
-  mission::register_builtins(registry);
+  EXPECT_EQ(mission::register_builtins(registry), mission::RegisterStatus::Ok);
   EXPECT_EQ(register_planning(registry), mission::RegisterStatus::Ok);
   auto loaded = mission::load_mission_text(text, registry);
   EXPECT_EQ(loaded.status, mission::LoadStatus::Ok)

@@ -31,7 +31,7 @@ struct ShippedRun {
 
 ShippedRun run_bound(const std::string& mission, const BindingOptions& options) {
   mission::Registry registry;
-  mission::register_builtins(registry);
+  EXPECT_EQ(mission::register_builtins(registry), mission::RegisterStatus::Ok);
   EXPECT_EQ(register_planning(registry), mission::RegisterStatus::Ok);
   const auto loaded = mission::load_mission_file(kSource / "missions/planning" / mission, registry);
   EXPECT_EQ(loaded.status, mission::LoadStatus::Ok)

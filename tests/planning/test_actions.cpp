@@ -142,7 +142,7 @@ TEST(Actions, LowLightSwitchesTheLightsOnUnderTheRoof) {
 
 TEST(Actions, WithoutAWorldActionsFailAndSayWhy) {
   mission::Registry registry;
-  mission::register_builtins(registry);
+  ASSERT_EQ(mission::register_builtins(registry), mission::RegisterStatus::Ok);
   ASSERT_EQ(register_planning(registry), mission::RegisterStatus::Ok);
   auto loaded = mission::load_mission_text(
       "<MMAN=\"go\">\n<MAC=\"goto\" X=\"1\"></MAC>\n<TTRANS=\"failed\" JPM=\"END\">\n</MMAN>\n",
@@ -159,7 +159,7 @@ TEST(Actions, WithoutAWorldActionsFailAndSayWhy) {
 
 TEST(Actions, UnknownPlannerIsALoadError) {
   mission::Registry registry;
-  mission::register_builtins(registry);
+  ASSERT_EQ(mission::register_builtins(registry), mission::RegisterStatus::Ok);
   ASSERT_EQ(register_planning(registry), mission::RegisterStatus::Ok);
   auto loaded = mission::load_mission_text(
       "<MMAN=\"go\">\n<MAC=\"goto\" X=\"1\" PLANNER=\"RRTfast\"></MAC>\n</MMAN>\n", registry);

@@ -63,7 +63,7 @@ class BindingFiles : public ::testing::Test {
     map.prune();
     ASSERT_TRUE(map.save(dir_ / "room.bt"));
     mission::Registry registry;
-    mission::register_builtins(registry);
+    ASSERT_EQ(mission::register_builtins(registry), mission::RegisterStatus::Ok);
     ASSERT_EQ(register_planning(registry), mission::RegisterStatus::Ok);
     auto loaded = mission::load_mission_text(
         "<VAR>\n{N=\"start_x\" TYPE=\"double\" VAL=\"1\"}\n{N=\"start_y\" TYPE=\"double\" "

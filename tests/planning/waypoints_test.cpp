@@ -108,7 +108,7 @@ TEST(Waypoints, LeavingTheManeuverStopsTheRemainingLegs) {
 
 TEST(Waypoints, MissingPointsIsALoadError) {
   mission::Registry registry;
-  mission::register_builtins(registry);
+  ASSERT_EQ(mission::register_builtins(registry), mission::RegisterStatus::Ok);
   ASSERT_EQ(register_planning(registry), mission::RegisterStatus::Ok);
   ASSERT_TRUE(registry.find_action("waypoints").has_value());
   auto loaded = mission::load_mission_text(R"(<MMAN="go">

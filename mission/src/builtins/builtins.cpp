@@ -132,95 +132,99 @@ bool compare_var(Context& ctx) {
   return cmp(as_ld(*var), as_ld(*rhs));
 }
 
-ParamSpec param(std::string name, ParamType type, std::string unit, bool required,
-                std::string description) {
-  ParamSpec p;
-  p.name = std::move(name);
-  p.type = type;
-  p.unit = std::move(unit);
-  p.required = required;
-  p.description = std::move(description);
-  return p;
+ActionEntry sub_entry() {
+  ActionEntry e;
+  e.name = "sub";
+  e.description = "holds sub-maneuvers only; succeeds when its maneuver list reaches END";
+  e.holds_sub_maneuvers = true;
+  e.factory = [] { return std::make_unique<SubAction>(); };
+  return e;
+}
+
+ActionEntry wait_entry() {
+  ActionEntry e;
+  e.name = "wait";
+  e.description = "succeeds DURATION seconds after it started";
+  e.params = {param::number("DURATION", "s", std::nullopt, "how long to wait", 0.0).required()};
+  e.factory = [] { return std::make_unique<WaitAction>(); };
+  return e;
+}
+
+ActionEntry set_entry() {
+  ActionEntry e;
+  e.name = "set";
+  e.description = "writes VAL into the mission variable VAR (refused out of the type's range)";
+  e.params = {param::var_name("VAR", "variable to write").required(),
+              param::number("VAL", "", std::nullopt, "value (a number or $var)").required()};
+  e.factory = [] { return std::make_unique<SetAction>(); };
+  return e;
+}
+
+ParamSpec action_param() {
+  return param::text("ACTION", std::nullopt, "one action of this maneuver (default: all)");
+}
+
+TransitionEntry done_entry() {
+  TransitionEntry e;
+  e.name = "done";
+  e.description = "every action of the maneuver has finished (or the one named by ACTION)";
+  e.params = {action_param()};
+  e.factory = condition(action_done);
+  return e;
+}
+
+TransitionEntry failed_entry() {
+  TransitionEntry e;
+  e.name = "failed";
+  e.description = "an action of the maneuver has failed (or the one named by ACTION)";
+  e.params = {action_param()};
+  e.factory = condition(action_failed);
+  return e;
+}
+
+TransitionEntry always_entry() {
+  TransitionEntry e;
+  e.name = "always";
+  e.description = "always true";
+  e.factory = condition([](Context&) { return true; });
+  return e;
+}
+
+TransitionEntry elapsed_entry() {
+  TransitionEntry e;
+  e.name = "elapsed";
+  e.description = "the time in this maneuver is at least SECONDS";
+  e.params = {param::number("SECONDS", "s", std::nullopt, "time in the maneuver", 0.0).required()};
+  e.factory = condition([](Context& ctx) {
+    return ctx.time_in_maneuver() >= seconds_to_micros(ctx.param_number("SECONDS").value_or(0));
+  });
+  return e;
+}
+
+TransitionEntry var_entry() {
+  TransitionEntry e;
+  e.name = "var";
+  e.description = "compares the mission variable VAR with VALUE by OP";
+  e.params = {param::var_name("VAR", "variable to compare").required(),
+              param::choice("OP", {"==", "!=", "<", "<=", ">", ">="}, std::nullopt, "comparison")
+                  .required(),
+              param::number("VALUE", "", std::nullopt, "a number or $var").required()};
+  e.factory = condition(compare_var);
+  return e;
 }
 
 }  // namespace
 
-void register_builtins(Registry& registry) {
-  {
-    ActionEntry e;
-    e.name = "sub";
-    e.description = "holds sub-maneuvers only; succeeds when its maneuver list reaches END";
-    e.holds_sub_maneuvers = true;
-    e.factory = [] { return std::make_unique<SubAction>(); };
-    registry.add_action(std::move(e));
+// Adding a built-in is one edit here: its entry function above and its place in these lists
+// (the registration order is the order `list-actions` shows).
+RegisterStatus register_builtins(Registry& registry) {
+  for (auto make : {sub_entry, wait_entry, set_entry}) {
+    if (auto s = registry.add_action(make()); s != RegisterStatus::Ok) return s;
   }
-  {
-    ActionEntry e;
-    e.name = "wait";
-    e.description = "succeeds DURATION seconds after it started";
-    auto d = param("DURATION", ParamType::Number, "s", true, "how long to wait");
-    d.min = 0.0;
-    e.params = {d};
-    e.factory = [] { return std::make_unique<WaitAction>(); };
-    registry.add_action(std::move(e));
+  for (auto make : {done_entry, failed_entry, always_entry, elapsed_entry, var_entry}) {
+    if (auto s = registry.add_transition(make()); s != RegisterStatus::Ok) return s;
   }
-  {
-    ActionEntry e;
-    e.name = "set";
-    e.description = "writes VAL into the mission variable VAR (refused out of the type's range)";
-    e.params = {param("VAR", ParamType::VarName, "", true, "variable to write"),
-                param("VAL", ParamType::Number, "", true, "value (a number or $var)")};
-    e.factory = [] { return std::make_unique<SetAction>(); };
-    registry.add_action(std::move(e));
-  }
-  const auto action_param =
-      param("ACTION", ParamType::Text, "", false, "one action of this maneuver (default: all)");
-  {
-    TransitionEntry e;
-    e.name = "done";
-    e.description = "every action of the maneuver has finished (or the one named by ACTION)";
-    e.params = {action_param};
-    e.factory = condition(action_done);
-    registry.add_transition(std::move(e));
-  }
-  {
-    TransitionEntry e;
-    e.name = "failed";
-    e.description = "an action of the maneuver has failed (or the one named by ACTION)";
-    e.params = {action_param};
-    e.factory = condition(action_failed);
-    registry.add_transition(std::move(e));
-  }
-  {
-    TransitionEntry e;
-    e.name = "always";
-    e.description = "always true";
-    e.factory = condition([](Context&) { return true; });
-    registry.add_transition(std::move(e));
-  }
-  {
-    TransitionEntry e;
-    e.name = "elapsed";
-    e.description = "the time in this maneuver is at least SECONDS";
-    auto s = param("SECONDS", ParamType::Number, "s", true, "time in the maneuver");
-    s.min = 0.0;
-    e.params = {s};
-    e.factory = condition([](Context& ctx) {
-      return ctx.time_in_maneuver() >= seconds_to_micros(ctx.param_number("SECONDS").value_or(0));
-    });
-    registry.add_transition(std::move(e));
-  }
-  {
-    TransitionEntry e;
-    e.name = "var";
-    e.description = "compares the mission variable VAR with VALUE by OP";
-    auto op = param("OP", ParamType::Choice, "", true, "comparison");
-    op.choices = {"==", "!=", "<", "<=", ">", ">="};
-    e.params = {param("VAR", ParamType::VarName, "", true, "variable to compare"), op,
-                param("VALUE", ParamType::Number, "", true, "a number or $var")};
-    e.factory = condition(compare_var);
-    registry.add_transition(std::move(e));
-  }
+  return RegisterStatus::Ok;
 }
 
 }  // namespace manobra::mission

@@ -8,6 +8,7 @@ target_sources(manobra_mission PRIVATE
   lexer.cpp
   model.cpp
   loader.cpp
+  param_spec.cpp
   params.cpp
   parser.cpp
   registry.cpp

@@ -41,17 +41,15 @@ class CurveAction final : public FlyAction {
 
 }  // namespace
 
-mission::ActionEntry curve_entry() {
+MANOBRA_PLANNING_ACTION(curve) {
   mission::ActionEntry e;
   e.name = "curve";
   e.aliases = {"curva"};
   e.description = "turn by ANGLE degrees (positive left) on RADIUS";
   e.params = fly_params();
-  auto angle = number_param("ANGLE", "deg", std::nullopt, "turn, positive left", -3600, 3600);
-  angle.required = true;
-  e.params.push_back(angle);
   e.params.push_back(
-      number_param("RADIUS", "m", "2", "turn radius (at least the vehicle's)", 0.01));
+      param::number("ANGLE", "deg", std::nullopt, "turn, positive left", -3600, 3600).required());
+  e.params.push_back(param::number("RADIUS", "m", 2, "turn radius (at least the vehicle's)", 0.01));
   e.factory = [] { return std::make_unique<CurveAction>(); };
   return e;
 }

@@ -152,44 +152,15 @@ void FlyAction::halt(Context& ctx) {
   phase_ = Phase::Done;
 }
 
-mission::ParamSpec number_param(std::string name, std::string unit, std::optional<std::string> def,
-                                std::string description, std::optional<double> min,
-                                std::optional<double> max) {
-  mission::ParamSpec p;
-  p.name = std::move(name);
-  p.type = mission::ParamType::Number;
-  p.unit = std::move(unit);
-  p.default_value = std::move(def);
-  p.min = min;
-  p.max = max;
-  p.description = std::move(description);
-  return p;
-}
-
-mission::ParamSpec text_param(std::string name, std::string description) {
-  mission::ParamSpec p;
-  p.name = std::move(name);
-  p.type = mission::ParamType::Text;
-  p.description = std::move(description);
-  return p;
-}
-
 std::vector<mission::ParamSpec> fly_params(double default_time_limit) {
-  mission::ParamSpec planner;
-  planner.name = "PLANNER";
-  planner.type = mission::ParamType::Choice;
-  planner.choices = planner_names();
-  planner.description = "OMPL geometric planner";
-  mission::ParamSpec replan;
-  replan.name = "REPLAN";
-  replan.type = mission::ParamType::Bool;
-  replan.default_value = "0";
-  replan.description = "replan when the remaining path becomes blocked";
-  return {planner,
-          number_param("TIME_LIMIT", "s", std::to_string(default_time_limit),
-                       "planning budget (work, not wall time, in simulated runs)", 0.01, 600),
-          number_param("SPEED", "m/s", "1", "flying speed (clamped to the vehicle's)", 0.01),
-          replan};
+  namespace param = mission::param;
+  // TIME_LIMIT's default keeps the text form it has always had ("1.000000").
+  return {param::choice("PLANNER", planner_names(), std::nullopt, "OMPL geometric planner"),
+          param::number("TIME_LIMIT", "s", std::nullopt,
+                        "planning budget (work, not wall time, in simulated runs)", 0.01, 600)
+              .with_default(std::to_string(default_time_limit)),
+          param::number("SPEED", "m/s", 1, "flying speed (clamped to the vehicle's)", 0.01),
+          param::boolean("REPLAN", false, "replan when the remaining path becomes blocked")};
 }
 
 tl::expected<Eigen::Vector3d, std::string> goal_point(Context& ctx, const Flight& flight,

@@ -9,12 +9,15 @@
 #include <tl/expected.hpp>
 #include <vector>
 
+#include "actions/registration.h"
 #include "manobra/mission/registry.h"
 #include "manobra/planning/flight.h"
 #include "manobra/planning/plan.h"
 #include "manobra/planning/planners.h"
 
 namespace manobra::planning::actions {
+
+namespace param = mission::param;
 
 /// Planning work per second of TIME_LIMIT: the budget that makes simulated runs deterministic.
 constexpr double kChecksPerSecond = 100'000;
@@ -58,10 +61,6 @@ class FlyAction : public mission::Action {
 
 /// PLANNER, TIME_LIMIT, SPEED, REPLAN.
 std::vector<mission::ParamSpec> fly_params(double default_time_limit = 1.0);
-mission::ParamSpec number_param(std::string name, std::string unit, std::optional<std::string> def,
-                                std::string description, std::optional<double> min = std::nullopt,
-                                std::optional<double> max = std::nullopt);
-mission::ParamSpec text_param(std::string name, std::string description);
 
 /// Where X, Y, Z (any given; the others from `from`) or TARGET (a named point) put the goal.
 tl::expected<Eigen::Vector3d, std::string> goal_point(mission::Context& ctx, const Flight& flight,
@@ -69,13 +68,5 @@ tl::expected<Eigen::Vector3d, std::string> goal_point(mission::Context& ctx, con
 
 /// The request skeleton from the current pose to `goal` within the world's bounds.
 PlanRequest request_to(const Flight& flight, const Pose& goal);
-
-mission::ActionEntry straight_entry();
-mission::ActionEntry curve_entry();
-mission::ActionEntry tunnel_entry();
-mission::ActionEntry goto_entry();
-mission::ActionEntry waypoints_entry();
-mission::ActionEntry home_entry();
-mission::ActionEntry hover_entry();
 
 }  // namespace manobra::planning::actions

@@ -20,16 +20,16 @@ class GotoAction final : public FlyAction {
 
 }  // namespace
 
-mission::ActionEntry goto_entry() {
+MANOBRA_PLANNING_ACTION(goto) {
   mission::ActionEntry e;
   e.name = "goto";
   e.description = "fly to X, Y, Z (or TARGET), planning round obstacles";
   e.params = fly_params();
-  e.params.push_back(number_param("X", "m", std::nullopt, "goal x"));
-  e.params.push_back(number_param("Y", "m", std::nullopt, "goal y"));
-  e.params.push_back(number_param("Z", "m", std::nullopt, "goal z"));
-  e.params.push_back(number_param("YAW", "deg", std::nullopt, "heading at the goal"));
-  e.params.push_back(text_param("TARGET", "a named point of the map"));
+  e.params.push_back(param::number("X", "m", std::nullopt, "goal x"));
+  e.params.push_back(param::number("Y", "m", std::nullopt, "goal y"));
+  e.params.push_back(param::number("Z", "m", std::nullopt, "goal z"));
+  e.params.push_back(param::number("YAW", "deg", std::nullopt, "heading at the goal"));
+  e.params.push_back(param::text("TARGET", std::nullopt, "a named point of the map"));
   e.factory = [] { return std::make_unique<GotoAction>(); };
   return e;
 }

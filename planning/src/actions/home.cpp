@@ -13,7 +13,7 @@ class HomeAction final : public FlyAction {
 
 }  // namespace
 
-mission::ActionEntry home_entry() {
+MANOBRA_PLANNING_ACTION(home) {
   mission::ActionEntry e;
   e.name = "home";
   e.description = "fly back to the start pose";

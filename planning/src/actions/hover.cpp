@@ -34,13 +34,11 @@ class HoverAction final : public mission::Action {
 
 }  // namespace
 
-mission::ActionEntry hover_entry() {
+MANOBRA_PLANNING_ACTION(hover) {
   mission::ActionEntry e;
   e.name = "hover";
   e.description = "hold the current pose for DURATION seconds";
-  auto d = number_param("DURATION", "s", std::nullopt, "how long", 0.0);
-  d.required = true;
-  e.params = {d};
+  e.params = {param::number("DURATION", "s", std::nullopt, "how long", 0.0).required()};
   e.factory = [] { return std::make_unique<HoverAction>(); };
   return e;
 }

@@ -24,17 +24,15 @@ class StraightAction final : public FlyAction {
 
 }  // namespace
 
-mission::ActionEntry straight_entry() {
+MANOBRA_PLANNING_ACTION(straight) {
   mission::ActionEntry e;
   e.name = "straight";
   e.aliases = {"recta"};
   e.description = "LENGTH m ahead along the heading; round obstacles within MAX_DEVIATION";
   e.params = fly_params();
-  auto length = number_param("LENGTH", "m", std::nullopt, "distance ahead", 0.0);
-  length.required = true;
-  e.params.push_back(length);
-  e.params.push_back(number_param("CLIMB", "m", "0", "height gained over the leg"));
-  e.params.push_back(number_param("MAX_DEVIATION", "m", "2", "how far a detour may stray", 0.01));
+  e.params.push_back(param::number("LENGTH", "m", std::nullopt, "distance ahead", 0.0).required());
+  e.params.push_back(param::number("CLIMB", "m", 0, "height gained over the leg"));
+  e.params.push_back(param::number("MAX_DEVIATION", "m", 2, "how far a detour may stray", 0.01));
   e.factory = [] { return std::make_unique<StraightAction>(); };
   return e;
 }

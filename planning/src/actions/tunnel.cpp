@@ -31,19 +31,19 @@ class TunnelAction final : public FlyAction {
 
 }  // namespace
 
-mission::ActionEntry tunnel_entry() {
+MANOBRA_PLANNING_ACTION(tunnel) {
   mission::ActionEntry e;
   e.name = "tunnel";
   e.aliases = {"túnel", "tunel"};
   e.description = "traverse a passage maximising clearance (optimising planner)";
   e.params = fly_params(2.0);
-  e.params.push_back(number_param("LENGTH", "m", std::nullopt, "distance ahead", 0.0));
-  e.params.push_back(number_param("X", "m", std::nullopt, "goal x"));
-  e.params.push_back(number_param("Y", "m", std::nullopt, "goal y"));
-  e.params.push_back(number_param("Z", "m", std::nullopt, "goal z"));
-  e.params.push_back(text_param("TARGET", "a named point of the map"));
+  e.params.push_back(param::number("LENGTH", "m", std::nullopt, "distance ahead", 0.0));
+  e.params.push_back(param::number("X", "m", std::nullopt, "goal x"));
+  e.params.push_back(param::number("Y", "m", std::nullopt, "goal y"));
+  e.params.push_back(param::number("Z", "m", std::nullopt, "goal z"));
+  e.params.push_back(param::text("TARGET", std::nullopt, "a named point of the map"));
   e.params.push_back(
-      number_param("CLEARANCE_WEIGHT", "", "1", "weight of the clearance cost against length", 0));
+      param::number("CLEARANCE_WEIGHT", "", 1, "weight of the clearance cost against length", 0));
   e.factory = [] { return std::make_unique<TunnelAction>(); };
   return e;
 }

@@ -150,14 +150,13 @@ class WaypointsAction final : public mission::Action {
 
 }  // namespace
 
-mission::ActionEntry waypoints_entry() {
+MANOBRA_PLANNING_ACTION(waypoints) {
   mission::ActionEntry e;
   e.name = "waypoints";
   e.description = "fly through POINTS (x,y,z or named points, ';'-separated) in order";
   e.params = fly_params();
-  mission::ParamSpec points = text_param("POINTS", "x,y,z; x,y,z; … or named points");
-  points.required = true;
-  e.params.push_back(std::move(points));
+  e.params.push_back(
+      param::text("POINTS", std::nullopt, "x,y,z; x,y,z; … or named points").required());
   e.factory = [] { return std::make_unique<WaypointsAction>(); };
   return e;
 }

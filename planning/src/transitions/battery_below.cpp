@@ -4,13 +4,11 @@
 
 namespace manobra::planning::transitions {
 
-mission::TransitionEntry battery_below_entry() {
+MANOBRA_PLANNING_TRANSITION(battery_below) {
   mission::TransitionEntry e;
   e.name = "battery_below";
   e.description = "battery under PERCENT";
-  auto p = actions::number_param("PERCENT", "%", std::nullopt, "threshold", 0.0, 100.0);
-  p.required = true;
-  e.params = {p};
+  e.params = {param::number("PERCENT", "%", std::nullopt, "threshold", 0.0, 100.0).required()};
   e.factory = flight_condition([](mission::Context& ctx, const Flight& flight) {
     return flight.battery_percent() < ctx.param_number("PERCENT").value_or(0.0);
   });

@@ -4,13 +4,11 @@
 
 namespace manobra::planning::transitions {
 
-mission::TransitionEntry clearance_below_entry() {
+MANOBRA_PLANNING_TRANSITION(clearance_below) {
   mission::TransitionEntry e;
   e.name = "clearance_below";
   e.description = "clearance to the nearest obstacle below METERS";
-  auto m = actions::number_param("METERS", "m", std::nullopt, "threshold");
-  m.required = true;
-  e.params = {m};
+  e.params = {param::number("METERS", "m", std::nullopt, "threshold").required()};
   e.factory = flight_condition([](mission::Context& ctx, const Flight& flight) {
     return flight.space().clearance(flight.pose()) < ctx.param_number("METERS").value_or(0.0);
   });

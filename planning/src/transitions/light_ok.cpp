@@ -5,7 +5,7 @@
 
 namespace manobra::planning::transitions {
 
-mission::TransitionEntry light_ok_entry() {
+MANOBRA_PLANNING_TRANSITION(light_ok) {
   mission::TransitionEntry e;
   e.name = "light_ok";
   e.description = "light enough (no roof above); its function switches the lights off";

@@ -5,7 +5,7 @@
 
 namespace manobra::planning::transitions {
 
-mission::TransitionEntry low_light_entry() {
+MANOBRA_PLANNING_TRANSITION(low_light) {
   mission::TransitionEntry e;
   e.name = "low_light";
   e.description = "dark (a roof above); its function switches the lights on";

@@ -4,15 +4,15 @@
 
 namespace manobra::planning::transitions {
 
-mission::TransitionEntry near_entry() {
+MANOBRA_PLANNING_TRANSITION(near) {
   mission::TransitionEntry e;
   e.name = "near";
   e.description = "within RADIUS of X, Y, Z or TARGET";
-  e.params = {actions::number_param("X", "m", std::nullopt, "point x"),
-              actions::number_param("Y", "m", std::nullopt, "point y"),
-              actions::number_param("Z", "m", std::nullopt, "point z"),
-              actions::text_param("TARGET", "a named point of the map"),
-              actions::number_param("RADIUS", "m", "1", "distance", 0.0)};
+  e.params = {param::number("X", "m", std::nullopt, "point x"),
+              param::number("Y", "m", std::nullopt, "point y"),
+              param::number("Z", "m", std::nullopt, "point z"),
+              param::text("TARGET", std::nullopt, "a named point of the map"),
+              param::number("RADIUS", "m", 1, "distance", 0.0)};
   e.factory = flight_condition([](mission::Context& ctx, const Flight& flight) {
     const auto p = actions::goal_point(ctx, flight, flight.pose().position);
     if (!p) return false;

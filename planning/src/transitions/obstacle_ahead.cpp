@@ -23,13 +23,12 @@ Path path_prefix(const Path& path, double distance) {
   return out;
 }
 
-mission::TransitionEntry obstacle_ahead_entry() {
+MANOBRA_PLANNING_TRANSITION(obstacle_ahead) {
   mission::TransitionEntry e;
   e.name = "obstacle_ahead";
   e.description = "the remaining path meets an obstacle within DISTANCE";
-  auto d = actions::number_param("DISTANCE", "m", std::nullopt, "look-ahead along the path", 0.0);
-  d.required = true;
-  e.params = {d};
+  e.params = {
+      param::number("DISTANCE", "m", std::nullopt, "look-ahead along the path", 0.0).required()};
   e.factory = flight_condition([](mission::Context& ctx, const Flight& flight) {
     if (!flight.leg().active) return false;
     const Path ahead =

@@ -4,7 +4,7 @@
 
 namespace manobra::planning::transitions {
 
-mission::TransitionEntry path_blocked_entry() {
+MANOBRA_PLANNING_TRANSITION(path_blocked) {
   mission::TransitionEntry e;
   e.name = "path_blocked";
   e.description = "the remaining path is no longer free";

@@ -4,7 +4,7 @@
 
 namespace manobra::planning::transitions {
 
-mission::TransitionEntry plan_failed_entry() {
+MANOBRA_PLANNING_TRANSITION(plan_failed) {
   mission::TransitionEntry e;
   e.name = "plan_failed";
   e.description = "the latest plan found no path";

@@ -4,13 +4,11 @@
 
 namespace manobra::planning::transitions {
 
-mission::TransitionEntry progress_entry() {
+MANOBRA_PLANNING_TRANSITION(progress) {
   mission::TransitionEntry e;
   e.name = "progress";
   e.description = "FRACTION of the current path travelled";
-  auto f = actions::number_param("FRACTION", "", std::nullopt, "0 to 1", 0.0, 1.0);
-  f.required = true;
-  e.params = {f};
+  e.params = {param::number("FRACTION", "", std::nullopt, "0 to 1", 0.0, 1.0).required()};
   e.factory = flight_condition([](mission::Context& ctx, const Flight& flight) {
     return flight.leg().active && flight.leg().progress >= ctx.param_number("FRACTION").value_or(1);
   });

@@ -8,6 +8,8 @@
 
 namespace manobra::planning::transitions {
 
+namespace param = mission::param;
+
 /// A condition reading the run's Flight (false when no world is bound).
 template <class F>
 class FlightCondition final : public mission::Condition {
@@ -28,15 +30,5 @@ template <class F>
 mission::ConditionFactory flight_condition(F f) {
   return [f] { return std::make_unique<FlightCondition<F>>(f); };
 }
-
-mission::TransitionEntry progress_entry();
-mission::TransitionEntry obstacle_ahead_entry();
-mission::TransitionEntry path_blocked_entry();
-mission::TransitionEntry plan_failed_entry();
-mission::TransitionEntry near_entry();
-mission::TransitionEntry clearance_below_entry();
-mission::TransitionEntry battery_below_entry();
-mission::TransitionEntry low_light_entry();
-mission::TransitionEntry light_ok_entry();
 
 }  // namespace manobra::planning::transitions

@@ -94,7 +94,7 @@ ParamSpec number(std::string name, std::string def) {
 
 Registry test_registry() {
   Registry r;
-  register_builtins(r);
+  EXPECT_EQ(register_builtins(r), RegisterStatus::Ok);
   r.add_transition(transition(
       "yes", [](Context&) { return true; }, true));
   r.add_transition(transition(

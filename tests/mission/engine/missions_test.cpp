@@ -23,7 +23,7 @@ Run run_file(const std::string& name, const Registry& registry, RunOptions optio
 
 Registry builtins() {
   Registry r;
-  register_builtins(r);
+  EXPECT_EQ(register_builtins(r), RegisterStatus::Ok);
   return r;
 }
 

@@ -13,7 +13,7 @@ namespace manobra::mission::test {
 inline const Registry& builtins() {
   static const Registry r = [] {
     Registry reg;
-    register_builtins(reg);
+    EXPECT_EQ(register_builtins(reg), RegisterStatus::Ok);
     return reg;
   }();
   return r;
@@ -71,7 +71,7 @@ class FalseCondition final : public Condition {
 inline const Registry& extended() {
   static const Registry r = [] {
     Registry reg;
-    register_builtins(reg);
+    EXPECT_EQ(register_builtins(reg), RegisterStatus::Ok);
     ActionEntry s;
     s.name = "straight";
     s.aliases = {"recta"};

@@ -104,7 +104,7 @@ TEST(Registry, LookupIsACopy) {
 
 TEST(Registry, BuiltinsHaveTheirExactNamesAndSchemas) {
   Registry r;
-  register_builtins(r);
+  ASSERT_EQ(register_builtins(r), RegisterStatus::Ok);
   std::vector<std::string> actions, transitions;
   for (const auto& a : r.actions()) actions.push_back(a.name);
   for (const auto& t : r.transitions()) transitions.push_back(t.name);
@@ -122,6 +122,37 @@ TEST(Registry, BuiltinsHaveTheirExactNamesAndSchemas) {
   EXPECT_EQ(var->params[1].choices, (std::vector<std::string>{"==", "!=", "<", "<=", ">", ">="}));
   EXPECT_FALSE(r.find_transition("done")->params[0].required);
   EXPECT_EQ(param_type_name(ParamType::VarName), "variable");
+}
+
+TEST(Registry, ParamBuildersFillTheSpecAndKeepDefaultsAsText) {
+  const ParamSpec d = param::number("DURATION", "s", std::nullopt, "how long", 0.0).required();
+  EXPECT_EQ(d.name, "DURATION");
+  EXPECT_EQ(d.type, ParamType::Number);
+  EXPECT_EQ(d.unit, "s");
+  EXPECT_EQ(d.description, "how long");
+  EXPECT_TRUE(d.required);
+  EXPECT_FALSE(d.default_value.has_value());
+  EXPECT_EQ(d.min, 0.0);
+  EXPECT_FALSE(d.max.has_value());
+  EXPECT_EQ(ParamSpec(param::number("R", "m", 2, "")).default_value, "2");
+  EXPECT_EQ(ParamSpec(param::number("F", "", 0.5, "")).default_value, "0.5");
+  EXPECT_EQ(ParamSpec(param::number("T", "s", 1, "").with_default("1.000000")).default_value,
+            "1.000000");
+  EXPECT_EQ(ParamSpec(param::integer("N", "", -3, "", -10, 10)).default_value, "-3");
+  EXPECT_EQ(ParamSpec(param::boolean("B", false, "")).default_value, "0");
+  EXPECT_EQ(ParamSpec(param::boolean("B", true, "")).default_value, "1");
+  EXPECT_EQ(ParamSpec(param::var_name("VAR", "")).type, ParamType::VarName);
+  const ParamSpec c = param::choice("OP", {"<", ">"}, ">", "comparison");
+  EXPECT_EQ(c.type, ParamType::Choice);
+  EXPECT_EQ(c.choices, (std::vector<std::string>{"<", ">"}));
+  EXPECT_EQ(c.default_value, ">");
+  EXPECT_FALSE(c.required);
+  const auto text = param::text("TARGET", std::nullopt, "a named point");
+  EXPECT_FALSE(text.spec().required);  // required() returns a copy
+  EXPECT_TRUE(ParamSpec(text.required()).required);
+  const ParamSpec ranged = param::number("X", "", std::nullopt, "").with_range(1, 2);
+  EXPECT_EQ(ranged.min, 1.0);
+  EXPECT_EQ(ranged.max, 2.0);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "manobra/mission/behaviour.h"
@@ -34,6 +35,47 @@ struct ParamSpec {
   std::vector<std::string> choices;
   std::string description;
 };
+
+/// Builds a ParamSpec step by step and converts to one where a ParamSpec is wanted:
+///   e.params = {param::number("DURATION", "s", std::nullopt, "how long", 0.0).required(),
+///               param::boolean("REPLAN", false, "replan when blocked")};
+/// Each step returns a modified copy, so a builder may be kept and reused.
+class ParamBuilder {
+ public:
+  explicit ParamBuilder(ParamSpec spec) : spec_(std::move(spec)) {}
+  /// The mission file must give it.
+  ParamBuilder required() const;
+  /// The default in its text form, exactly as `list-actions` shows it and the model keeps it.
+  ParamBuilder with_default(std::string text) const;
+  ParamBuilder with_range(std::optional<double> min, std::optional<double> max) const;
+
+  const ParamSpec& spec() const { return spec_; }
+  operator ParamSpec() const& { return spec_; }         // NOLINT(google-explicit-constructor)
+  operator ParamSpec() && { return std::move(spec_); }  // NOLINT(google-explicit-constructor)
+
+ private:
+  ParamSpec spec_;
+};
+
+/// Parameter-spec builders, one per ParamType (after BehaviorTree.CPP's InputPort). A numeric
+/// default is kept as its shortest round-trip text ("1", "0.5"); a bool default as "0" or "1".
+namespace param {
+
+ParamBuilder number(std::string name, std::string unit, std::optional<double> default_value,
+                    std::string description, std::optional<double> min = std::nullopt,
+                    std::optional<double> max = std::nullopt);
+ParamBuilder integer(std::string name, std::string unit, std::optional<std::int64_t> default_value,
+                     std::string description, std::optional<double> min = std::nullopt,
+                     std::optional<double> max = std::nullopt);
+ParamBuilder text(std::string name, std::optional<std::string> default_value,
+                  std::string description);
+ParamBuilder boolean(std::string name, std::optional<bool> default_value, std::string description);
+/// The name of a declared mission variable (written without `$`).
+ParamBuilder var_name(std::string name, std::string description);
+ParamBuilder choice(std::string name, std::vector<std::string> choices,
+                    std::optional<std::string> default_value, std::string description);
+
+}  // namespace param
 
 struct ActionEntry {
   std::string name;
@@ -76,7 +118,7 @@ class Registry {
 };
 
 /// mission/'s own built-ins: actions sub, wait, set; transitions done, failed, always, elapsed,
-/// var.
-void register_builtins(Registry& registry);
+/// var. Ok, or the first status other than Ok (a name already taken).
+RegisterStatus register_builtins(Registry& registry);
 
 }  // namespace manobra::mission

@@ -26,7 +26,7 @@ int fail(const std::string& why) {
 
 int main() {
   mm::Registry registry;
-  mm::register_builtins(registry);
+  if (mm::register_builtins(registry) != mm::RegisterStatus::Ok) return fail("built-ins");
   mm::ActionEntry hello;
   hello.name = "hello";
   hello.factory = [] { return std::make_unique<Hello>(); };
