@@ -1,13 +1,16 @@
 # The mission language: lexer, parser, builder, loader, diagnostics, values, registry.
 target_sources(manobra_mission PRIVATE
   builder.cpp
+  diagnostic_sink.cpp
   diagnostics.cpp
   files.cpp
   flat_memory.cpp
   graph.cpp
+  include_expander.cpp
   lexer.cpp
   model.cpp
   loader.cpp
+  param_binder.cpp
   param_spec.cpp
   params.cpp
   parser.cpp

@@ -33,15 +33,8 @@ void Builder::report(Code code, Location where, std::string message) {
 }
 
 void Builder::report_at(Origin origin, Code code, Location where, std::string message) {
-  if (capped_) return;
-  if (diags_.size() >= limits_.max_diagnostics) {
-    capped_ = true;
-    message = fmt::format("more than {} errors: further errors are not reported",
-                          limits_.max_diagnostics);
-    code = Code::CM;
-  }
-  diags_.push_back({code, std::move(where), std::move(message), chains_[origin.chain]});
-  diag_order_.push_back(origin.ordinal);
+  diagnostics_.report(origin.ordinal, includes_.chain(origin.chain), code, std::move(where),
+                      std::move(message));
 }
 
 void Builder::open(const syntax::Element& e, std::span<const syntax::Attribute> attrs) {

@@ -122,7 +122,7 @@ void Builder::resolve() {
       seq.init = seq.maneuvers.front();
   }
   // Alone, an empty mission is an error of its own; beside others it is their consequence.
-  if (model_.sequences.empty() && diags_.empty())
+  if (model_.sequences.empty() && diagnostics_.empty())
     report(Code::TJPM, Location{model_.source, 1, 1}, "the mission has no maneuver to start at");
 
   for (const PendingJump& p : jumps_) {
