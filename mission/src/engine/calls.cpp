@@ -19,9 +19,9 @@ std::string seconds_text(Micros t) {
 
 void Engine::overrun(Index mi, std::string_view call, std::string_view what, std::string_view then,
                      bool stopped) {
-  ++result.errors;
-  ++result.overruns;
-  if (sinks.empty()) return;
+  ++result_.errors;
+  ++result_.overruns;
+  if (sinks_.empty()) return;
   auto e = event("call_overrun", mi);
   if (ctx_.action() != kNone) e.action = m_.actions[ctx_.action()].name;
   if (ctx_.transition() != kNone) e.transition = m_.transitions[ctx_.transition()].name;

@@ -9,7 +9,7 @@ namespace manobra::mission {
 template <bool kGuarded>
 bool detail::Engine::test(Index ti) {
   auto& ts = tr_[ti];
-  ++result.transition_checks;
+  ++result_.transition_checks;
   if (!ts.obj) return false;
   if constexpr (kGuarded) return guarded_test(ti);
   try {
@@ -27,7 +27,7 @@ void detail::Engine::execute(Index ti, bool test_result) {
                    (tn.exec == ExecMode::WhenFalse && !test_result);
   const ExecuteFunction& fn = m_.execute_of(tn);
   if (!run || !fn || (guard_ && exec_abandoned_[ti])) return;
-  if (!sinks.empty()) {
+  if (!sinks_.empty()) {
     auto e = event("exec", tn.maneuver);
     e.transition = tn.name;
     e.status = test_result ? "true" : "false";
@@ -79,7 +79,7 @@ Index detail::Engine::fire(Index ti) {
   const auto& tn = m_.transitions[ti];
   const Index from = tn.maneuver;
   const auto& fm = m_.maneuvers[from];
-  if (!sinks.empty()) {
+  if (!sinks_.empty()) {
     auto e = event("transition", from);
     e.transition = tn.name;
     switch (tn.jump.kind) {
@@ -124,7 +124,7 @@ MissionRun::MissionRun(const MissionModel& model, RunOptions options)
 MissionRun::~MissionRun() = default;
 
 void MissionRun::add_sink(EventSink& sink) {
-  impl_->sinks.push_back(&sink);
+  impl_->add_sink(sink);
 }
 
 RunResult MissionRun::run() {
@@ -141,16 +141,14 @@ StepStatus MissionRun::step_once() {
   return impl_->step_once();
 }
 bool MissionRun::finished() const {
-  return impl_->finished;
+  return impl_->finished();
 }
 Micros MissionRun::now() const {
   return impl_->now();
 }
 
 void MissionRun::request_stop() {
-  impl_->stop_requested.store(true);
-  if (impl_->options().clock) impl_->options().clock->interrupt();
-  if (impl_->guard()) impl_->guard()->interrupt();
+  impl_->request_stop();
 }
 
 std::uint64_t MissionRun::calls_still_running() const {
@@ -158,7 +156,7 @@ std::uint64_t MissionRun::calls_still_running() const {
 }
 
 RunResult MissionRun::result() const {
-  return impl_->result;
+  return impl_->result();
 }
 
 std::optional<Scalar> MissionRun::variable(std::string_view name) const {

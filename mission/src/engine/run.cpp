@@ -103,30 +103,30 @@ Event detail::Engine::event(std::string_view kind, Index maneuver) const {
 }
 
 void detail::Engine::emit(Event&& e) {
-  if (e.event == "error") ++result.errors;
-  for (auto* sink : sinks) sink->on_event(e);
+  if (e.event == "error") ++result_.errors;
+  for (auto* sink : sinks_) sink->on_event(e);
 }
 
 void detail::Engine::error(Index maneuver, std::string message) {
-  ++result.errors;
-  if (sinks.empty()) return;
+  ++result_.errors;
+  if (sinks_.empty()) return;
   auto e = event("error", maneuver);
   if (ctx_.action() != kNone) e.action = m_.actions[ctx_.action()].name;
   if (ctx_.transition() != kNone) e.transition = m_.transitions[ctx_.transition()].name;
   e.message = std::move(message);
-  for (auto* sink : sinks) sink->on_event(e);
+  for (auto* sink : sinks_) sink->on_event(e);
 }
 
 void detail::Engine::note(std::string_view kind, std::string_view message,
                           std::vector<EventField> fields) {
-  if (kind == "error") ++result.errors;
-  if (sinks.empty()) return;
+  if (kind == "error") ++result_.errors;
+  if (sinks_.empty()) return;
   auto e = event(kind, ctx_.maneuver());
   if (ctx_.action() != kNone) e.action = m_.actions[ctx_.action()].name;
   if (ctx_.transition() != kNone) e.transition = m_.transitions[ctx_.transition()].name;
   e.message = std::string(message);
   e.fields = std::move(fields);
-  for (auto* sink : sinks) sink->on_event(e);
+  for (auto* sink : sinks_) sink->on_event(e);
 }
 
 SetStatus detail::Engine::set_variable(std::string_view name, const Scalar& value) {
@@ -135,8 +135,8 @@ SetStatus detail::Engine::set_variable(std::string_view name, const Scalar& valu
   const auto& var = m_.variables[*index];
   const auto fitted = fit_to_type(var.type, value);
   if (!fitted) {
-    ++result.errors;
-    if (!sinks.empty()) {
+    ++result_.errors;
+    if (!sinks_.empty()) {
       auto e = event("error", ctx_.maneuver());
       if (ctx_.action() != kNone) e.action = m_.actions[ctx_.action()].name;
       if (ctx_.transition() != kNone) e.transition = m_.transitions[ctx_.transition()].name;
@@ -145,18 +145,18 @@ SetStatus detail::Engine::set_variable(std::string_view name, const Scalar& valu
       e.message = "<AV> " + scalar_to_string(value) + " is out of the range of " + var.name + " (" +
                   std::string(var_type_name(var.type)) + "); the variable keeps " +
                   scalar_to_string(vars_[*index]);
-      for (auto* sink : sinks) sink->on_event(e);
+      for (auto* sink : sinks_) sink->on_event(e);
     }
     return SetStatus::OutOfRange;
   }
   vars_[*index] = *fitted;
-  if (!sinks.empty()) {
+  if (!sinks_.empty()) {
     auto e = event("var_set", ctx_.maneuver());
     if (ctx_.action() != kNone) e.action = m_.actions[ctx_.action()].name;
     if (ctx_.transition() != kNone) e.transition = m_.transitions[ctx_.transition()].name;
     e.var = var.name;
     e.value = scalar_to_string(*fitted);
-    for (auto* sink : sinks) sink->on_event(e);
+    for (auto* sink : sinks_) sink->on_event(e);
   }
   return SetStatus::Ok;
 }
@@ -202,13 +202,19 @@ void detail::Engine::stop_jobs(ActState& a) {
   a.jobs.clear();
 }
 
+void detail::Engine::request_stop() {
+  stop_requested_.store(true);
+  if (opt_.clock) opt_.clock->interrupt();
+  if (guard_) guard_->interrupt();
+}
+
 void detail::Engine::start() {
-  if (started) return;
-  started = true;
+  if (started_) return;
+  started_ = true;
   clock_->start();
   now_ = 0;
   min_due_ = kNever;
-  if (!sinks.empty()) {
+  if (!sinks_.empty()) {
     auto e = event("mission_start", kNone);
     e.message = m_.source;
     e.fields.push_back({"step", static_cast<double>(opt_.step) / kMicrosPerSecond});
@@ -233,9 +239,9 @@ void detail::Engine::enter(Index mi) {
   ms.entered_at = now_;
   if (!ms.visited) {
     ms.visited = true;
-    result.visited.emplace_back(mm.path);
+    result_.visited.emplace_back(mm.path);
   }
-  if (!sinks.empty()) emit(event("maneuver_enter", mi));
+  if (!sinks_.empty()) emit(event("maneuver_enter", mi));
   for (Index ti : m_.transitions_of(mm)) {
     const auto& tn = m_.transitions[ti];
     auto& ts = tr_[ti];
@@ -272,7 +278,7 @@ void detail::Engine::start_action(Index mi, Index ai) {
   as.sub_ended = false;
   as.active_sub = kNone;
   ++running_actions_;
-  if (!sinks.empty()) {
+  if (!sinks_.empty()) {
     auto e = event("action_start", mi);
     e.action = an.name;
     emit(std::move(e));
@@ -316,7 +322,7 @@ void detail::Engine::end_action(Index ai, ActionStatus status) {
   as.status = status;
   --running_actions_;
   stop_jobs(as);
-  if (!sinks.empty()) {
+  if (!sinks_.empty()) {
     auto e = event("action_end", m_.actions[ai].maneuver);
     e.action = m_.actions[ai].name;
     e.status = std::string(status_name(status));
@@ -341,7 +347,7 @@ void detail::Engine::halt_action(Index ai) {
   as.running = false;
   --running_actions_;
   stop_jobs(as);
-  if (!sinks.empty()) {
+  if (!sinks_.empty()) {
     auto e = event("action_halt", mi);
     e.action = m_.actions[ai].name;
     emit(std::move(e));
@@ -360,7 +366,7 @@ void detail::Engine::leave(Index mi) {
   }
   for (Index ai : m_.actions_of(mm))
     if (act_[ai].running) halt_action(ai);
-  if (!sinks.empty()) emit(event("maneuver_exit", mi));
+  if (!sinks_.empty()) emit(event("maneuver_exit", mi));
   man_[mi].active = false;
   active_transitions_ -= static_cast<std::int64_t>(mm.transitions.size());
   for (Index ai : m_.actions_of(mm)) act_[ai].obj.reset();
@@ -374,7 +380,7 @@ void detail::Engine::step_maneuver(Index mi) {
     if (as.running) {
       ctx_.at_action(mi, ai);
       ActionStatus st;
-      ++result.action_steps;
+      ++result_.action_steps;
       if constexpr (kGuarded) {
         st = guarded_step(mi, ai);
       } else {
@@ -397,7 +403,7 @@ void detail::Engine::process_guarded_instant(bool is_step) {
     for (Index s = 0; s < seq_active_.size(); ++s)
       if (seq_active_[s] != kNone) step_maneuver<true>(seq_active_[s]);
   min_due_ = kNever;
-  for (Index s = 0; s < seq_active_.size() && !finished; ++s)
+  for (Index s = 0; s < seq_active_.size() && !finished_; ++s)
     if (seq_active_[s] != kNone) check_maneuver<true>(seq_active_[s], is_step);
 }
 
@@ -407,8 +413,8 @@ Micros detail::Engine::next_instant() const {
 }
 
 StepStatus detail::Engine::step_once() {
-  if (!started) start();
-  if (finished) return StepStatus::Finished;
+  if (!started_) start();
+  if (finished_) return StepStatus::Finished;
   const Micros next = next_instant();
   if (opt_.until && next > *opt_.until) {
     if (clock_->wait_until(*opt_.until)) {
@@ -417,12 +423,12 @@ StepStatus detail::Engine::step_once() {
       return StepStatus::Finished;
     }
   }
-  if (!clock_->wait_until(next) || stop_requested.load()) {
+  if (!clock_->wait_until(next) || stop_requested_.load()) {
     finish(RunOutcome::Aborted, "stop requested");
     return StepStatus::Finished;
   }
   now_ = next;
-  ++result.instants;
+  ++result_.instants;
   publish_jobs();
   const bool is_step = now_ % opt_.step == 0;
   if (guard_) [[unlikely]] {
@@ -432,20 +438,20 @@ StepStatus detail::Engine::step_once() {
       for (Index s = 0; s < seq_active_.size(); ++s)
         if (seq_active_[s] != kNone) step_maneuver<false>(seq_active_[s]);
     min_due_ = kNever;
-    for (Index s = 0; s < seq_active_.size() && !finished; ++s)
+    for (Index s = 0; s < seq_active_.size() && !finished_; ++s)
       if (seq_active_[s] != kNone) check_maneuver<false>(seq_active_[s], is_step);
   }
-  if (finished) return StepStatus::Finished;
+  if (finished_) return StepStatus::Finished;
   if (std::all_of(seq_active_.begin(), seq_active_.end(), [](Index i) { return i == kNone; })) {
     finish(RunOutcome::Completed, "every sequence reached END");
   } else if (running_actions_ == 0 && active_transitions_ == 0) {
     finish(RunOutcome::Failed, "no action is running and no transition can leave the maneuvers");
   }
-  return finished ? StepStatus::Finished : StepStatus::Running;
+  return finished_ ? StepStatus::Finished : StepStatus::Running;
 }
 
 void detail::Engine::finish(RunOutcome outcome, std::string message) {
-  if (finished) return;
+  if (finished_) return;
   for (Index s = 0; s < seq_active_.size(); ++s) {
     if (seq_active_[s] == kNone) continue;
     const Index top = seq_active_[s];
@@ -453,12 +459,12 @@ void detail::Engine::finish(RunOutcome outcome, std::string message) {
     leave(top);
   }
   for (auto& job : pending_) job->request_stop();
-  finished = true;
-  result.outcome = outcome;
-  result.mission_time = now_;
-  result.wall_time = clock_->elapsed_wall();
-  result.message = message;
-  if (!sinks.empty()) {
+  finished_ = true;
+  result_.outcome = outcome;
+  result_.mission_time = now_;
+  result_.wall_time = clock_->elapsed_wall();
+  result_.message = message;
+  if (!sinks_.empty()) {
     auto e = event("mission_end", kNone);
     e.result = std::string(outcome_name(outcome));
     e.message = std::move(message);

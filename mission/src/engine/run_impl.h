@@ -117,12 +117,13 @@ class Engine {
   void note(std::string_view event, std::string_view message, std::vector<EventField> fields);
   std::shared_ptr<Job> submit(std::function<void(std::stop_token)> work, Micros cost_hint);
 
-  std::vector<EventSink*> sinks;
-  std::atomic<bool> stop_requested{false};
+  // Used by MissionRun.
+  void add_sink(EventSink& sink) { sinks_.push_back(&sink); }
+  /// Ends the run as aborted at its next instant; any thread.
+  void request_stop();
+  bool finished() const { return finished_; }
+  const RunResult& result() const { return result_; }
   CallGuard* guard() const { return guard_.get(); }
-  RunResult result;
-  bool started = false;
-  bool finished = false;
 
  private:
   Event event(std::string_view kind, Index maneuver) const;
@@ -160,6 +161,13 @@ class Engine {
   void overrun(Index maneuver, std::string_view call, std::string_view what, std::string_view then,
                bool stopped);
   void abandon_action(Index action);
+
+  // First, where they stood when MissionRun reached them directly.
+  std::vector<EventSink*> sinks_;
+  std::atomic<bool> stop_requested_{false};
+  RunResult result_;
+  bool started_ = false;
+  bool finished_ = false;
 
   const MissionModel& m_;
   RunOptions opt_;
