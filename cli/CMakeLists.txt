@@ -5,7 +5,10 @@ add_executable(manobra
   check.cpp
   graph.cpp
   list.cpp
+  interrupt.cpp
   main.cpp
+  output.cpp
+  progress.cpp
   map.cpp
   plugins.cpp
   run.cpp
@@ -16,3 +19,6 @@ target_link_libraries(manobra PRIVATE manobra_batch)
 target_link_libraries(manobra PRIVATE manobra_planning)
 target_link_libraries(manobra PRIVATE manobra_benchmark manobra_support)
 install(TARGETS manobra RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# CLI11, fmt, nlohmann/json and Eigen are most of each subcommand's compile time: parsed once.
+target_precompile_headers(manobra PRIVATE <CLI/CLI.hpp> <fmt/format.h> <nlohmann/json.hpp>
+                          <Eigen/Core> <iostream>)

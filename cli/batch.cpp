@@ -18,6 +18,9 @@
 #include "manobra/batch/spec.h"
 #include "manobra/support/files.h"
 #include "manobra/support/text.h"
+#include "interrupt.h"
+#include "output.h"
+#include "progress.h"
 
 namespace manobra::cli {
 
@@ -26,10 +29,6 @@ namespace {
 namespace fs = std::filesystem;
 using namespace manobra::batch;
 
-std::atomic<bool> g_stop{false};
-extern "C" void on_stop_signal(int) {
-  g_stop.store(true);
-}
 
 struct BatchArgs {
   std::string spec;
@@ -48,16 +47,7 @@ struct BatchArgs {
 };
 
 bool write_file(const std::string& path, const std::string& text) {
-  std::error_code ec;
-  if (const auto dir = fs::path(path).parent_path(); !dir.empty()) fs::create_directories(dir, ec);
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text;
-  out.close();
-  if (!out) {
-    std::cerr << "manobra batch: cannot write " << path << '\n';
-    return false;
-  }
-  return true;
+  return write_output(path, text, "manobra batch", Directories::Create);
 }
 
 bool write_outputs(const BatchArgs& a, const Results& r) {
@@ -67,47 +57,30 @@ bool write_outputs(const BatchArgs& a, const Results& r) {
   return ok;
 }
 
-std::string clock_text(double s) {
-  const auto t = static_cast<long>(s + 0.5);
-  return fmt::format("{}:{:02}", t / 60, t % 60);
-}
-
+/// The batch's progress: passed and failed counts, failures printed above the bar.
 class ProgressView {
  public:
-  ProgressView(std::size_t total) : total_(total), tty_(::isatty(2) == 1), start_(now()) {}
+  explicit ProgressView(std::size_t total) : total_(total) {}
   void on(const JobResult& r, std::size_t done) {
     if (r.verdict == Verdict::Passed)
       ++passed_;
     else
       ++failed_;
-    const double elapsed = now() - start_;
-    if (!tty_) {
-      std::cerr << fmt::format("[{}/{}] {} {} seed={} ({:.2f} s){}\n", done, total_,
-                               verdict_name(r.verdict), r.job.case_name, r.job.seed, r.wall_time,
-                               r.failures.empty() ? "" : ": " + r.failures.front());
-      return;
-    }
-    if (r.verdict != Verdict::Passed)
-      std::cerr << fmt::format("\r\033[K{} {} seed={}: {}\n", verdict_name(r.verdict),
-                               r.job.case_name, r.job.seed,
-                               r.failures.empty() ? "" : r.failures.front());
-    const double eta = done ? elapsed / static_cast<double>(done) * (total_ - done) : 0;
-    constexpr int kWidth = 30;
-    const int filled = static_cast<int>(kWidth * done / std::max<std::size_t>(total_, 1));
-    std::cerr << fmt::format("\r\033[K[{}{}] {}/{} passed {} failed {} ETA {}",
-                             std::string(filled, '#'), std::string(kWidth - filled, '.'), done,
-                             total_, passed_, failed_, clock_text(eta));
-    if (done == total_) std::cerr << '\n';
+    const std::string first = r.failures.empty() ? "" : r.failures.front();
+    const std::string plain =
+        fmt::format("{} {} seed={} ({:.2f} s){}", verdict_name(r.verdict), r.job.case_name,
+                    r.job.seed, r.wall_time, first.empty() ? "" : ": " + first);
+    const std::string notable =
+        r.verdict == Verdict::Passed
+            ? std::string()
+            : fmt::format("{} {} seed={}: {}", verdict_name(r.verdict), r.job.case_name,
+                          r.job.seed, first);
+    line_.advance(done, total_, passed_, failed_, plain, notable);
   }
 
  private:
-  static double now() {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-        .count();
-  }
   std::size_t total_, passed_ = 0, failed_ = 0;
-  bool tty_;
-  double start_;
+  ProgressLine line_{"passed", "failed"};
 };
 
 int run_batch(const BatchArgs& a) {
@@ -154,13 +127,7 @@ int run_batch(const BatchArgs& a) {
                                                           shard->index, shard->count, shard->source)
                                             : "",
                            o.workers);
-  struct sigaction act {};
-  act.sa_handler = on_stop_signal;
-  sigemptyset(&act.sa_mask);
-  struct sigaction old_int {
-  }, old_term{};
-  ::sigaction(SIGINT, &act, &old_int);
-  ::sigaction(SIGTERM, &act, &old_term);
+  StopFlag stop;
   ProgressView view(mine.size());
   const auto t0 = std::chrono::steady_clock::now();
   Results r;
@@ -170,14 +137,13 @@ int run_batch(const BatchArgs& a) {
   r.total_jobs = every.size();
   r.shard = *shard;
   r.jobs = run_jobs(
-      *spec, mine, o, [&](const JobResult& j, std::size_t done) { view.on(j, done); }, &g_stop);
+      *spec, mine, o, [&](const JobResult& j, std::size_t done) { view.on(j, done); },
+      &stop.flag());
   r.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  ::sigaction(SIGINT, &old_int, nullptr);
-  ::sigaction(SIGTERM, &old_term, nullptr);
   std::cout << summary_table(r);
   std::cout << fmt::format("wall time: {:.3f} s; failing traces under {}\n", r.wall_time, a.out);
   if (!write_outputs(a, r)) return 2;
-  if (g_stop.load()) {
+  if (stop.requested()) {
     std::cerr << fmt::format("manobra batch: interrupted after {} of {} job(s)\n", r.jobs.size(),
                              mine.size());
     return 3;

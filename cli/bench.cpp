@@ -13,6 +13,9 @@
 #include "commands.h"
 #include "manobra/benchmark/run.h"
 #include "manobra/benchmark/spec.h"
+#include "interrupt.h"
+#include "output.h"
+#include "progress.h"
 
 namespace manobra::cli {
 
@@ -21,10 +24,6 @@ namespace {
 namespace fs = std::filesystem;
 using namespace manobra::benchmark;
 
-std::atomic<bool> g_bench_stop{false};
-extern "C" void on_bench_stop(int) {
-  g_bench_stop.store(true);
-}
 
 struct BenchArgs {
   std::string spec;
@@ -45,56 +44,32 @@ fs::path log_path(const fs::path& path, const Experiment& e, std::size_t n) {
 }
 
 bool write_file(const fs::path& path, const std::string& text) {
-  std::error_code ec;
-  if (const auto dir = path.parent_path(); !dir.empty()) fs::create_directories(dir, ec);
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text;
-  out.close();
-  if (!out) {
-    std::cerr << "manobra bench: cannot write " << path.string() << '\n';
-    return false;
-  }
-  return true;
+  return write_output(path, text, "manobra bench", Directories::Create);
 }
 
-std::string clock_text(double s) {
-  const auto t = static_cast<long>(s + 0.5);
-  return fmt::format("{}:{:02}", t / 60, t % 60);
-}
-
+/// The bench's progress: solved and crashed counts, crashes printed above the bar.
 class BenchProgress {
  public:
-  BenchProgress() : tty_(::isatty(2) == 1), start_(std::chrono::steady_clock::now()) {}
   void on(const RunEvent& e) {
     if (e.outcome != RunOutcome::Completed) ++crashed_;
     if (e.solved) ++solved_;
-    const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    const double eta =
-        elapsed / static_cast<double>(e.done) * static_cast<double>(e.total - e.done);
-    if (!tty_) {
-      std::cerr << fmt::format(
-          "[{}/{}] {} {} run {}: {} ({:.3f} s)\n", e.done, e.total, e.problem, e.planner, e.run,
-          e.outcome == RunOutcome::Completed ? (e.solved ? "solved" : "not solved")
-                                             : std::string(run_outcome_name(e.outcome)),
-          e.seconds);
-      return;
-    }
-    if (e.outcome != RunOutcome::Completed)
-      std::cerr << fmt::format("\r\033[K{} {} run {}: {}\n", e.problem, e.planner, e.run,
-                               run_outcome_name(e.outcome));
-    constexpr std::size_t width = 30;
-    const std::size_t filled = e.total ? width * e.done / e.total : width;
-    std::cerr << fmt::format("\r\033[K[{}{}] {}/{} solved {} crashed {} ETA {}  {} {}",
-                             std::string(filled, '#'), std::string(width - filled, '.'), e.done,
-                             e.total, solved_, crashed_, clock_text(eta), e.problem, e.planner);
-    if (e.done == e.total) std::cerr << '\n';
+    const std::string plain = fmt::format(
+        "{} {} run {}: {} ({:.3f} s)", e.problem, e.planner, e.run,
+        e.outcome == RunOutcome::Completed ? (e.solved ? "solved" : "not solved")
+                                           : std::string(run_outcome_name(e.outcome)),
+        e.seconds);
+    const std::string notable =
+        e.outcome == RunOutcome::Completed
+            ? std::string()
+            : fmt::format("{} {} run {}: {}", e.problem, e.planner, e.run,
+                          run_outcome_name(e.outcome));
+    line_.advance(e.done, e.total, solved_, crashed_, plain, notable,
+                  fmt::format("{} {}", e.problem, e.planner));
   }
 
  private:
-  bool tty_;
-  std::chrono::steady_clock::time_point start_;
   std::size_t solved_ = 0, crashed_ = 0;
+  ProgressLine line_{"solved", "crashed"};
 };
 
 double median(std::vector<double> v) {
@@ -153,22 +128,14 @@ int run_bench_command(const BenchArgs& a) {
       "per run, seed {}\n",
       a.spec, spec->problems.size(), spec->planners.size(), spec->runs, spec->time_limit,
       spec->memory_limit_mib, spec->seed);
-  struct sigaction act {};
-  act.sa_handler = on_bench_stop;
-  sigemptyset(&act.sa_mask);
-  struct sigaction old_int {
-  }, old_term{};
-  ::sigaction(SIGINT, &act, &old_int);
-  ::sigaction(SIGTERM, &act, &old_term);
+  StopFlag stop;
   BenchProgress view;
   BenchOptions o;
   o.progress = [&](const RunEvent& e) { view.on(e); };
-  o.stop = &g_bench_stop;
+  o.stop = &stop.flag();
   const auto t0 = std::chrono::steady_clock::now();
   auto r = run_bench(*spec, o);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  ::sigaction(SIGINT, &old_int, nullptr);
-  ::sigaction(SIGTERM, &old_term, nullptr);
   if (!r) {
     for (const auto& e : r.error()) std::cerr << support::format_error(e) << '\n';
     return 2;

@@ -13,6 +13,7 @@
 
 #include "commands.h"
 #include "manobra/mission/loader.h"
+#include "output.h"
 #include "plugins.h"
 
 namespace manobra::cli {
@@ -53,14 +54,7 @@ int run_check(const CheckArgs& a) {
   if (!make_registry(a.plugins, registry, std::cerr)) return 1;
   const std::optional<fs::path> root =
       a.root.empty() ? std::nullopt : std::optional<fs::path>(a.root);
-  std::unique_ptr<std::ofstream> shared_log;
-  if (!a.log.empty()) {
-    shared_log = std::make_unique<std::ofstream>(a.log, std::ios::binary | std::ios::trunc);
-    if (!*shared_log) {
-      std::cerr << "manobra: cannot write " << a.log << '\n';
-      return 1;
-    }
-  }
+  std::string shared_log;  // with --log: every file's lines, written once at the end
   bool errors = false;
   nlohmann::json report = nlohmann::json::array();
   for (const auto& file : a.files) {
@@ -68,16 +62,10 @@ int run_check(const CheckArgs& a) {
     std::string lines;
     for (const auto& d : r.diagnostics) lines += format_diagnostic(d) + '\n';
     const fs::path log_path = a.log.empty() ? log_beside(file) : fs::path(a.log);
-    if (shared_log) {
-      *shared_log << lines;
-    } else {
-      std::ofstream out(log_path, std::ios::binary | std::ios::trunc);
-      out << lines;
-      if (!out) {
-        std::cerr << "manobra: cannot write " << log_path.string() << '\n';
-        errors = true;
-      }
-    }
+    if (!a.log.empty())
+      shared_log += lines;
+    else if (!write_output(log_path, lines))
+      errors = true;
     if (!a.json) std::cerr << lines;
     if (!a.json && r.status == LoadStatus::Ok) {
       const auto count = [](std::size_t n, std::string_view what) {
@@ -94,11 +82,10 @@ int run_check(const CheckArgs& a) {
     for (const auto& d : r.diagnostics) entry["diagnostics"].push_back(diagnostic_json(d));
     report.push_back(std::move(entry));
   }
-  if (shared_log && !shared_log->flush()) {
-    std::cerr << "manobra: cannot write " << a.log << '\n';
-    errors = true;
-  }
-  if (a.json) std::cout << report.dump(2) << '\n';
+  if (!a.log.empty() && !write_output(a.log, shared_log)) errors = true;
+  // Bytes that are not UTF-8 (in a file name, an LFILE path) are written as U+FFFD.
+  if (a.json)
+    std::cout << report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
   return errors ? 1 : 0;
 }
 

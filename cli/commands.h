@@ -15,7 +15,8 @@ using Runner = std::function<int()>;
 /// `run`: exit 0 completed, 1 load errors or failed, 2 usage, 3 aborted, 4 timeout.
 Runner setup_run(CLI::App& sub);
 
-/// `map info FILE [--json]`, `map generate KIND --out FILE [--seed N] [--resolution R] [--size X,Y,Z]`.
+/// `map info FILE [--json]`, `map generate KIND --out FILE [--seed N] [--resolution R] [--size
+/// X,Y,Z]`.
 Runner setup_map(CLI::App& sub);
 
 /// `check FILE… [--log PATH] [--root DIR] [--json]`: exit 0 no errors, 1 errors, 2 usage.

@@ -15,6 +15,9 @@
 
 #include "commands.h"
 #include "manobra/mission/loader.h"
+#include "manobra/support/files.h"
+#include "manobra/support/process.h"
+#include "output.h"
 #include "plugins.h"
 
 extern char** environ;
@@ -70,9 +73,7 @@ int render_svg(const std::string& dot_text, const std::string& out) {
     left -= static_cast<std::size_t>(n);
   }
   ::close(pipe_fds[1]);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
+  const int status = support::reap(pid);
   if (left > 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     std::cerr << "manobra: Graphviz's dot failed";
     if (WIFEXITED(status)) std::cerr << " (exit " << WEXITSTATUS(status) << ")";
@@ -94,18 +95,26 @@ int run_graph(const GraphArgs& a) {
   }
   const std::string text =
       mission_graph(*r.mission, a.format == "mermaid" ? GraphFormat::Mermaid : GraphFormat::Dot);
-  if (a.format == "svg") return render_svg(text, a.out);
+  if (a.format == "svg") {
+    if (a.out.empty()) return render_svg(text, a.out);
+    // Graphviz writes into a temporary beside the file, renamed into place once it succeeded.
+    auto out = support::AtomicFile::create(a.out);
+    if (!out) {
+      std::cerr << "manobra: " << support::format_file_error(out.error()) << '\n';
+      return 1;
+    }
+    if (const int rc = render_svg(text, out->temporary().string()); rc != 0) return rc;
+    if (auto committed = out->commit(); !committed) {
+      std::cerr << "manobra: " << support::format_file_error(committed.error()) << '\n';
+      return 1;
+    }
+    return 0;
+  }
   if (a.out.empty()) {
     std::cout << text;
     return std::cout ? 0 : 1;
   }
-  std::ofstream out(a.out, std::ios::binary | std::ios::trunc);
-  out << text;
-  if (!out) {
-    std::cerr << "manobra: cannot write " << a.out << '\n';
-    return 1;
-  }
-  return 0;
+  return write_output(a.out, text) ? 0 : 1;
 }
 
 }  // namespace

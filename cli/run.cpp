@@ -1,7 +1,5 @@
 // manobra run MISSION: load, refuse on load errors (after writing the .log), run, summarise.
 #include <fmt/format.h>
-#include <pthread.h>
-#include <signal.h>
 
 #include <atomic>
 #include <cmath>
@@ -13,9 +11,11 @@
 #include <thread>
 
 #include "commands.h"
+#include "interrupt.h"
 #include "manobra/mission/engine.h"
 #include "manobra/mission/loader.h"
 #include "manobra/planning/binding.h"
+#include "output.h"
 #include "plugins.h"
 
 namespace manobra::cli {
@@ -59,70 +59,15 @@ int exit_code(RunOutcome r) {
   return 1;
 }
 
-/// Turns SIGINT/SIGTERM into run.request_stop() (from a thread, so nothing unsafe runs in a
-/// signal handler): the trace is complete and the run ends "aborted".
-class StopOnSignal {
- public:
-  explicit StopOnSignal(MissionRun& run) {
-    sigemptyset(&set_);
-    sigaddset(&set_, SIGINT);
-    sigaddset(&set_, SIGTERM);
-    pthread_sigmask(SIG_BLOCK, &set_, &old_);
-    thread_ = std::thread([this, &run] {
-      const timespec tick{0, 100'000'000};
-      while (!done_.load()) {
-        if (sigtimedwait(&set_, nullptr, &tick) > 0) run.request_stop();
-      }
-    });
-  }
-  ~StopOnSignal() {
-    done_.store(true);
-    thread_.join();
-    pthread_sigmask(SIG_SETMASK, &old_, nullptr);
-  }
+/// Writes the mission's .log (its load diagnostics, empty when clean); false when it cannot.
+bool write_load_log(const fs::path& log_path, const LoadResult& loaded) {
+  std::string log;
+  for (const auto& d : loaded.diagnostics) log += format_diagnostic(d) + '\n';
+  return write_output(log_path, log);
+}
 
- private:
-  sigset_t set_{};
-  sigset_t old_{};
-  std::atomic<bool> done_{false};
-  std::thread thread_;
-};
-
-int run_mission(const RunArgs& a) {
-  Registry registry;
-  if (!make_registry(a.plugins, registry, std::cerr)) return 1;
-  const fs::path file = a.mission;
-  std::optional<fs::path> root;
-  if (!a.root.empty()) root = fs::path(a.root);
-  const auto loaded = load_mission_file(file, registry, root);
-  const fs::path log_path =
-      a.log.empty() ? fs::path(file).replace_extension(".log") : fs::path(a.log);
-  {
-    std::ofstream log(log_path, std::ios::binary | std::ios::trunc);
-    if (!log) {
-      std::cerr << "manobra: cannot write " << log_path.string() << '\n';
-      return 1;
-    }
-    for (const auto& d : loaded.diagnostics) log << format_diagnostic(d) << '\n';
-  }
-  if (loaded.status != LoadStatus::Ok || !loaded.mission) {
-    for (const auto& d : loaded.diagnostics) std::cerr << format_diagnostic(d) << '\n';
-    std::cerr << fmt::format("manobra: {} has {} error(s) (see {}); not running\n", a.mission,
-                             loaded.diagnostics.size(), log_path.string());
-    return 1;
-  }
-  const auto step = static_cast<Micros>(std::llround(a.step * 1e6));
-  if (step < 1) {
-    std::cerr << "manobra: --step must be at least 0.000001 s\n";
-    return 2;
-  }
-  RunOptions options;
-  options.step = step;
-  if (a.until > 0) options.until = static_cast<Micros>(std::llround(a.until * 1e6));
-  options.seed = a.seed;
-  if (a.call_limit >= 0) options.call_limit = static_cast<Micros>(std::llround(a.call_limit * 1e6));
-  RealTimeClock realtime;
-  if (a.realtime) options.clock = &realtime;
+/// The options that need --map, and the picture's kind: 0 when they fit, else the exit code.
+int check_world_options(const RunArgs& a) {
   if (!a.points.empty() && a.world.map.empty()) {
     std::cerr << "manobra: --points needs --map (they are places on the map)\n";
     return 2;
@@ -142,21 +87,117 @@ int run_mission(const RunArgs& a) {
       return 2;
     }
   }
+  return 0;
+}
+
+/// The engine's options from the command line; nullopt (after a message) when --step is too fine.
+std::optional<RunOptions> run_options(const RunArgs& a) {
+  const auto step = static_cast<Micros>(std::llround(a.step * 1e6));
+  if (step < 1) {
+    std::cerr << "manobra: --step must be at least 0.000001 s\n";
+    return std::nullopt;
+  }
+  RunOptions options;
+  options.step = step;
+  if (a.until > 0) options.until = static_cast<Micros>(std::llround(a.until * 1e6));
+  options.seed = a.seed;
+  if (a.call_limit >= 0) options.call_limit = static_cast<Micros>(std::llround(a.call_limit * 1e6));
+  return options;
+}
+
+/// Binds the mission to its world when --map is given (nullptr without one); the error says why.
+tl::expected<std::unique_ptr<planning::Binding>, std::string> bind_world(
+    const RunArgs& a, const MissionModel& mission) {
+  if (a.world.map.empty()) return std::unique_ptr<planning::Binding>();
+  planning::BindingOptions world = a.world;
+  if (!a.start.empty()) world.start = a.start;
+  if (!a.scenario.empty()) world.scenario = fs::path(a.scenario);
+  if (!a.points.empty()) world.points = fs::path(a.points);
+  return planning::Binding::create(world, mission);
+}
+
+void print_summary(const RunArgs& a, const RunResult& result) {
+  std::cout << fmt::format("result: {}\nmission time: {} s\nwall time: {:.3f} s\n",
+                           outcome_name(result.outcome), format_seconds(result.mission_time),
+                           static_cast<double>(result.wall_time) / 1e6);
+  std::cout << fmt::format("maneuvers visited ({}):", result.visited.size());
+  for (const auto& m : result.visited) std::cout << ' ' << m;
+  std::cout << fmt::format("\nerrors: {}\n", result.errors);
+  if (!a.trace.empty()) std::cout << "trace: " << a.trace << '\n';
+}
+
+/// The flown path beside the trace (or the mission) and the picture; false when one failed.
+bool write_world_outputs(const RunArgs& a, const planning::Binding& binding,
+                         const RunResult& result) {
+  const fs::path base = a.trace.empty() ? fs::path(a.mission) : fs::path(a.trace);
+  const fs::path csv = fs::path(base).replace_extension(".flown.csv");
+  const fs::path ply = fs::path(base).replace_extension(".flown.ply");
+  if (auto w = binding.write_flown(csv, ply); !w) {
+    std::cerr << "manobra: " << w.error() << '\n';
+    return false;
+  }
+  std::cout << "flown path: " << csv.string() << ", " << ply.string() << '\n';
+  fs::path picture = a.picture;
+  if (picture.empty() && !a.trace.empty()) picture = fs::path(a.trace).replace_extension(".png");
+  if (picture.empty()) return true;
+  const std::string title =
+      fmt::format("{} over {}  ({}, {} s)", fs::path(a.mission).filename().string(),
+                  fs::path(a.world.map).filename().string(), outcome_name(result.outcome),
+                  format_seconds(result.mission_time));
+  if (auto w = planning::write_picture(binding.picture(title), picture); !w) {
+    std::cerr << "manobra: " << w.error() << '\n';
+    return false;
+  }
+  std::cout << "picture: " << picture.string() << '\n';
+  return true;
+}
+
+/// A call that never returns would keep the process alive, and destroying what it may still be
+/// using could crash it: leave at once, every output written and flushed.
+void leave_if_calls_stuck(const MissionRun& run, const RunResult& result, std::ofstream& trace) {
+  const auto stuck = run.calls_still_running();
+  if (stuck == 0) return;
+  std::cout.flush();
+  if (trace.is_open()) trace.flush();
+  std::cerr << fmt::format(
+      "manobra: {} call(s) into actions or transitions never returned (see the trace's "
+      "call_overrun events); exiting without waiting for them\n",
+      stuck);
+  std::cerr.flush();
+  std::fflush(nullptr);
+  std::_Exit(exit_code(result.outcome));
+}
+
+int run_mission(const RunArgs& a) {
+  Registry registry;
+  if (!make_registry(a.plugins, registry, std::cerr)) return 1;
+  const fs::path file = a.mission;
+  std::optional<fs::path> root;
+  if (!a.root.empty()) root = fs::path(a.root);
+  const auto loaded = load_mission_file(file, registry, root);
+  const fs::path log_path =
+      a.log.empty() ? fs::path(file).replace_extension(".log") : fs::path(a.log);
+  if (!write_load_log(log_path, loaded)) return 1;
+  if (loaded.status != LoadStatus::Ok || !loaded.mission) {
+    for (const auto& d : loaded.diagnostics) std::cerr << format_diagnostic(d) << '\n';
+    std::cerr << fmt::format("manobra: {} has {} error(s) (see {}); not running\n", a.mission,
+                             loaded.diagnostics.size(), log_path.string());
+    return 1;
+  }
+  auto options = run_options(a);
+  if (!options) return 2;
+  RealTimeClock realtime;
+  if (a.realtime) options->clock = &realtime;
+  if (const int bad = check_world_options(a); bad != 0) return bad;
+  auto binding = bind_world(a, *loaded.mission);
+  if (!binding) {
+    std::cerr << "manobra: " << binding.error() << '\n';
+    return 2;
+  }
   Services services;
-  std::unique_ptr<planning::Binding> binding;
-  if (!a.world.map.empty()) {
-    planning::BindingOptions world = a.world;
-    if (!a.start.empty()) world.start = a.start;
-    if (!a.scenario.empty()) world.scenario = fs::path(a.scenario);
-    if (!a.points.empty()) world.points = fs::path(a.points);
-    auto bound = planning::Binding::create(world, *loaded.mission);
-    if (!bound) {
-      std::cerr << "manobra: " << bound.error() << '\n';
-      return 2;
-    }
-    binding = std::move(*bound);
-    binding->provide(services);
-    options.services = &services;
+  if (*binding) {
+    (*binding)->provide(services);
+    options->services = &services;
   }
 
   std::ofstream trace_file;
@@ -170,57 +211,17 @@ int run_mission(const RunArgs& a) {
     trace = std::make_unique<JsonlSink>(trace_file);
   }
   TimelineSink timeline(std::cout, a.verbose);
-  MissionRun run(*loaded.mission, options);
+  MissionRun run(*loaded.mission, *options);
   if (trace) run.add_sink(*trace);
   if (!a.quiet) run.add_sink(timeline);
   RunResult result;
   {
-    StopOnSignal stop(run);
+    StopOnSignal stop([&run] { run.request_stop(); });
     result = run.run();
   }
-  std::cout << fmt::format("result: {}\nmission time: {} s\nwall time: {:.3f} s\n",
-                           outcome_name(result.outcome), format_seconds(result.mission_time),
-                           static_cast<double>(result.wall_time) / 1e6);
-  std::cout << fmt::format("maneuvers visited ({}):", result.visited.size());
-  for (const auto& m : result.visited) std::cout << ' ' << m;
-  std::cout << fmt::format("\nerrors: {}\n", result.errors);
-  if (!a.trace.empty()) std::cout << "trace: " << a.trace << '\n';
-  if (binding) {
-    const fs::path base = a.trace.empty() ? fs::path(a.mission) : fs::path(a.trace);
-    const fs::path csv = fs::path(base).replace_extension(".flown.csv");
-    const fs::path ply = fs::path(base).replace_extension(".flown.ply");
-    if (auto w = binding->write_flown(csv, ply); !w) {
-      std::cerr << "manobra: " << w.error() << '\n';
-      return 1;
-    }
-    std::cout << "flown path: " << csv.string() << ", " << ply.string() << '\n';
-    fs::path picture = a.picture;
-    if (picture.empty() && !a.trace.empty()) picture = fs::path(a.trace).replace_extension(".png");
-    if (!picture.empty()) {
-      const std::string title =
-          fmt::format("{} over {}  ({}, {} s)", fs::path(a.mission).filename().string(),
-                      fs::path(a.world.map).filename().string(), outcome_name(result.outcome),
-                      format_seconds(result.mission_time));
-      if (auto w = planning::write_picture(binding->picture(title), picture); !w) {
-        std::cerr << "manobra: " << w.error() << '\n';
-        return 1;
-      }
-      std::cout << "picture: " << picture.string() << '\n';
-    }
-  }
-  if (const auto stuck = run.calls_still_running(); stuck > 0) {
-    // A call that never returns would keep the process alive, and destroying what it may still
-    // be using could crash it: leave at once, every output written and flushed.
-    std::cout.flush();
-    if (trace_file.is_open()) trace_file.flush();
-    std::cerr << fmt::format(
-        "manobra: {} call(s) into actions or transitions never returned (see the trace's "
-        "call_overrun events); exiting without waiting for them\n",
-        stuck);
-    std::cerr.flush();
-    std::fflush(nullptr);
-    std::_Exit(exit_code(result.outcome));
-  }
+  print_summary(a, result);
+  if (*binding && !write_world_outputs(a, **binding, result)) return 1;
+  leave_if_calls_stuck(run, result, trace_file);
   return exit_code(result.outcome);
 }
 

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "internal.h"
+#include "manobra/support/files.h"
 
 namespace manobra::benchmark {
 
@@ -224,20 +225,27 @@ tl::expected<void, std::string> write_database(const std::vector<Experiment>& ex
     std::error_code ec;
     if (const auto dir = file.parent_path(); !dir.empty())
       std::filesystem::create_directories(dir, ec);
-    std::filesystem::remove(file, ec);
-    Db db(file);
-    db.exec("PRAGMA FOREIGN_KEYS = ON");
-    db.exec("BEGIN");
-    db.exec(kSchema);
-    if (db.query("SELECT * FROM enums WHERE name IS 'status'").empty())
-      for (int i = 0; i < ompl::base::PlannerStatus::TYPE_COUNT; ++i)
-        db.query("INSERT INTO enums VALUES (?,?,?)",
-                 {{"status"},
-                  {std::to_string(i)},
-                  {ompl::base::PlannerStatus(static_cast<ompl::base::PlannerStatus::StatusType>(i))
-                       .asString()}});
-    for (const auto& e : experiments) write_experiment(db, e);
-    db.exec("COMMIT");
+    // Built in a temporary beside the file and renamed over it once committed: a failed write
+    // leaves the old database (or whatever is at the path) untouched.
+    auto out = support::AtomicFile::create(file);
+    if (!out) return tl::unexpected(support::format_file_error(out.error()));
+    {
+      Db db(out->temporary());  // an empty file is an empty database to SQLite
+      db.exec("PRAGMA FOREIGN_KEYS = ON");
+      db.exec("BEGIN");
+      db.exec(kSchema);
+      if (db.query("SELECT * FROM enums WHERE name IS 'status'").empty())
+        for (int i = 0; i < ompl::base::PlannerStatus::TYPE_COUNT; ++i)
+          db.query(
+              "INSERT INTO enums VALUES (?,?,?)",
+              {{"status"},
+               {std::to_string(i)},
+               {ompl::base::PlannerStatus(static_cast<ompl::base::PlannerStatus::StatusType>(i))
+                    .asString()}});
+      for (const auto& e : experiments) write_experiment(db, e);
+      db.exec("COMMIT");
+    }  // closed before the rename
+    if (auto w = out->commit(); !w) return tl::unexpected(support::format_file_error(w.error()));
   } catch (const std::exception& e) {
     return tl::unexpected(file.string() + ": " + e.what());
   }

@@ -10,6 +10,8 @@
 #include <regex>
 #include <sstream>
 
+#include "manobra/support/files.h"
+
 namespace manobra::benchmark::detail {
 
 namespace {
@@ -173,7 +175,13 @@ void draw_chart(cairo_t* cr, const Chart& c) {
 tl::expected<void, std::string> save_chart(const Chart& chart, const std::filesystem::path& stem) {
   const std::string svg = stem.string() + ".svg";
   const std::string png = stem.string() + ".png";
-  cairo_surface_t* s = cairo_svg_surface_create(svg.c_str(), kChartWidth, kChartHeight);
+  // Both drawn into temporaries beside the files; each renamed into place once complete.
+  auto svg_out = support::AtomicFile::create(svg);
+  if (!svg_out) return tl::unexpected(support::format_file_error(svg_out.error()));
+  auto png_out = support::AtomicFile::create(png);
+  if (!png_out) return tl::unexpected(support::format_file_error(png_out.error()));
+  const std::string svg_temp = svg_out->temporary().string();
+  cairo_surface_t* s = cairo_svg_surface_create(svg_temp.c_str(), kChartWidth, kChartHeight);
   cairo_t* cr = cairo_create(s);
   draw_chart(cr, chart);
   cairo_destroy(cr);
@@ -185,13 +193,12 @@ tl::expected<void, std::string> save_chart(const Chart& chart, const std::filesy
   {
     // cairo numbers its surfaces process-wide ("surface76"): one fixed id keeps the file the
     // same for the same data.
-    std::ifstream in(svg, std::ios::binary);
-    std::stringstream text;
-    text << in.rdbuf();
-    in.close();
-    std::ofstream out(svg, std::ios::binary | std::ios::trunc);
-    out << std::regex_replace(text.str(), std::regex("id=\"surface[0-9]+\""), "id=\"surface1\"");
-    if (!out) return tl::unexpected("cannot write " + svg);
+    const auto text = support::read_file(svg_temp);
+    if (!text) return tl::unexpected(support::format_file_error(text.error()));
+    const std::string fixed =
+        std::regex_replace(*text, std::regex("id=\"surface[0-9]+\""), "id=\"surface1\"");
+    if (auto w = support::write_file_atomic(svg, fixed); !w)
+      return tl::unexpected(support::format_file_error(w.error()));
   }
   constexpr double scale = 2;
   s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, static_cast<int>(kChartWidth * scale),
@@ -200,10 +207,11 @@ tl::expected<void, std::string> save_chart(const Chart& chart, const std::filesy
   cairo_scale(cr, scale, scale);
   draw_chart(cr, chart);
   cairo_destroy(cr);
-  const auto png_status = cairo_surface_write_to_png(s, png.c_str());
+  const auto png_status = cairo_surface_write_to_png(s, png_out->temporary().c_str());
   cairo_surface_destroy(s);
   if (png_status != CAIRO_STATUS_SUCCESS)
     return tl::unexpected(png + ": " + cairo_status_to_string(png_status));
+  if (auto w = png_out->commit(); !w) return tl::unexpected(support::format_file_error(w.error()));
   return {};
 }
 

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "internal.h"
+#include "manobra/support/files.h"
 #include "manobra/support/text.h"
 #include "plot.h"
 
@@ -143,10 +144,8 @@ td:first-child{text-align:left}img{width:760px;margin:4px;border:1px solid #ddd}
   }
   html += "</body></html>\n";
   const fs::path index = dir / "index.html";
-  std::ofstream out(index, std::ios::binary | std::ios::trunc);
-  out << html;
-  out.close();
-  if (!out) return tl::unexpected("cannot write " + index.string());
+  if (auto w = support::write_file_atomic(index, html); !w)
+    return tl::unexpected(support::format_file_error(w.error()));
   files.push_back(index);
   return files;
 }

@@ -107,8 +107,7 @@ ChildResult run_in_child(const Spec& spec, const detail::Prepared& p,
       ::dup2(null, 0);
       ::dup2(null, 1);
     }
-    const rlimit lim{static_cast<rlim_t>(limit), static_cast<rlim_t>(limit)};
-    ::setrlimit(RLIMIT_AS, &lim);
+    support::set_address_space_limit(limit);
     // OMPL's Benchmark asks `lscpu` (popen) for the CPU on every call, which costs more than a
     // short run: the parent asked once; here the command is not found.
     ::setenv("PATH", "/nonexistent", 1);
@@ -153,9 +152,7 @@ ChildResult run_in_child(const Spec& spec, const detail::Prepared& p,
   }
   for (auto& f : fds)
     if (f.fd >= 0) ::close(f.fd);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
+  const int status = support::reap(pid);
   r.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   const bool oom = mentions_oom(r.err);
   if (killed) {

@@ -9,6 +9,7 @@
 
 #include "manobra/mission/trace.h"
 #include "manobra/mission/value.h"
+#include "manobra/support/files.h"
 
 namespace manobra::planning {
 namespace {
@@ -192,27 +193,28 @@ void Binding::provide(mission::Services& services) {
 tl::expected<void, std::string> Binding::write_flown(const std::filesystem::path& csv,
                                                      const std::filesystem::path& ply) const {
   const auto& flown = flight_->flown();
-  std::ofstream c(csv, std::ios::binary | std::ios::trunc);
-  if (!c) return tl::unexpected("cannot write " + csv.string());
-  c << "t,x,y,z,yaw,maneuver\n";
+  std::string c = "t,x,y,z,yaw,maneuver\n";
   char buf[160];
   for (const auto& s : flown) {
     std::snprintf(buf, sizeof buf, "%s,%.4f,%.4f,%.4f,%.4f,", mission::format_seconds(s.t).c_str(),
                   s.pose.position.x(), s.pose.position.y(), s.pose.position.z(), s.pose.yaw);
-    c << buf << s.maneuver << '\n';
+    c += buf + s.maneuver + '\n';
   }
-  std::ofstream p(ply, std::ios::binary | std::ios::trunc);
-  if (!p) return tl::unexpected("cannot write " + ply.string());
-  p << "ply\nformat ascii 1.0\nelement vertex " << flown.size()
-    << "\nproperty float x\nproperty float y\nproperty float z\nelement edge "
-    << (flown.empty() ? 0 : flown.size() - 1)
-    << "\nproperty int vertex1\nproperty int vertex2\nend_header\n";
+  std::string p = "ply\nformat ascii 1.0\nelement vertex " + std::to_string(flown.size()) +
+                  "\nproperty float x\nproperty float y\nproperty float z\nelement edge " +
+                  std::to_string(flown.empty() ? 0 : flown.size() - 1) +
+                  "\nproperty int vertex1\nproperty int vertex2\nend_header\n";
   for (const auto& s : flown) {
     std::snprintf(buf, sizeof buf, "%.4f %.4f %.4f\n", s.pose.position.x(), s.pose.position.y(),
                   s.pose.position.z());
-    p << buf;
+    p += buf;
   }
-  for (std::size_t i = 1; i < flown.size(); ++i) p << i - 1 << ' ' << i << '\n';
+  for (std::size_t i = 1; i < flown.size(); ++i)
+    p += std::to_string(i - 1) + ' ' + std::to_string(i) + '\n';
+  for (const auto& [path, bytes] : {std::pair{&csv, &c}, std::pair{&ply, &p}}) {
+    if (auto w = support::write_file_atomic(*path, *bytes); !w)
+      return tl::unexpected(support::format_file_error(w.error()));
+  }
   return {};
 }
 

@@ -1,6 +1,7 @@
 // What a bench leaves behind: the Planner Arena database (checked against what Debian's
 // ompl_benchmark_statistics makes of the same OMPL log), the report, and the command itself.
 #include <gmock/gmock.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -118,6 +119,27 @@ TEST_F(OutputTest, UnwritableOutputsAreErrors) {
   const auto rep = write_report(r.experiments, dir_ / "file" / "report");
   ASSERT_FALSE(rep);
   EXPECT_THAT(rep.error(), HasSubstr("cannot create " + (dir_ / "file" / "report").string()));
+}
+
+TEST_F(OutputTest, TheDatabaseNeverReplacesWhatIsNotAFileNorLosesTheOldOne) {
+  const auto r = bench();
+  // A FIFO, a symbolic link or a directory at the path: refused, left as it was.
+  ASSERT_EQ(::mkfifo((dir_ / "fifo").c_str(), 0600), 0);
+  const auto fifo = write_database(r.experiments, dir_ / "fifo");
+  ASSERT_FALSE(fifo);
+  EXPECT_THAT(fifo.error(), HasSubstr("exists and is not a regular file"));
+  EXPECT_TRUE(fs::is_fifo(dir_ / "fifo"));
+  const fs::path old_db = dir_ / "old.db";
+  ASSERT_TRUE(write_database(r.experiments, old_db));
+  fs::create_symlink(old_db, dir_ / "link.db");
+  EXPECT_FALSE(write_database(r.experiments, dir_ / "link.db"));
+  EXPECT_TRUE(fs::is_symlink(dir_ / "link.db"));
+  // A database written again replaces the old one whole, and leaves no temporary behind.
+  const auto before = query(old_db, "SELECT COUNT(*) FROM runs");
+  ASSERT_TRUE(write_database(r.experiments, old_db));
+  EXPECT_EQ(query(old_db, "SELECT COUNT(*) FROM runs"), before);
+  for (const auto& e : fs::directory_iterator(dir_))
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
 }
 
 TEST_F(OutputTest, CommandRunsTheShippedSmallSpec) {

@@ -101,7 +101,7 @@ TEST_F(CheckCli, UnwritableLog) {
   write("ok.mis", kClean);
   const auto r = run("check ok.mis --log no/such/dir/x.log");
   EXPECT_EQ(r.exit, 1);
-  EXPECT_NE(r.err.find("cannot write no/such/dir/x.log"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("no/such/dir/x.log: cannot write"), std::string::npos) << r.err;
 }
 
 TEST_F(CheckCli, UsageErrorsExitTwo) {

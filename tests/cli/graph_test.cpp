@@ -1,4 +1,8 @@
 // `manobra graph`: DOT, Mermaid and SVG (through Graphviz), to stdout or -o.
+#include <sys/stat.h>
+
+#include <vector>
+
 #include "cli_test_util.h"
 
 namespace manobra::cli::test {
@@ -35,6 +39,26 @@ TEST_F(GraphCli, SvgThroughGraphviz) {
   EXPECT_NE(r.out.find("every 0.5 s"), std::string::npos);
   EXPECT_EQ(run("graph ok.mis --format svg -o g.svg").exit, 0);
   EXPECT_NE(slurp(dir_ / "g.svg").find("</svg>"), std::string::npos);
+}
+
+TEST_F(GraphCli, OutputsAreAtomicAndNeverReplaceWhatIsNotAFile) {
+  write("ok.mis", kClean);
+  write("g.dot", "old");
+  ASSERT_EQ(::mkfifo((dir_ / "fifo").c_str(), 0600), 0);
+  for (const char* format : {"dot", "svg"}) {
+    const auto r = run(std::string("graph ok.mis --format ") + format + " -o fifo");
+    EXPECT_EQ(r.exit, 1) << format;
+    EXPECT_NE(r.err.find("fifo: exists and is not a regular file"), std::string::npos) << r.err;
+    EXPECT_TRUE(fs::is_fifo(dir_ / "fifo")) << format;  // refused, never removed or written
+  }
+  // A directory that does not exist and cannot be made: the old file beside is untouched.
+  write("blocker", "a file where a directory would go");
+  EXPECT_EQ(run("graph ok.mis -o blocker/g.dot").exit, 1);
+  EXPECT_EQ(run("graph ok.mis -o g.dot").exit, 0);
+  EXPECT_NE(slurp(dir_ / "g.dot"), "old");
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir_)) names.push_back(e.path().filename().string());
+  for (const auto& n : names) EXPECT_EQ(n.find(".tmp-"), std::string::npos) << n;  // no leftovers
 }
 
 TEST_F(GraphCli, ShippedMissionWithSequencesAndSubManeuvers) {

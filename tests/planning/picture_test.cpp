@@ -122,7 +122,7 @@ TEST_F(PictureTest, BadExtensionAndUnwritablePathAreErrors) {
   for (const char* name : {"missing/a.png", "missing/a.svg"}) {
     auto w = write_picture(in, dir_ / name);
     ASSERT_FALSE(w) << name;
-    EXPECT_NE(w.error().find("cannot write " + (dir_ / name).string()), std::string::npos)
+    EXPECT_NE(w.error().find((dir_ / name).string() + ": cannot write"), std::string::npos)
         << w.error();
   }
 }

@@ -52,7 +52,7 @@ TEST_F(RunPicture, PictureErrors) {
   EXPECT_EQ(r.err, "manobra: --picture a.jpg: give a .png or .svg file\n");
   r = run("run hop.mis -q " + maze() + " --picture nodir/a.png");
   EXPECT_EQ(r.exit, 1);
-  EXPECT_NE(r.err.find("manobra: cannot write nodir/a.png"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("manobra: nodir/a.png: cannot write"), std::string::npos) << r.err;
 }
 
 TEST_F(RunPicture, ScenarioErrorsAreLocatedAndStopTheRun) {

@@ -7,6 +7,7 @@
 #include <map>
 
 #include "manobra/mission/trace.h"
+#include "manobra/support/files.h"
 #include "picture/canvas.h"
 
 namespace manobra::planning {
@@ -372,12 +373,16 @@ tl::expected<void, std::string> write_picture(const PictureInput& in,
   if (ext != ".png" && ext != ".svg") {
     return tl::unexpected(file.string() + ": a picture is .png or .svg");
   }
+  // Drawn into a temporary beside the file, renamed into place once complete.
+  auto out = support::AtomicFile::create(file);
+  if (!out) return tl::unexpected(support::format_file_error(out.error()));
+  const std::string temp = out->temporary().string();
   const Spine spine(side_spine(in), in.flown);
   const Layout l = layout(extent_of(in), spine);
   const int width = static_cast<int>(kPageWidth);
   const int height = static_cast<int>(std::ceil(l.height));
   cairo_surface_t* surface = ext == ".svg"
-                                 ? cairo_svg_surface_create(file.c_str(), width, height)
+                                 ? cairo_svg_surface_create(temp.c_str(), width, height)
                                  : cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height);
   if (const cairo_status_t bad = cairo_surface_status(surface); bad != CAIRO_STATUS_SUCCESS) {
     // An SVG surface on an unwritable path is an error surface: drawing on it would only leak.
@@ -389,7 +394,7 @@ tl::expected<void, std::string> write_picture(const PictureInput& in,
   cairo_status_t status = cairo_status(cr);
   cairo_destroy(cr);
   if (status == CAIRO_STATUS_SUCCESS && ext == ".png") {
-    status = cairo_surface_write_to_png(surface, file.c_str());
+    status = cairo_surface_write_to_png(surface, temp.c_str());
   }
   cairo_surface_finish(surface);
   if (status == CAIRO_STATUS_SUCCESS) status = cairo_surface_status(surface);
@@ -397,6 +402,8 @@ tl::expected<void, std::string> write_picture(const PictureInput& in,
   if (status != CAIRO_STATUS_SUCCESS) {
     return tl::unexpected("cannot write " + file.string() + ": " + cairo_status_to_string(status));
   }
+  if (auto committed = out->commit(); !committed)
+    return tl::unexpected(support::format_file_error(committed.error()));
   return {};
 }
 

@@ -1,0 +1,56 @@
+#include "interrupt.h"
+
+#include <pthread.h>
+
+#include <ctime>
+
+namespace manobra::cli {
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+extern "C" void on_stop_signal(int) {
+  g_stop.store(true);
+}
+
+}  // namespace
+
+StopFlag::StopFlag() {
+  g_stop.store(false);
+  struct sigaction act {};
+  act.sa_handler = on_stop_signal;
+  sigemptyset(&act.sa_mask);
+  ::sigaction(SIGINT, &act, &old_int_);
+  ::sigaction(SIGTERM, &act, &old_term_);
+}
+
+StopFlag::~StopFlag() {
+  ::sigaction(SIGINT, &old_int_, nullptr);
+  ::sigaction(SIGTERM, &old_term_, nullptr);
+}
+
+const std::atomic<bool>& StopFlag::flag() const {
+  return g_stop;
+}
+
+StopOnSignal::StopOnSignal(std::function<void()> on_stop) {
+  sigemptyset(&set_);
+  sigaddset(&set_, SIGINT);
+  sigaddset(&set_, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &set_, &old_);
+  thread_ = std::thread([this, on_stop = std::move(on_stop)] {
+    const timespec tick{0, 100'000'000};
+    while (!done_.load()) {
+      if (sigtimedwait(&set_, nullptr, &tick) > 0) on_stop();
+    }
+  });
+}
+
+StopOnSignal::~StopOnSignal() {
+  done_.store(true);
+  thread_.join();
+  pthread_sigmask(SIG_SETMASK, &old_, nullptr);
+}
+
+}  // namespace manobra::cli
