@@ -36,3 +36,7 @@ if(MANOBRA_BUILD_BENCH)
   add_executable(checkers_table tools/checkers_table.cpp)
   target_link_libraries(checkers_table PRIVATE manobra_warnings SQLite::SQLite3)
 endif()
+# OMPL's setup and benchmark headers (Boost within) are most of each source's compile time.
+target_precompile_headers(manobra_benchmark PRIVATE <ompl/geometric/SimpleSetup.h>
+                          <ompl/tools/benchmark/Benchmark.h> <nlohmann/json.hpp> <fmt/format.h>
+                          <Eigen/Core>)

@@ -12,13 +12,13 @@ add_subdirectory(fuzz)  # replay of the fuzz corpora and regressions (tests/fuzz
 
 # GoogleTest precompiled once per test executable (nlohmann/json too where tests read JSON):
 # parsing those headers is most of a test file's compile time.
-foreach(t mission_lang_tests manobra_engine_tests world_tests manobra_planning_tests
+foreach(t manobra_mission_lang_tests manobra_mission_engine_tests manobra_world_tests manobra_planning_tests
           manobra_planning_cli_tests manobra_benchmark_tests manobra_support_tests)
   if(TARGET ${t})
     target_precompile_headers(${t} PRIVATE <gtest/gtest.h>)
   endif()
 endforeach()
-foreach(t cli_lang_tests manobra_batch_tests)
+foreach(t manobra_cli_tests manobra_batch_tests)
   if(TARGET ${t})
     target_precompile_headers(${t} PRIVATE <gtest/gtest.h> <nlohmann/json.hpp>)
   endif()

@@ -60,3 +60,6 @@ if(TARGET manobra_world)
 endif()
 target_include_directories(manobra_planning PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                                  ${CMAKE_CURRENT_SOURCE_DIR}/../ompl/include)
+# Eigen, fmt and OMPL's space headers are parsed once for the module's sources, not per file.
+target_precompile_headers(manobra_planning PRIVATE <Eigen/Core> <Eigen/Geometry> <fmt/format.h>
+                          <ompl/base/SpaceInformation.h> <cmath> <algorithm>)

@@ -7,21 +7,19 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
+#include "temp_dir.h"
+
 namespace manobra::batch::test {
 
 namespace fs = std::filesystem;
 
-inline std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using manobra::test::slurp;
 
 struct Output {
   int exit = -1;
@@ -31,18 +29,12 @@ struct Output {
 class BatchTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("manobra_batch_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    scratch_.emplace("batch");
+    dir_ = scratch_->path();
   }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir_);
-  }
+  void TearDown() override { scratch_.reset(); }
   fs::path write(const std::string& rel, const std::string& text) {
-    fs::create_directories((dir_ / rel).parent_path());
-    std::ofstream(dir_ / rel, std::ios::binary) << text;
+    manobra::test::write_file(dir_ / rel, text);
     return dir_ / rel;
   }
   /// `manobra ARGS` in the scratch directory; `env` is prefixed (VAR=… assignments).
@@ -62,6 +54,7 @@ class BatchTest : public ::testing::Test {
   nlohmann::json json_file(const std::string& rel) {
     return nlohmann::json::parse(slurp(dir_ / rel), nullptr, false);
   }
+  std::optional<manobra::test::TempDir> scratch_;  ///< removed afterwards unless the test failed
   fs::path dir_;
 };
 

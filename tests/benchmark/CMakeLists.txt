@@ -20,3 +20,4 @@ target_compile_definitions(manobra_benchmark_tests PRIVATE
   TROUBLE_PLANNERS="$<TARGET_FILE:manobra_benchmark_trouble_planners>"
   MANOBRA_SOURCE_DIR="${MANOBRA_SOURCE_DIR}")
 gtest_discover_tests(manobra_benchmark_tests TEST_PREFIX "benchmark." DISCOVERY_TIMEOUT 60)
+target_link_libraries(manobra_benchmark_tests PRIVATE manobra_test_common)

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <optional>
 #include <fstream>
 #include <map>
 #include <set>
@@ -15,16 +16,13 @@
 #include "manobra/benchmark/run.h"
 #include "manobra/benchmark/spec.h"
 
+#include "temp_dir.h"
+
 namespace manobra::benchmark::test {
 
 namespace fs = std::filesystem;
 
-inline std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using manobra::test::slurp;
 
 inline std::string maps_dir() {
   std::string dir = MANOBRA_SOURCE_DIR;
@@ -52,15 +50,10 @@ inline std::string small_spec(const std::string& planners, const std::string& ex
 class BenchTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("manobra_bench_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    scratch_.emplace("bench");
+    dir_ = scratch_->path();
   }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir_);
-  }
+  void TearDown() override { scratch_.reset(); }
   fs::path write(const std::string& name, const std::string& text) {
     const fs::path p = dir_ / name;
     std::ofstream(p, std::ios::binary) << text;
@@ -85,6 +78,7 @@ class BenchTest : public ::testing::Test {
     for (const auto& e : r.error()) all += (all.empty() ? "" : " | ") + support::format_error(e);
     return all;
   }
+  std::optional<manobra::test::TempDir> scratch_;  ///< removed afterwards unless the test failed
   fs::path dir_;
 };
 

@@ -7,9 +7,12 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <fstream>
 #include <sstream>
 #include <string>
+
+#include "temp_dir.h"
 
 namespace manobra::cli::test {
 
@@ -21,28 +24,19 @@ struct Output {
   std::string err;
 };
 
-inline std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using manobra::test::slurp;
 
 /// A fresh directory per test, removed afterwards.
 class CliTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("manobra_cli_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    scratch_.emplace("cli");
+    dir_ = scratch_->path();
   }
-  void TearDown() override { fs::remove_all(dir_); }
+  void TearDown() override { scratch_.reset(); }
 
   void write(const std::string& rel, const std::string& text) {
-    fs::create_directories((dir_ / rel).parent_path());
-    std::ofstream(dir_ / rel, std::ios::binary) << text;
+    manobra::test::write_file(dir_ / rel, text);
   }
 
   /// `manobra ARGS` with the scratch directory (or `cwd`) as working directory.
@@ -61,6 +55,7 @@ class CliTest : public ::testing::Test {
     return r;
   }
 
+  std::optional<manobra::test::TempDir> scratch_;  ///< removed afterwards unless the test failed
   fs::path dir_;
 };
 

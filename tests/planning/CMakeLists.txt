@@ -1,11 +1,11 @@
 # tests for planning
 add_executable(manobra_planning_tests
-  test_geometry.cpp
-  test_follower.cpp
-  test_plan.cpp
-  test_planners.cpp)
+  geometry_test.cpp
+  follower_test.cpp
+  plan_test.cpp
+  planners_test.cpp)
 if(TARGET manobra_world)
-  target_sources(manobra_planning_tests PRIVATE test_world_space.cpp test_actions.cpp test_binding.cpp
+  target_sources(manobra_planning_tests PRIVATE world_space_test.cpp actions_test.cpp binding_test.cpp
     waypoints_test.cpp shipped_missions_test.cpp)
   target_sources(manobra_planning_tests PRIVATE picture_test.cpp scenario_test.cpp
     maps_actions_test.cpp realtime_test.cpp tunnel_clearance_test.cpp)
@@ -29,5 +29,6 @@ if(TARGET manobra_world AND TARGET manobra)
   target_compile_definitions(manobra_planning_cli_tests PRIVATE MANOBRA_BIN="$<TARGET_FILE:manobra>"
     MANOBRA_SOURCE_DIR="${MANOBRA_SOURCE_DIR}")
   add_dependencies(manobra_planning_cli_tests manobra)
+  target_link_libraries(manobra_planning_cli_tests PRIVATE manobra_test_common)
   gtest_discover_tests(manobra_planning_cli_tests DISCOVERY_TIMEOUT 60)
 endif()

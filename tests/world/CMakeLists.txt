@@ -1,5 +1,5 @@
 # tests for world
-add_executable(world_tests
+add_executable(manobra_world_tests
   bad_file_test.cpp
   collision_test.cpp
   dynamic_test.cpp
@@ -8,6 +8,6 @@ add_executable(world_tests
   map_test.cpp
   test_maps.cpp
   vehicle_test.cpp)
-target_link_libraries(world_tests PRIVATE manobra_warnings manobra_world GTest::gtest_main fmt::fmt)
-target_compile_definitions(world_tests PRIVATE MANOBRA_SOURCE_DIR="${MANOBRA_SOURCE_DIR}")
-gtest_discover_tests(world_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+target_link_libraries(manobra_world_tests PRIVATE manobra_warnings manobra_world GTest::gtest_main fmt::fmt)
+target_compile_definitions(manobra_world_tests PRIVATE MANOBRA_SOURCE_DIR="${MANOBRA_SOURCE_DIR}")
+gtest_discover_tests(manobra_world_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)

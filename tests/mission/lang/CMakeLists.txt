@@ -1,5 +1,5 @@
 # tests of the mission language
-add_executable(mission_lang_tests
+add_executable(manobra_mission_lang_tests
   builder_test.cpp
   errors_test.cpp
   faults_test.cpp
@@ -14,9 +14,9 @@ add_executable(mission_lang_tests
   registry_test.cpp
   value_test.cpp
 )
-target_link_libraries(mission_lang_tests PRIVATE manobra_warnings manobra_mission GTest::gtest_main
+target_link_libraries(manobra_mission_lang_tests PRIVATE manobra_warnings manobra_mission GTest::gtest_main
                                                  fmt::fmt)
-target_compile_definitions(mission_lang_tests PRIVATE
+target_compile_definitions(manobra_mission_lang_tests PRIVATE
   MANOBRA_SOURCE_DIR="${MANOBRA_SOURCE_DIR}"
   MANOBRA_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
-gtest_discover_tests(mission_lang_tests)
+gtest_discover_tests(manobra_mission_lang_tests)
