@@ -48,11 +48,11 @@ int info(const MapOptions& o) {
     j["bounds"] = {{"min", {r6(s.bounds.min.x()), r6(s.bounds.min.y()), r6(s.bounds.min.z())}},
                    {"max", {r6(s.bounds.max.x()), r6(s.bounds.max.y()), r6(s.bounds.max.z())}}};
     j["size"] = {r6(ext.x()), r6(ext.y()), r6(ext.z())};
-    j["leaves"] = {{"occupied", s.occupiedLeaves}, {"free", s.freeLeaves}};
-    j["voxels"] = {{"total", s.totalVoxels}, {"unknown", s.unknownVoxels}};
+    j["leaves"] = {{"occupied", s.occupied_leaves}, {"free", s.free_leaves}};
+    j["voxels"] = {{"total", s.total_voxels}, {"unknown", s.unknown_voxels}};
     j["nodes"] = s.nodes;
     j["depth"] = s.depth;
-    j["memory_bytes"] = s.memoryBytes;
+    j["memory_bytes"] = s.memory_bytes;
     std::cout << j.dump(2) << "\n";
     return 0;
   }
@@ -62,19 +62,19 @@ int info(const MapOptions& o) {
              s.bounds.min.x(), s.bounds.min.y(), s.bounds.min.z(), s.bounds.max.x(),
              s.bounds.max.y(), s.bounds.max.z());
   fmt::print("size        {:.3f} x {:.3f} x {:.3f} m\n", ext.x(), ext.y(), ext.z());
-  fmt::print("leaves      {} occupied, {} free\n", s.occupiedLeaves, s.freeLeaves);
-  fmt::print("voxels      {} in the bounds, {} unknown ({:.1f} %)\n", s.totalVoxels,
-             s.unknownVoxels,
-             s.totalVoxels
-                 ? 100.0 * static_cast<double>(s.unknownVoxels) / static_cast<double>(s.totalVoxels)
-                 : 0.0);
+  fmt::print("leaves      {} occupied, {} free\n", s.occupied_leaves, s.free_leaves);
+  fmt::print(
+      "voxels      {} in the bounds, {} unknown ({:.1f} %)\n", s.total_voxels, s.unknown_voxels,
+      s.total_voxels
+          ? 100.0 * static_cast<double>(s.unknown_voxels) / static_cast<double>(s.total_voxels)
+          : 0.0);
   fmt::print("nodes       {} (depth {})\n", s.nodes, s.depth);
-  fmt::print("memory      {:.2f} MB\n", static_cast<double>(s.memoryBytes) / 1e6);
+  fmt::print("memory      {:.2f} MB\n", static_cast<double>(s.memory_bytes) / 1e6);
   return 0;
 }
 
 int generate(const MapOptions& o) {
-  const auto kind = mw::parseMapKind(o.kind);
+  const auto kind = mw::parse_map_kind(o.kind);
   if (!kind) {
     std::cerr << fmt::format(
         "error: unknown map kind \"{}\" (tunnel, warehouse, forest, urban, cave, maze)\n", o.kind);
@@ -90,7 +90,7 @@ int generate(const MapOptions& o) {
     }
     g.size = Eigen::Vector3d(o.size[0], o.size[1], o.size[2]);
   }
-  auto made = mw::generateMap(*kind, g);
+  auto made = mw::generate_map(*kind, g);
   if (!made) {
     std::cerr << "error: " << made.error() << "\n";
     return 1;
@@ -99,26 +99,26 @@ int generate(const MapOptions& o) {
     std::cerr << "error: " << saved.error().text() << "\n";
     return 1;
   }
-  std::filesystem::path pointsFile = o.points;
-  if (pointsFile.empty()) {
-    pointsFile = std::filesystem::path(o.out);
-    pointsFile.replace_extension(".points.json");
+  std::filesystem::path points_file = o.points;
+  if (points_file.empty()) {
+    points_file = std::filesystem::path(o.out);
+    points_file.replace_extension(".points.json");
   }
-  const mw::GeneratorOptions used = mw::withDefaults(*kind, g);
+  const mw::GeneratorOptions used = mw::with_defaults(*kind, g);
   nlohmann::ordered_json j;
   j["map"] = std::filesystem::path(o.out).filename().string();
-  j["kind"] = std::string(mw::toString(*kind));
+  j["kind"] = std::string(mw::to_string(*kind));
   j["seed"] = o.seed;
   j["resolution"] = used.resolution;
   j["size"] = {used.size.x(), used.size.y(), used.size.z()};
   j["points"] = nlohmann::ordered_json::object();
   for (const auto& p : made->points)
     j["points"][p.name] = {round3(p.point.x()), round3(p.point.y()), round3(p.point.z())};
-  std::ofstream out(pointsFile, std::ios::trunc);
+  std::ofstream out(points_file, std::ios::trunc);
   out << j.dump(2) << "\n";
   out.close();
   if (!out) {
-    std::cerr << "error: " << pointsFile.string() << ": cannot write the named points\n";
+    std::cerr << "error: " << points_file.string() << ": cannot write the named points\n";
     return 1;
   }
   const mw::MapStats s = made->map.stats();
@@ -126,8 +126,8 @@ int generate(const MapOptions& o) {
       "{}: {} map, seed {}, {} m, {:.1f} x {:.1f} x {:.1f} m, {} occupied / {} free leaves; {} "
       "points in {}\n",
       o.out, o.kind, o.seed, s.resolution, s.bounds.size().x(), s.bounds.size().y(),
-      s.bounds.size().z(), s.occupiedLeaves, s.freeLeaves, made->points.size(),
-      pointsFile.string());
+      s.bounds.size().z(), s.occupied_leaves, s.free_leaves, made->points.size(),
+      points_file.string());
   return 0;
 }
 
@@ -136,10 +136,10 @@ int generate(const MapOptions& o) {
 Runner setup_map(CLI::App& map) {
   auto o = std::make_shared<MapOptions>();
   map.require_subcommand(1);
-  CLI::App* infoCmd =
+  CLI::App* info_cmd =
       map.add_subcommand("info", "Print a map's resolution, bounds, leaf counts and memory");
-  infoCmd->add_option("FILE", o->file, "OctoMap file (.bt or .ot)")->required();
-  infoCmd->add_flag("--json", o->json, "Print JSON");
+  info_cmd->add_option("FILE", o->file, "OctoMap file (.bt or .ot)")->required();
+  info_cmd->add_flag("--json", o->json, "Print JSON");
   CLI::App* gen = map.add_subcommand(
       "generate", "Generate a deterministic world (writes FILE and FILE's .points.json)");
   gen->add_option("KIND", o->kind, "tunnel, warehouse, forest, urban, cave or maze")->required();
@@ -150,8 +150,8 @@ Runner setup_map(CLI::App& map) {
       ->delimiter(',')
       ->expected(3);
   gen->add_option("--points", o->points, "Named points file (default: OUT with .points.json)");
-  return [o, infoCmd, gen]() {
-    if (infoCmd->parsed()) return info(*o);
+  return [o, info_cmd, gen]() {
+    if (info_cmd->parsed()) return info(*o);
     if (gen->parsed()) return generate(*o);
     return 2;
   };

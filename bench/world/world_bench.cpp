@@ -24,8 +24,8 @@ struct Case {
   std::shared_ptr<mw::Map> map;
   std::shared_ptr<mw::World> world;
   std::vector<mw::Pose> poses;
-  std::vector<mw::Pose> fieldPoses;  // the poses the distance field decides alone
-  std::vector<mw::Pose> voxelPoses;  // the poses the surface-voxel test decides
+  std::vector<mw::Pose> field_poses;  // the poses the distance field decides alone
+  std::vector<mw::Pose> voxel_poses;  // the poses the surface-voxel test decides
   std::vector<std::pair<mw::Pose, mw::Pose>> segments;
 };
 
@@ -33,8 +33,8 @@ double uniform(std::mt19937_64& rng) {
   return static_cast<double>(rng() >> 11) * 0x1.0p-53;
 }
 
-mw::Vehicle sphereVehicle() {
-  return mw::Vehicle::defaults(mw::VehicleKind::multirotor);
+mw::Vehicle sphere_vehicle() {
+  return mw::Vehicle::defaults(mw::VehicleKind::Multirotor);
 }
 
 Case& prepare(Case& c) {
@@ -42,7 +42,7 @@ Case& prepare(Case& c) {
   auto map = mw::Map::load(c.path);
   if (!map) throw std::runtime_error(map.error().text());
   c.map = std::make_shared<mw::Map>(std::move(*map));
-  auto world = mw::World::create(c.map, sphereVehicle());
+  auto world = mw::World::create(c.map, sphere_vehicle());
   if (!world) throw std::runtime_error(world.error());
   c.world = std::make_shared<mw::World>(std::move(*world));
   // Poses a sampling planner would draw: uniform in the map's bounds, random yaw.
@@ -50,35 +50,35 @@ Case& prepare(Case& c) {
   const mw::Aabb b = c.map->bounds();
   const auto draw = [&] {
     const Eigen::Vector3d u(uniform(rng), uniform(rng), uniform(rng));
-    return mw::Pose::fromYaw(b.min + b.size().cwiseProduct(u), uniform(rng) * 2 * M_PI);
+    return mw::Pose::from_yaw(b.min + b.size().cwiseProduct(u), uniform(rng) * 2 * M_PI);
   };
   for (int i = 0; i < 8192; ++i) c.poses.push_back(draw());
   const mw::CollisionChecker checker = c.world->checker();
   for (const auto& p : c.poses) {
     mw::CheckCounters n;
     checker.check(p, &n);
-    if (n.exact == 0 && n.voxel == 0) c.fieldPoses.push_back(p);
-    if (n.voxel > 0) c.voxelPoses.push_back(p);
+    if (n.exact == 0 && n.voxel == 0) c.field_poses.push_back(p);
+    if (n.voxel > 0) c.voxel_poses.push_back(p);
   }
-  for (auto* v : {&c.fieldPoses, &c.voxelPoses})
+  for (auto* v : {&c.field_poses, &c.voxel_poses})
     while (v->size() & (v->size() - 1)) v->pop_back();  // a power of 2
   // Short motions (planner edges up to 2 m) starting from free poses.
   while (c.segments.size() < 512) {
     const mw::Pose a = draw();
-    if (checker.check(a) != mw::Validity::free) continue;
+    if (checker.check(a) != mw::Validity::Free) continue;
     Eigen::Vector3d d(uniform(rng) - 0.5, uniform(rng) - 0.5, uniform(rng) - 0.5);
     d = d.normalized() * (0.5 + 1.5 * uniform(rng));
-    c.segments.emplace_back(a, mw::Pose::fromYaw(a.position + d, uniform(rng) * 2 * M_PI));
+    c.segments.emplace_back(a, mw::Pose::from_yaw(a.position + d, uniform(rng) * 2 * M_PI));
   }
   return c;
 }
 
-enum class Subset { uniform, field, voxel };
+enum class Subset { Uniform, Field, Voxel };
 
 void checks(benchmark::State& state, Case* c, bool fast, Subset subset) {
   prepare(*c);
-  const std::vector<mw::Pose>& poses = subset == Subset::field   ? c->fieldPoses
-                                       : subset == Subset::voxel ? c->voxelPoses
+  const std::vector<mw::Pose>& poses = subset == Subset::Field   ? c->field_poses
+                                       : subset == Subset::Voxel ? c->voxel_poses
                                                                  : c->poses;
   if (poses.empty()) {
     state.SkipWithError("no such poses");
@@ -86,16 +86,16 @@ void checks(benchmark::State& state, Case* c, bool fast, Subset subset) {
   }
   const mw::CollisionChecker checker = c->world->checker();
   mw::CheckCounters n;
-  std::size_t i = 0, freeCount = 0;
+  std::size_t i = 0, free_count = 0;
   for (auto _ : state) {
     const mw::Pose& p = poses[i++ & (poses.size() - 1)];
-    const mw::Validity v = fast ? checker.check(p, &n) : checker.checkExact(p, &n);
-    freeCount += v == mw::Validity::free;
+    const mw::Validity v = fast ? checker.check(p, &n) : checker.check_exact(p, &n);
+    free_count += v == mw::Validity::Free;
     benchmark::DoNotOptimize(v);
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
   state.counters["free%"] =
-      100.0 * static_cast<double>(freeCount) / static_cast<double>(state.iterations());
+      100.0 * static_cast<double>(free_count) / static_cast<double>(state.iterations());
   state.counters["fcl%"] = 100.0 * static_cast<double>(n.exact) / static_cast<double>(n.checks);
   state.counters["voxel%"] = 100.0 * static_cast<double>(n.voxel) / static_cast<double>(n.checks);
 }
@@ -103,29 +103,29 @@ void checks(benchmark::State& state, Case* c, bool fast, Subset subset) {
 void segments(benchmark::State& state, Case* c, bool fast) {
   prepare(*c);
   const mw::CollisionChecker checker = c->world->checker();
-  std::size_t i = 0, poses = 0, freeCount = 0;
+  std::size_t i = 0, poses = 0, free_count = 0;
   for (auto _ : state) {
     const auto& s = c->segments[i++ & (c->segments.size() - 1)];
-    const mw::SegmentResult r = fast ? checker.checkSegment(s.first, s.second)
-                                     : checker.checkSegmentExact(s.first, s.second);
+    const mw::SegmentResult r = fast ? checker.check_segment(s.first, s.second)
+                                     : checker.check_segment_exact(s.first, s.second);
     poses += r.poses;
-    freeCount += r.validity == mw::Validity::free;
+    free_count += r.validity == mw::Validity::Free;
     benchmark::DoNotOptimize(r);
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
   state.counters["poses/seg"] =
       static_cast<double>(poses) / static_cast<double>(state.iterations());
   state.counters["free%"] =
-      100.0 * static_cast<double>(freeCount) / static_cast<double>(state.iterations());
+      100.0 * static_cast<double>(free_count) / static_cast<double>(state.iterations());
 }
 
-long peakRssKb() {
+long peak_rss_kb() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
   return u.ru_maxrss;
 }
 
-double rssMb() {
+double rss_mb() {
   long pages = 0, resident = 0;
   if (FILE* f = std::fopen("/proc/self/statm", "r")) {
     if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0;
@@ -136,28 +136,28 @@ double rssMb() {
 
 void build(benchmark::State& state, std::shared_ptr<mw::Map> map) {
   mw::FieldStats stats;
-  const double before = rssMb();
-  const double peakBefore = static_cast<double>(peakRssKb()) / 1e3;
+  const double before = rss_mb();
+  const double peak_before = static_cast<double>(peak_rss_kb()) / 1e3;
   double held = 0.0;
   for (auto _ : state) {
-    auto world = mw::World::create(map, sphereVehicle());
-    held = rssMb() - before;
+    auto world = mw::World::create(map, sphere_vehicle());
+    held = rss_mb() - before;
     if (!world) {
       state.SkipWithError(world.error().c_str());
       return;
     }
-    stats = world->checker().fieldStats();
+    stats = world->checker().field_stats();
     benchmark::DoNotOptimize(stats);
   }
   state.counters["cells_M"] = static_cast<double>(stats.cells.cast<double>().prod()) / 1e6;
-  state.counters["field_MB"] = static_cast<double>(stats.fieldBytes) / 1e6;
-  state.counters["tree_MB"] = static_cast<double>(stats.treeBytes) / 1e6;
+  state.counters["field_MB"] = static_cast<double>(stats.field_bytes) / 1e6;
+  state.counters["tree_MB"] = static_cast<double>(stats.tree_bytes) / 1e6;
   state.counters["unique_blocks%"] =
-      100.0 * static_cast<double>(stats.uniqueBlocks) / static_cast<double>(stats.blocks);
+      100.0 * static_cast<double>(stats.unique_blocks) / static_cast<double>(stats.blocks);
   state.counters["world_MB"] = held;  // resident memory the built World holds
-  state.counters["map_MB"] = static_cast<double>(map->stats().memoryBytes) / 1e6;
-  state.counters["peak_rss_MB"] = static_cast<double>(peakRssKb()) / 1e3;
-  state.counters["peak_before_MB"] = peakBefore;
+  state.counters["map_MB"] = static_cast<double>(map->stats().memory_bytes) / 1e6;
+  state.counters["peak_rss_MB"] = static_cast<double>(peak_rss_kb()) / 1e3;
+  state.counters["peak_before_MB"] = peak_before;
 }
 
 void update(benchmark::State& state, Case* c) {
@@ -165,12 +165,12 @@ void update(benchmark::State& state, Case* c) {
   const mw::Aabb b = c->map->bounds();
   const mw::Obstacle box = mw::Obstacle::box(b.center(), Eigen::Vector3d(1.0, 1.0, 1.0));
   for (auto _ : state) {
-    auto id = c->world->addObstacle(box);
+    auto id = c->world->add_obstacle(box);
     if (!id) {
       state.SkipWithError(id.error().c_str());
       return;
     }
-    benchmark::DoNotOptimize(c->world->removeObstacle(*id));
+    benchmark::DoNotOptimize(c->world->remove_obstacle(*id));
   }
   state.SetItemsProcessed(2 * static_cast<std::int64_t>(state.iterations()));
 }
@@ -190,8 +190,8 @@ int main(int argc, char** argv) {
   cases.reserve(cases.size());
   for (auto& c : cases) {
     for (const auto& [subset, label] :
-         {std::pair{Subset::uniform, ""}, std::pair{Subset::field, "field_decided/"},
-          std::pair{Subset::voxel, "voxel_decided/"}}) {
+         {std::pair{Subset::Uniform, ""}, std::pair{Subset::Field, "field_decided/"},
+          std::pair{Subset::Voxel, "voxel_decided/"}}) {
       benchmark::RegisterBenchmark(("check/" + std::string(label) + "fast/" + c.name).c_str(),
                                    checks, &c, true, subset);
       benchmark::RegisterBenchmark(("check/" + std::string(label) + "fcl/" + c.name).c_str(),
@@ -216,7 +216,7 @@ int main(int argc, char** argv) {
                                    mw::GeneratorOptions o;
                                    o.resolution = 0.2;
                                    o.size = Eigen::Vector3d(200, 170, 10);
-                                   auto g = mw::generateMap(mw::MapKind::warehouse, o);
+                                   auto g = mw::generate_map(mw::MapKind::Warehouse, o);
                                    if (!g) {
                                      s.SkipWithError(g.error().c_str());
                                      return;

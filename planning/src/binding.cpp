@@ -115,10 +115,10 @@ tl::expected<std::unique_ptr<Binding>, std::string> Binding::create(
   auto map = world::Map::load(options.map);
   if (!map) return tl::unexpected(map.error().text());
   world::Vehicle vehicle;
-  if (auto kind = world::parseVehicleKind(options.vehicle)) {
+  if (auto kind = world::parse_vehicle_kind(options.vehicle)) {
     vehicle = world::Vehicle::defaults(*kind);
   } else {
-    auto loaded = world::loadVehicle(options.vehicle);
+    auto loaded = world::load_vehicle(options.vehicle);
     if (!loaded) return tl::unexpected(loaded.error().text());
     vehicle = *loaded;
   }

@@ -25,7 +25,7 @@ void Flight::sync(mission::Micros now) {
     const WorldEvent& e = events_[next_event_];
     const std::string when = mission::format_seconds(e.t);
     if (!e.remove) {
-      auto id = world_.addObstacle(e.obstacle);
+      auto id = world_.add_obstacle(e.obstacle);
       if (id) {
         added_[next_event_] = *id;
         event_log_.push_back("t=" + when + " obstacle added");
@@ -40,7 +40,7 @@ void Flight::sync(mission::Micros now) {
         if (it == added_.end()) continue;
         const world::Obstacle& o = events_[i].obstacle;
         if (o.center == e.obstacle.center && o.size == e.obstacle.size) {
-          (void)world_.removeObstacle(it->second);
+          (void)world_.remove_obstacle(it->second);
           added_.erase(it);
           found = true;
         }
@@ -56,7 +56,7 @@ WorldSpace Flight::space() const {
 }
 
 MotionLimits Flight::limits() const {
-  return MotionLimits{vehicle_.maxSpeed, std::max(vehicle_.climbRate, 0.0), 0.0};
+  return MotionLimits{vehicle_.max_speed, std::max(vehicle_.climb_rate, 0.0), 0.0};
 }
 
 void Flight::move_to(const Pose& pose, mission::Micros now, std::string_view maneuver) {
@@ -81,7 +81,7 @@ std::optional<Eigen::Vector3d> Flight::point(std::string_view name) const {
 
 bool Flight::dark() const {
   const world::RayHit hit =
-      world_.checker().castRay(pose_.position, Eigen::Vector3d::UnitZ(), 30.0);
+      world_.checker().cast_ray(pose_.position, Eigen::Vector3d::UnitZ(), 30.0);
   return hit.hit;
 }
 

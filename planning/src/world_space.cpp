@@ -6,19 +6,19 @@
 namespace manobra::planning {
 
 world::Pose to_world(const Pose& pose) {
-  return world::Pose::fromYaw(pose.position, pose.yaw);
+  return world::Pose::from_yaw(pose.position, pose.yaw);
 }
 
 WorldSpace::WorldSpace(world::CollisionChecker checker, double resolution, Checking checking)
     : checker_(std::move(checker)),
       resolution_(resolution > 0.0 ? resolution : checker_.resolution() / 4.0),
       checking_(checking),
-      bounding_radius_(checker_.shape().boundingRadius()) {}
+      bounding_radius_(checker_.shape().bounding_radius()) {}
 
 bool WorldSpace::pose_free(const Pose& pose) const {
   const world::Pose p = to_world(pose);
-  const auto v = checking_ == Checking::FclOnly ? checker_.checkExact(p) : checker_.check(p);
-  return v == world::Validity::free;
+  const auto v = checking_ == Checking::FclOnly ? checker_.check_exact(p) : checker_.check(p);
+  return v == world::Validity::Free;
 }
 
 double WorldSpace::clearance(const Pose& pose) const {
@@ -29,9 +29,9 @@ double WorldSpace::clearance(const Pose& pose) const {
 
 bool WorldSpace::segment_free(const Pose& a, const Pose& b) const {
   const world::Pose wa = to_world(a), wb = to_world(b);
-  const auto r = checking_ == Checking::FclOnly ? checker_.checkSegmentExact(wa, wb)
-                                                : checker_.checkSegment(wa, wb);
-  return r.validity == world::Validity::free;
+  const auto r = checking_ == Checking::FclOnly ? checker_.check_segment_exact(wa, wb)
+                                                : checker_.check_segment(wa, wb);
+  return r.validity == world::Validity::Free;
 }
 
 Bounds WorldSpace::bounds() const {
@@ -42,13 +42,13 @@ Bounds WorldSpace::bounds() const {
 bool path_free_exact(const world::CollisionChecker& checker, const Path& path, double step) {
   if (path.empty()) return true;
   for (std::size_t i = 0; i < path.size(); ++i) {
-    if (checker.checkExact(to_world(path[i])) != world::Validity::free) return false;
+    if (checker.check_exact(to_world(path[i])) != world::Validity::Free) return false;
     if (i == 0) continue;
     const double len = (path[i].position - path[i - 1].position).norm();
     const auto n = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(len / step)));
     for (std::size_t k = 1; k < n; ++k) {
       const Pose p = interpolate(path[i - 1], path[i], static_cast<double>(k) / n);
-      if (checker.checkExact(to_world(p)) != world::Validity::free) return false;
+      if (checker.check_exact(to_world(p)) != world::Validity::Free) return false;
     }
   }
   return true;

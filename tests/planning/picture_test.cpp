@@ -157,7 +157,7 @@ TEST_F(PictureTest, BoundRunLeavesPlannedFlownEventsAndPoints) {
   const PictureInput in = (*b)->picture("room run");
   EXPECT_EQ(in.title, "room run");
   ASSERT_TRUE(in.map);
-  EXPECT_EQ(in.map->obstacleCount(), 0U);
+  EXPECT_EQ(in.map->obstacle_count(), 0U);
   ASSERT_EQ(in.planned.size(), 1U);
   EXPECT_EQ(in.planned[0].maneuver, "go");
   EXPECT_TRUE(in.planned[0].points.back().isApprox(Eigen::Vector3d(3.5, 4.5, 1.5)));

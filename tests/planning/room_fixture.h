@@ -25,20 +25,20 @@ inline world::Map room_map() {
   using world::Occupancy;
   using world::Point;
   world::Map map(0.1);
-  map.setBox(Aabb{Point(-0.5, -0.5, -0.5), Point(10.5, 6.5, 3.5)}, Occupancy::occupied);
-  map.setBox(Aabb{Point(0, 0, 0), Point(10, 6, 3)}, Occupancy::free);
-  map.setBox(Aabb{Point(4.8, 0, 0), Point(5.2, 4, 3)}, Occupancy::occupied);
-  map.setBox(Aabb{Point(4.8, 5.2, 0), Point(5.2, 6, 3)}, Occupancy::occupied);
+  map.set_box(Aabb{Point(-0.5, -0.5, -0.5), Point(10.5, 6.5, 3.5)}, Occupancy::Occupied);
+  map.set_box(Aabb{Point(0, 0, 0), Point(10, 6, 3)}, Occupancy::Free);
+  map.set_box(Aabb{Point(4.8, 0, 0), Point(5.2, 4, 3)}, Occupancy::Occupied);
+  map.set_box(Aabb{Point(4.8, 5.2, 0), Point(5.2, 6, 3)}, Occupancy::Occupied);
   map.prune();
   return map;
 }
 
 /// room_map() for a multirotor of the given sphere radius (safety margin 0.05 m).
 inline world::World room(double vehicle_radius = 0.2, double max_speed = 3.0) {
-  world::Vehicle v = world::Vehicle::defaults(world::VehicleKind::multirotor);
+  world::Vehicle v = world::Vehicle::defaults(world::VehicleKind::Multirotor);
   v.shape = world::Shape::sphere(vehicle_radius);
-  v.safetyMargin = 0.05;
-  v.maxSpeed = max_speed;
+  v.safety_margin = 0.05;
+  v.max_speed = max_speed;
   auto w = world::World::create(std::make_shared<world::Map>(room_map()), v);
   EXPECT_TRUE(w) << w.error();
   return std::move(*w);

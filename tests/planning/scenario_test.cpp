@@ -32,11 +32,11 @@ TEST(Scenario, BoxesAndSpheresAppearAndVanish) {
   const WorldEvent& box = (*r)[0];
   EXPECT_EQ(box.t, 12'500'000);
   EXPECT_FALSE(box.remove);
-  EXPECT_EQ(box.obstacle.kind, world::Obstacle::Kind::box);
+  EXPECT_EQ(box.obstacle.kind, world::Obstacle::Kind::Box);
   EXPECT_TRUE(box.obstacle.center.isApprox(Eigen::Vector3d(1, 2, 3)));
   EXPECT_TRUE(box.obstacle.size.isApprox(Eigen::Vector3d(0.5, 1, 2)));
   EXPECT_EQ((*r)[1].t, 2'000'000);
-  EXPECT_EQ((*r)[1].obstacle.kind, world::Obstacle::Kind::sphere);
+  EXPECT_EQ((*r)[1].obstacle.kind, world::Obstacle::Kind::Sphere);
   EXPECT_DOUBLE_EQ((*r)[1].obstacle.radius, 0.75);
   EXPECT_FALSE((*r)[1].remove);
   EXPECT_EQ((*r)[2].t, 20'000'000);

@@ -58,8 +58,8 @@ class BindingFiles : public ::testing::Test {
             "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
     world::Map map(0.1);
-    map.setBox(Aabb{Point(-0.5, -0.5, -0.5), Point(6.5, 4.5, 3.5)}, Occupancy::occupied);
-    map.setBox(Aabb{Point(0, 0, 0), Point(6, 4, 3)}, Occupancy::free);
+    map.set_box(Aabb{Point(-0.5, -0.5, -0.5), Point(6.5, 4.5, 3.5)}, Occupancy::Occupied);
+    map.set_box(Aabb{Point(0, 0, 0), Point(6, 4, 3)}, Occupancy::Free);
     map.prune();
     ASSERT_TRUE(map.save(dir_ / "room.bt"));
     mission::Registry registry;

@@ -16,7 +16,7 @@ using world::Point;
 /// vehicle of the given radius.
 world::World room_with_door(double vehicle_radius) {
   return testing::room(vehicle_radius,
-                       world::Vehicle::defaults(world::VehicleKind::multirotor).maxSpeed);
+                       world::Vehicle::defaults(world::VehicleKind::Multirotor).max_speed);
 }
 
 TEST(WorldSpace, PlansThroughTheDoorAndFclAgrees) {
@@ -57,7 +57,7 @@ TEST(WorldSpace, FclOnlyCheckingAsksFclAndStillPlansThroughTheDoor) {
   for (double x = 4.3; x <= 5.7; x += 0.05)
     for (double y = 3.0; y <= 6.0; y += 0.1) {
       const Pose p{{x, y, 1.5}, 0.3};
-      EXPECT_EQ(fcl.pose_free(p), w.checker().checkExact(to_world(p)) == world::Validity::free)
+      EXPECT_EQ(fcl.pose_free(p), w.checker().check_exact(to_world(p)) == world::Validity::Free)
           << x << "," << y;
     }
   // A motion through the wall is refused by both; one along the free side by neither.
@@ -136,7 +136,7 @@ TEST(WorldSpace, AnObstacleAddedLaterBlocksANewSnapshotOnly) {
   const WorldSpace before(w.checker());
   const Pose a{{1, 1, 1.5}, 0}, b{{4, 1, 1.5}, 0};
   ASSERT_TRUE(before.segment_free(a, b));
-  ASSERT_TRUE(w.addObstacle(world::Obstacle::box(Point(2.5, 1, 1.5), {0.6, 1.0, 1.0})));
+  ASSERT_TRUE(w.add_obstacle(world::Obstacle::box(Point(2.5, 1, 1.5), {0.6, 1.0, 1.0})));
   const WorldSpace after(w.checker());
   EXPECT_FALSE(after.segment_free(a, b));
   EXPECT_TRUE(before.segment_free(a, b));

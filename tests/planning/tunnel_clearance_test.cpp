@@ -15,7 +15,7 @@ TEST(TunnelClearance, BeatsRRTConnectOnTheShippedTunnel) {
   auto map = world::Map::load(std::filesystem::path(MANOBRA_SOURCE_DIR) / "maps/tunnel.bt");
   ASSERT_TRUE(map) << map.error().text();
   auto w = world::World::create(std::make_shared<world::Map>(std::move(*map)),
-                                world::Vehicle::defaults(world::VehicleKind::multirotor));
+                                world::Vehicle::defaults(world::VehicleKind::Multirotor));
   ASSERT_TRUE(w) << w.error();
   const WorldSpace space(w->checker());
   PlanRequest r;

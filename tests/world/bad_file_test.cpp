@@ -12,16 +12,16 @@
 namespace manobra::world {
 namespace {
 
-std::string validBinary() {
-  return test::roomMap(0.2).toBytes(MapFormat::binary);
+std::string valid_binary() {
+  return test::room_map(0.2).to_bytes(MapFormat::Binary);
 }
 
-std::size_t dataStart(const std::string& bytes) {
+std::size_t data_start(const std::string& bytes) {
   return bytes.find("data\n") + 5;
 }
 
 std::string error(const std::string& bytes, const std::string& name = "bad.bt") {
-  auto map = Map::fromBytes(bytes, name);
+  auto map = Map::from_bytes(bytes, name);
   if (map) return "";
   EXPECT_EQ(map.error().file, name);
   return map.error().text();
@@ -34,7 +34,7 @@ TEST(BadFile, MissingFile) {
 }
 
 TEST(BadFile, Directory) {
-  auto map = Map::load(test::sourceDir());
+  auto map = Map::load(test::source_dir());
   ASSERT_FALSE(map);
   EXPECT_NE(map.error().message.find("directory"), std::string::npos);
 }
@@ -50,7 +50,7 @@ TEST(BadFile, WrongHeader) {
 }
 
 TEST(BadFile, NotAnOcTree) {
-  std::string bytes = validBinary();
+  std::string bytes = valid_binary();
   bytes.replace(bytes.find("id OcTree"), 9, "id ColorOcTree");
   EXPECT_EQ(error(bytes), "bad.bt: holds a ColorOcTree tree, not an OcTree");
 }
@@ -89,31 +89,32 @@ TEST(BadFile, BadResolutionAndSize) {
 }
 
 TEST(BadFile, Truncated) {
-  const std::string bytes = validBinary();
-  const std::string cut = bytes.substr(0, dataStart(bytes) + (bytes.size() - dataStart(bytes)) / 2);
+  const std::string bytes = valid_binary();
+  const std::string cut =
+      bytes.substr(0, data_start(bytes) + (bytes.size() - data_start(bytes)) / 2);
   EXPECT_NE(error(cut).find("truncated"), std::string::npos) << error(cut);
 }
 
 TEST(BadFile, EveryPrefixIsAnErrorNotACrash) {
-  for (const MapFormat format : {MapFormat::binary, MapFormat::full}) {
-    const std::string bytes = test::roomMap(0.4).toBytes(format);
-    ASSERT_TRUE(Map::fromBytes(bytes, "whole"));
+  for (const MapFormat format : {MapFormat::Binary, MapFormat::Full}) {
+    const std::string bytes = test::room_map(0.4).to_bytes(format);
+    ASSERT_TRUE(Map::from_bytes(bytes, "whole"));
     for (std::size_t n = 0; n < bytes.size(); ++n) {
-      auto map = Map::fromBytes(bytes.substr(0, n), "cut");
+      auto map = Map::from_bytes(bytes.substr(0, n), "cut");
       EXPECT_FALSE(map) << n;
     }
   }
 }
 
 TEST(BadFile, RandomCorruptionNeverCrashes) {
-  const std::string bytes = validBinary();
+  const std::string bytes = valid_binary();
   std::mt19937_64 rng(7);
   int errors = 0;
   for (int i = 0; i < 2000; ++i) {
     std::string b = bytes;
-    const std::size_t start = dataStart(b);
+    const std::size_t start = data_start(b);
     for (int k = 0; k < 3; ++k) b[start + rng() % (b.size() - start)] = static_cast<char>(rng());
-    if (!Map::fromBytes(b, "x")) ++errors;
+    if (!Map::from_bytes(b, "x")) ++errors;
   }
   EXPECT_GT(errors, 0);
 }
@@ -145,7 +146,7 @@ TEST(BadFile, LeafBelowTheDeepestLevel) {
 }
 
 TEST(BadFile, HugeCount) {
-  std::string bytes = validBinary();
+  std::string bytes = valid_binary();
   const std::size_t at = bytes.find("size ");
   bytes.replace(at, bytes.find('\n', at) - at, "size 1000000000000000");
   EXPECT_NE(error(bytes).find("header claims 1000000000000000 nodes but"), std::string::npos)
@@ -153,7 +154,7 @@ TEST(BadFile, HugeCount) {
 }
 
 TEST(BadFile, CountDisagreesWithData) {
-  std::string bytes = validBinary();
+  std::string bytes = valid_binary();
   const std::size_t at = bytes.find("size ");
   const std::size_t end = bytes.find('\n', at);
   const long n = std::stol(bytes.substr(at + 5, end - at - 5));
@@ -166,9 +167,9 @@ TEST(BadFile, CountDisagreesWithData) {
 }
 
 TEST(BadFile, FullFormatNonFiniteValue) {
-  std::string bytes = test::roomMap(0.4).toBytes(MapFormat::full);
+  std::string bytes = test::room_map(0.4).to_bytes(MapFormat::Full);
   const float nan = std::nanf("");
-  std::memcpy(bytes.data() + dataStart(bytes), &nan, sizeof nan);
+  std::memcpy(bytes.data() + data_start(bytes), &nan, sizeof nan);
   EXPECT_NE(error(bytes, "bad.ot").find("non-finite value"), std::string::npos);
 }
 

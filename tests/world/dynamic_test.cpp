@@ -11,51 +11,51 @@ namespace manobra::world {
 namespace {
 
 Vehicle drone() {
-  Vehicle v = Vehicle::defaults(VehicleKind::multirotor);
+  Vehicle v = Vehicle::defaults(VehicleKind::Multirotor);
   v.shape.radius = 0.25;
-  v.safetyMargin = 0.05;
+  v.safety_margin = 0.05;
   return v;
 }
 
-World makeWorld() {
-  auto w = World::create(std::make_shared<Map>(test::roomMap()), drone());
+World make_world() {
+  auto w = World::create(std::make_shared<Map>(test::room_map()), drone());
   EXPECT_TRUE(w) << w.error();
   return std::move(*w);
 }
 
 TEST(Dynamic, BoxBlocksThenFreesAPose) {
-  World world = makeWorld();
+  World world = make_world();
   const Pose p = Pose::at(1.5, 1.0, 1.0);
   const CollisionChecker before = world.checker();
-  ASSERT_EQ(before.check(p), Validity::free);
-  auto id = world.addObstacle(Obstacle::box(Point(1.5, 1.0, 1.0), Eigen::Vector3d(0.4, 0.4, 0.4)));
+  ASSERT_EQ(before.check(p), Validity::Free);
+  auto id = world.add_obstacle(Obstacle::box(Point(1.5, 1.0, 1.0), Eigen::Vector3d(0.4, 0.4, 0.4)));
   ASSERT_TRUE(id) << id.error();
   const CollisionChecker during = world.checker();
-  EXPECT_EQ(during.check(p), Validity::collision);
-  EXPECT_EQ(during.checkExact(p), Validity::collision);
+  EXPECT_EQ(during.check(p), Validity::Collision);
+  EXPECT_EQ(during.check_exact(p), Validity::Collision);
   // 0.06 m above the box's top (z = 1.2): free, decided by FCL in the band.
-  EXPECT_EQ(during.checkExact(Pose::at(1.5, 1.0, 1.56)), Validity::free);
-  EXPECT_EQ(during.check(Pose::at(1.5, 1.0, 1.56)), Validity::free);
-  EXPECT_EQ(during.checkSegment(Pose::at(0.7, 1, 1), Pose::at(2.3, 1, 1)).validity,
-            Validity::collision);
+  EXPECT_EQ(during.check_exact(Pose::at(1.5, 1.0, 1.56)), Validity::Free);
+  EXPECT_EQ(during.check(Pose::at(1.5, 1.0, 1.56)), Validity::Free);
+  EXPECT_EQ(during.check_segment(Pose::at(0.7, 1, 1), Pose::at(2.3, 1, 1)).validity,
+            Validity::Collision);
   EXPECT_EQ(during.distance(Point(1.5, 1, 1)), 0.0);
-  EXPECT_EQ(before.check(p), Validity::free);  // an old snapshot does not change
-  ASSERT_TRUE(world.removeObstacle(*id));
+  EXPECT_EQ(before.check(p), Validity::Free);  // an old snapshot does not change
+  ASSERT_TRUE(world.remove_obstacle(*id));
   const CollisionChecker after = world.checker();
-  EXPECT_EQ(after.check(p), Validity::free);
-  EXPECT_EQ(after.checkSegment(Pose::at(0.7, 1, 1), Pose::at(2.3, 1, 1)).validity, Validity::free);
-  EXPECT_EQ(after.obstacleCount(), 0U);
+  EXPECT_EQ(after.check(p), Validity::Free);
+  EXPECT_EQ(after.check_segment(Pose::at(0.7, 1, 1), Pose::at(2.3, 1, 1)).validity, Validity::Free);
+  EXPECT_EQ(after.obstacle_count(), 0U);
 }
 
 TEST(Dynamic, RemovingRestoresTheFieldExactly) {
-  World world = makeWorld();
+  World world = make_world();
   const CollisionChecker original = world.checker();
-  auto a = world.addObstacle(Obstacle::sphere(Point(4.5, 2.0, 1.4), 0.5));
-  auto b = world.addObstacle(Obstacle::box(Point(1.2, 3.0, 1.0), Eigen::Vector3d(0.8, 0.6, 1.5)));
+  auto a = world.add_obstacle(Obstacle::sphere(Point(4.5, 2.0, 1.4), 0.5));
+  auto b = world.add_obstacle(Obstacle::box(Point(1.2, 3.0, 1.0), Eigen::Vector3d(0.8, 0.6, 1.5)));
   ASSERT_TRUE(a && b);
   const CollisionChecker both = world.checker();
-  ASSERT_TRUE(world.removeObstacle(*a));
-  ASSERT_TRUE(world.removeObstacle(*b));
+  ASSERT_TRUE(world.remove_obstacle(*a));
+  ASSERT_TRUE(world.remove_obstacle(*b));
   const CollisionChecker restored = world.checker();
   int changed = 0;
   for (double x = 0.05; x < 6; x += 0.1)
@@ -66,47 +66,47 @@ TEST(Dynamic, RemovingRestoresTheFieldExactly) {
         EXPECT_LE(both.distance(p), original.distance(p));
         if (both.distance(p) < original.distance(p)) ++changed;
         // Near the sphere the field never overstates the distance to it.
-        const double toSphere = std::max(0.0, (p - Point(4.5, 2.0, 1.4)).norm() - 0.5);
-        EXPECT_LE(both.distance(p), toSphere + 1e-9);
+        const double to_sphere = std::max(0.0, (p - Point(4.5, 2.0, 1.4)).norm() - 0.5);
+        EXPECT_LE(both.distance(p), to_sphere + 1e-9);
       }
   EXPECT_GT(changed, 100);
 }
 
 TEST(Dynamic, Errors) {
-  World world = makeWorld();
-  EXPECT_NE(world.addObstacle(Obstacle::box(Point(10, 1, 1), Eigen::Vector3d::Ones()))
+  World world = make_world();
+  EXPECT_NE(world.add_obstacle(Obstacle::box(Point(10, 1, 1), Eigen::Vector3d::Ones()))
                 .error()
                 .find("leaves the map"),
             std::string::npos);
-  EXPECT_FALSE(world.addObstacle(Obstacle::box(Point(1, 1, 1), Eigen::Vector3d(0, 1, 1))));
-  EXPECT_FALSE(world.addObstacle(Obstacle::sphere(Point(1, 1, 1), -1)));
-  EXPECT_FALSE(world.addObstacle(Obstacle::sphere(Point(std::nan(""), 1, 1), 0.2)));
-  EXPECT_EQ(world.removeObstacle(99).error(), "no obstacle with id 99");
+  EXPECT_FALSE(world.add_obstacle(Obstacle::box(Point(1, 1, 1), Eigen::Vector3d(0, 1, 1))));
+  EXPECT_FALSE(world.add_obstacle(Obstacle::sphere(Point(1, 1, 1), -1)));
+  EXPECT_FALSE(world.add_obstacle(Obstacle::sphere(Point(std::nan(""), 1, 1), 0.2)));
+  EXPECT_EQ(world.remove_obstacle(99).error(), "no obstacle with id 99");
 }
 
 TEST(Dynamic, ReadersOnOtherThreadsSeeConsistentSnapshots) {
-  World world = makeWorld();
+  World world = make_world();
   const Pose p = Pose::at(4.5, 1.0, 1.5);
   std::atomic<bool> stop{false};
-  std::atomic<int> inconsistent{0}, seenBlocked{0};
+  std::atomic<int> inconsistent{0}, seen_blocked{0};
   std::vector<std::thread> readers;
   for (int t = 0; t < 2; ++t)
     readers.emplace_back([&] {
       while (!stop.load()) {
         const CollisionChecker c = world.checker();
-        const bool blocked = c.obstacleCount() > 0;
-        if (blocked) ++seenBlocked;
-        if ((c.check(p) == Validity::collision) != blocked) ++inconsistent;
-        if ((c.checkSegment(Pose::at(4.5, 0.6, 1.5), Pose::at(4.5, 3.4, 1.5)).validity ==
-             Validity::collision) != blocked)
+        const bool blocked = c.obstacle_count() > 0;
+        if (blocked) ++seen_blocked;
+        if ((c.check(p) == Validity::Collision) != blocked) ++inconsistent;
+        if ((c.check_segment(Pose::at(4.5, 0.6, 1.5), Pose::at(4.5, 3.4, 1.5)).validity ==
+             Validity::Collision) != blocked)
           ++inconsistent;
       }
     });
   for (int i = 0; i < 40; ++i) {
-    auto id = world.addObstacle(Obstacle::sphere(p.position, 0.3));
+    auto id = world.add_obstacle(Obstacle::sphere(p.position, 0.3));
     ASSERT_TRUE(id);
     std::this_thread::yield();
-    ASSERT_TRUE(world.removeObstacle(*id));
+    ASSERT_TRUE(world.remove_obstacle(*id));
   }
   stop = true;
   for (auto& r : readers) r.join();

@@ -16,9 +16,9 @@ constexpr int kPoses = 100000;  // per map and shape, split over the two unknown
 std::vector<Vehicle> vehicles() {
   std::vector<Vehicle> out;
   const auto make = [&](const Shape& s) {
-    Vehicle v = Vehicle::defaults(VehicleKind::multirotor);
+    Vehicle v = Vehicle::defaults(VehicleKind::Multirotor);
     v.shape = s;
-    v.safetyMargin = 0.05;
+    v.safety_margin = 0.05;
     out.push_back(v);
   };
   make(Shape::sphere(0.3));
@@ -32,7 +32,7 @@ double uniform(std::mt19937_64& rng) {
   return static_cast<double>(rng() >> 11) * 0x1.0p-53;
 }
 
-Eigen::Quaterniond randomOrientation(std::mt19937_64& rng, bool full) {
+Eigen::Quaterniond random_orientation(std::mt19937_64& rng, bool full) {
   if (!full)
     return Eigen::Quaterniond(Eigen::AngleAxisd(uniform(rng) * 2 * M_PI, Eigen::Vector3d::UnitZ()));
   // Shoemake's uniform rotation.
@@ -42,19 +42,19 @@ Eigen::Quaterniond randomOrientation(std::mt19937_64& rng, bool full) {
 }
 
 struct Tally {
-  int unsafe = 0, field = 0, voxel = 0, band = 0, agreeCollision = 0, safeDisagree = 0;
-  int segments = 0, segmentsFree = 0, segmentMiss = 0, exactMiss = 0;
+  int unsafe = 0, field = 0, voxel = 0, band = 0, agree_collision = 0, safe_disagree = 0;
+  int segments = 0, segments_free = 0, segment_miss = 0, exact_miss = 0;
 };
 
-// FCL at every quarter of bandStep() along the motion: is any of those poses in collision?
-bool denseCollision(const CollisionChecker& c, const Pose& a, const Pose& b) {
+// FCL at every quarter of band_step() along the motion: is any of those poses in collision?
+bool dense_collision(const CollisionChecker& c, const Pose& a, const Pose& b) {
   const double sweep = (b.position - a.position).norm() +
-                       a.orientation.angularDistance(b.orientation) * c.shape().boundingRadius();
-  const int steps = static_cast<int>(std::ceil(sweep / (c.bandStep() / 4))) + 1;
+                       a.orientation.angularDistance(b.orientation) * c.shape().bounding_radius();
+  const int steps = static_cast<int>(std::ceil(sweep / (c.band_step() / 4))) + 1;
   for (int i = 0; i <= steps; ++i) {
     const double t = static_cast<double>(i) / steps;
     const Pose p{a.position + (b.position - a.position) * t, a.orientation.slerp(t, b.orientation)};
-    if (c.checkExact(p) == Validity::collision) return true;
+    if (c.check_exact(p) == Validity::Collision) return true;
   }
   return false;
 }
@@ -63,45 +63,45 @@ void run(const CollisionChecker& c, int poses, std::uint64_t seed, Tally& t) {
   std::mt19937_64 rng(seed);
   const Aabb b = c.bounds();
   const Eigen::Vector3d lo = b.min.array() - 0.5, span = b.size().array() + 1.0;
-  const double reach = c.shape().boundingRadius() + 3.0 * c.resolution();
+  const double reach = c.shape().bounding_radius() + 3.0 * c.resolution();
   for (int i = 0; i < poses; ++i) {
     Pose p;
     const bool hug = i % 2 == 1;
-    p.orientation = randomOrientation(rng, i % 4 >= 2);
+    p.orientation = random_orientation(rng, i % 4 >= 2);
     p.position = lo + span.cwiseProduct(Eigen::Vector3d(uniform(rng), uniform(rng), uniform(rng)));
     if (hug) {
       // Cast a ray from the random point; stand off the surface it meets by up to `reach`.
-      const Eigen::Vector3d d = randomOrientation(rng, true) * Eigen::Vector3d::UnitX();
-      const RayHit hit = c.castRay(p.position, d, 0.0);
+      const Eigen::Vector3d d = random_orientation(rng, true) * Eigen::Vector3d::UnitX();
+      const RayHit hit = c.cast_ray(p.position, d, 0.0);
       if (hit.hit) p.position = hit.point - d * (uniform(rng) * reach);
     }
     CheckCounters n;
     const Validity fast = c.check(p, &n);
-    if (i % 80 == 0 && fast == Validity::free) {
+    if (i % 80 == 0 && fast == Validity::Free) {
       // A short motion from a free pose: the segment check (field slack, stencil and voxel
-      // steps) against FCL sampled four times finer than bandStep().
-      const Eigen::Vector3d d = randomOrientation(rng, true) * Eigen::Vector3d::UnitX();
-      const Pose q{p.position + d * (0.2 + uniform(rng)), randomOrientation(rng, i % 160 == 0)};
+      // steps) against FCL sampled four times finer than band_step().
+      const Eigen::Vector3d d = random_orientation(rng, true) * Eigen::Vector3d::UnitX();
+      const Pose q{p.position + d * (0.2 + uniform(rng)), random_orientation(rng, i % 160 == 0)};
       ++t.segments;
-      const bool hit = denseCollision(c, p, q);
-      if (c.checkSegment(p, q).validity == Validity::free) {
-        ++t.segmentsFree;
-        if (hit) ++t.segmentMiss;
+      const bool hit = dense_collision(c, p, q);
+      if (c.check_segment(p, q).validity == Validity::Free) {
+        ++t.segments_free;
+        if (hit) ++t.segment_miss;
       }
-      if (hit && c.checkSegmentExact(p, q).validity == Validity::free) ++t.exactMiss;
+      if (hit && c.check_segment_exact(p, q).validity == Validity::Free) ++t.exact_miss;
     }
     if (n.exact > 0) {
       ++t.band;
       continue;  // decided by FCL itself
     }
     ++(n.voxel > 0 ? t.voxel : t.field);
-    const Validity truth = c.checkExact(p);
-    if (fast == Validity::free && truth == Validity::collision) {
+    const Validity truth = c.check_exact(p);
+    if (fast == Validity::Free && truth == Validity::Collision) {
       ++t.unsafe;
       ADD_FAILURE() << "fast path says free, FCL says collision at " << p.position.transpose();
     }
-    if (fast == Validity::collision && truth == Validity::collision) ++t.agreeCollision;
-    if (fast == Validity::collision && truth == Validity::free) ++t.safeDisagree;
+    if (fast == Validity::Collision && truth == Validity::Collision) ++t.agree_collision;
+    if (fast == Validity::Collision && truth == Validity::Free) ++t.safe_disagree;
   }
 }
 
@@ -114,18 +114,18 @@ class Exactness : public ::testing::TestWithParam<std::tuple<std::string, int>> 
   }
 };
 
-std::vector<std::string> mapNames() {
+std::vector<std::string> map_names() {
   std::vector<std::string> names;
-  for (const auto& p : test::shippedMaps()) names.push_back("maps/" + p.filename().string());
-  for (const auto& n : test::sharedMapNames()) names.push_back("shared/" + n + ".bt");
+  for (const auto& p : test::shipped_maps()) names.push_back("maps/" + p.filename().string());
+  for (const auto& n : test::shared_map_names()) names.push_back("shared/" + n + ".bt");
   return names;
 }
 
 TEST_P(Exactness, FastPathNeverCallsACollisionFree) {
   const auto& [name, shape] = GetParam();
   const std::filesystem::path path = name.rfind("maps/", 0) == 0
-                                         ? test::sourceDir() / name
-                                         : test::sharedMapsDir() / name.substr(7);
+                                         ? test::source_dir() / name
+                                         : test::shared_maps_dir() / name.substr(7);
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "map not present: " << path;
   auto& entry = worlds()[name];
   if (!entry.first) {
@@ -134,10 +134,10 @@ TEST_P(Exactness, FastPathNeverCallsACollisionFree) {
     auto shared = std::make_shared<Map>(std::move(*map));
     Vehicle big = vehicles()[1];
     WorldOptions options;
-    options.maxDistance = 2.5;
-    big.unknown = UnknownSpace::occupied;
+    options.max_distance = 2.5;
+    big.unknown = UnknownSpace::Occupied;
     auto occupied = World::create(shared, big, options);
-    big.unknown = UnknownSpace::free;
+    big.unknown = UnknownSpace::Free;
     auto free = World::create(shared, big, options);
     ASSERT_TRUE(occupied && free);
     entry = {std::make_shared<World>(std::move(*occupied)),
@@ -145,36 +145,36 @@ TEST_P(Exactness, FastPathNeverCallsACollisionFree) {
   }
   const Vehicle v = vehicles()[static_cast<std::size_t>(shape)];
   Tally t;
-  run(entry.first->checker().forVehicle(v), kPoses / 2, 1000 + static_cast<std::uint64_t>(shape),
+  run(entry.first->checker().for_vehicle(v), kPoses / 2, 1000 + static_cast<std::uint64_t>(shape),
       t);
-  run(entry.second->checker().forVehicle(v), kPoses / 2, 2000 + static_cast<std::uint64_t>(shape),
+  run(entry.second->checker().for_vehicle(v), kPoses / 2, 2000 + static_cast<std::uint64_t>(shape),
       t);
   EXPECT_EQ(t.unsafe, 0);
   EXPECT_EQ(t.field + t.voxel + t.band, kPoses);
   // The property is only meaningful if every path and both answers occur often.
   EXPECT_GT(t.field, kPoses / 4) << "field answers";
   EXPECT_GT(t.voxel, kPoses / 200) << "surface-voxel answers";
-  EXPECT_GT(t.agreeCollision, kPoses / 100) << "fast collisions";
+  EXPECT_GT(t.agree_collision, kPoses / 100) << "fast collisions";
   if (shape != 0) {
     EXPECT_GT(t.band, kPoses / 200) << "FCL answers";
   }
-  // Segments: both checkers decide the band at discrete poses (at least every bandStep()), so
+  // Segments: both checkers decide the band at discrete poses (at least every band_step()), so
   // a collision shorter than that along the motion can slip between them; the fast one must
   // not miss more of those than the FCL-only one (by more than one motion), and most motions
   // must be free for the comparison to mean something.
   EXPECT_GT(t.segments, 250);
-  EXPECT_GT(t.segmentsFree, t.segments / 2);
-  EXPECT_LE(t.segmentMiss, t.exactMiss + 1) << "of " << t.segmentsFree << " free motions";
-  RecordProperty("segment_misses", t.segmentMiss);
-  RecordProperty("segment_misses_fcl_only", t.exactMiss);
+  EXPECT_GT(t.segments_free, t.segments / 2);
+  EXPECT_LE(t.segment_miss, t.exact_miss + 1) << "of " << t.segments_free << " free motions";
+  RecordProperty("segment_misses", t.segment_miss);
+  RecordProperty("segment_misses_fcl_only", t.exact_miss);
   RecordProperty("field", t.field);
   RecordProperty("voxel", t.voxel);
   RecordProperty("band", t.band);
-  RecordProperty("fast_collision_but_fcl_free", t.safeDisagree);
+  RecordProperty("fast_collision_but_fcl_free", t.safe_disagree);
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    Maps, Exactness, ::testing::Combine(::testing::ValuesIn(mapNames()), ::testing::Range(0, 4)),
+    Maps, Exactness, ::testing::Combine(::testing::ValuesIn(map_names()), ::testing::Range(0, 4)),
     [](const auto& info) {
       std::string n = std::get<0>(info.param) + "_" + std::to_string(std::get<1>(info.param));
       for (char& ch : n)

@@ -7,23 +7,23 @@
 namespace manobra::world {
 namespace {
 
-void expectSane(const Map& map, const std::string& name) {
+void expect_sane(const Map& map, const std::string& name) {
   const MapStats s = map.stats();
   EXPECT_GT(s.resolution, 0.0) << name;
   EXPECT_FALSE(s.bounds.empty()) << name;
-  EXPECT_GT(s.occupiedLeaves, 0U) << name;
-  EXPECT_GT(s.nodes, s.occupiedLeaves) << name;
-  EXPECT_GT(s.memoryBytes, 0U) << name;
-  EXPECT_LE(s.unknownVoxels, s.totalVoxels) << name;
+  EXPECT_GT(s.occupied_leaves, 0U) << name;
+  EXPECT_GT(s.nodes, s.occupied_leaves) << name;
+  EXPECT_GT(s.memory_bytes, 0U) << name;
+  EXPECT_LE(s.unknown_voxels, s.total_voxels) << name;
 }
 
 TEST(Map, LoadsEveryShippedMap) {
-  const auto maps = test::shippedMaps();
+  const auto maps = test::shipped_maps();
   ASSERT_GE(maps.size(), 5U);
   for (const auto& path : maps) {
     auto map = Map::load(path);
     ASSERT_TRUE(map) << map.error().text();
-    expectSane(*map, path.string());
+    expect_sane(*map, path.string());
     EXPECT_LT(std::filesystem::file_size(path), 5U * 1024 * 1024) << path;
   }
 }
@@ -31,22 +31,22 @@ TEST(Map, LoadsEveryShippedMap) {
 class SharedMap : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(SharedMap, Loads) {
-  const auto path = test::sharedMapsDir() / (GetParam() + ".bt");
+  const auto path = test::shared_maps_dir() / (GetParam() + ".bt");
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared map not present: " << path;
   auto map = Map::load(path);
   ASSERT_TRUE(map) << map.error().text();
-  expectSane(*map, GetParam());
+  expect_sane(*map, GetParam());
   // Reading back what we write gives the same tree.
-  const std::string bytes = map->toBytes(MapFormat::binary);
-  auto again = Map::fromBytes(bytes, "again");
+  const std::string bytes = map->to_bytes(MapFormat::Binary);
+  auto again = Map::from_bytes(bytes, "again");
   ASSERT_TRUE(again) << again.error().text();
-  EXPECT_EQ(again->toBytes(MapFormat::binary), bytes);
+  EXPECT_EQ(again->to_bytes(MapFormat::Binary), bytes);
 }
 
-INSTANTIATE_TEST_SUITE_P(Real, SharedMap, ::testing::ValuesIn(test::sharedMapNames()));
+INSTANTIATE_TEST_SUITE_P(Real, SharedMap, ::testing::ValuesIn(test::shared_map_names()));
 
 TEST(Map, Geb079MatchesItsSource) {
-  const auto path = test::sharedMapsDir() / "geb079.bt";
+  const auto path = test::shared_maps_dir() / "geb079.bt";
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared map not present: " << path;
   auto map = Map::load(path);
   ASSERT_TRUE(map);
@@ -57,53 +57,53 @@ TEST(Map, Geb079MatchesItsSource) {
 }
 
 TEST(Map, RoundTripsBothFormats) {
-  const Map room = test::roomMap();
+  const Map room = test::room_map();
   const auto dir = std::filesystem::temp_directory_path();
   for (const char* ext : {".bt", ".ot"}) {
     const auto path = dir / (std::string("manobra_room") + ext);
     ASSERT_TRUE(room.save(path));
     auto back = Map::load(path);
     ASSERT_TRUE(back) << back.error().text();
-    EXPECT_EQ(back->toBytes(MapFormat::binary), room.toBytes(MapFormat::binary)) << ext;
+    EXPECT_EQ(back->to_bytes(MapFormat::Binary), room.to_bytes(MapFormat::Binary)) << ext;
     std::filesystem::remove(path);
   }
   EXPECT_FALSE(room.save("/nonexistent/dir/x.bt"));
 }
 
 TEST(Map, StatsAndOccupancy) {
-  const Map room = test::roomMap();
+  const Map room = test::room_map();
   const MapStats s = room.stats();
   EXPECT_NEAR(s.bounds.min.x(), 0.0, 1e-9);
   EXPECT_NEAR(s.bounds.max.x(), 6.0, 1e-9);
   EXPECT_NEAR(s.bounds.max.z(), 3.0, 1e-9);
-  EXPECT_EQ(s.unknownVoxels, 0U);
-  EXPECT_EQ(s.totalVoxels, 60U * 40U * 30U);
-  EXPECT_EQ(room.occupancy(Point(1, 1, 1)), Occupancy::free);
-  EXPECT_EQ(room.occupancy(Point(3, 2, 1)), Occupancy::occupied);
-  EXPECT_EQ(room.occupancy(Point(0.05, 1, 1)), Occupancy::occupied);
-  EXPECT_EQ(room.occupancy(Point(-1, 1, 1)), Occupancy::unknown);
+  EXPECT_EQ(s.unknown_voxels, 0U);
+  EXPECT_EQ(s.total_voxels, 60U * 40U * 30U);
+  EXPECT_EQ(room.occupancy(Point(1, 1, 1)), Occupancy::Free);
+  EXPECT_EQ(room.occupancy(Point(3, 2, 1)), Occupancy::Occupied);
+  EXPECT_EQ(room.occupancy(Point(0.05, 1, 1)), Occupancy::Occupied);
+  EXPECT_EQ(room.occupancy(Point(-1, 1, 1)), Occupancy::Unknown);
 }
 
 TEST(Map, CastRayStopsAtThePillarAndHonoursUnknown) {
-  const Map room = test::roomMap();
+  const Map room = test::room_map();
   const RayHit hit =
-      room.castRay(Point(1, 2, 1), Eigen::Vector3d::UnitX(), 10.0, UnknownSpace::occupied);
+      room.cast_ray(Point(1, 2, 1), Eigen::Vector3d::UnitX(), 10.0, UnknownSpace::Occupied);
   ASSERT_TRUE(hit.hit);
   // OctoMap keeps voxel coordinates in float: exact to about 1e-7 m here, whatever the compiler.
   constexpr double kFloat = 1e-6;
   EXPECT_NEAR(hit.point.x(), 2.85, kFloat);
   EXPECT_NEAR(hit.distance, 1.85, kFloat);
   Map open(0.1);
-  open.setBox(Aabb{Point(0, 0, 0), Point(2, 1, 1)}, Occupancy::free);
+  open.set_box(Aabb{Point(0, 0, 0), Point(2, 1, 1)}, Occupancy::Free);
   open.prune();
-  const RayHit intoUnknown =
-      open.castRay(Point(0.5, 0.5, 0.5), Eigen::Vector3d::UnitX(), 5.0, UnknownSpace::occupied);
-  EXPECT_TRUE(intoUnknown.hit);
-  EXPECT_NEAR(intoUnknown.point.x(), 2.05, kFloat);
+  const RayHit into_unknown =
+      open.cast_ray(Point(0.5, 0.5, 0.5), Eigen::Vector3d::UnitX(), 5.0, UnknownSpace::Occupied);
+  EXPECT_TRUE(into_unknown.hit);
+  EXPECT_NEAR(into_unknown.point.x(), 2.05, kFloat);
   EXPECT_FALSE(
-      open.castRay(Point(0.5, 0.5, 0.5), Eigen::Vector3d::UnitX(), 5.0, UnknownSpace::free).hit);
+      open.cast_ray(Point(0.5, 0.5, 0.5), Eigen::Vector3d::UnitX(), 5.0, UnknownSpace::Free).hit);
   EXPECT_FALSE(
-      open.castRay(Point(0.5, 0.5, 0.5), Eigen::Vector3d::Zero(), 5.0, UnknownSpace::free).hit);
+      open.cast_ray(Point(0.5, 0.5, 0.5), Eigen::Vector3d::Zero(), 5.0, UnknownSpace::Free).hit);
 }
 
 }  // namespace

@@ -4,30 +4,30 @@
 
 namespace manobra::world::test {
 
-std::filesystem::path sourceDir() {
+std::filesystem::path source_dir() {
   return MANOBRA_SOURCE_DIR;
 }
-std::filesystem::path sharedMapsDir() {
-  return sourceDir() / ".." / "shared" / "maps";
+std::filesystem::path shared_maps_dir() {
+  return source_dir() / ".." / "shared" / "maps";
 }
 
-std::vector<std::filesystem::path> shippedMaps() {
+std::vector<std::filesystem::path> shipped_maps() {
   std::vector<std::filesystem::path> out;
-  for (const auto& e : std::filesystem::directory_iterator(sourceDir() / "maps"))
+  for (const auto& e : std::filesystem::directory_iterator(source_dir() / "maps"))
     if (e.path().extension() == ".bt") out.push_back(e.path());
   std::sort(out.begin(), out.end());
   return out;
 }
 
-std::vector<std::string> sharedMapNames() {
+std::vector<std::string> shared_map_names() {
   return {"geb079", "mbzirc_challenge3", "manufacturing", "maze", "pipes"};
 }
 
-Map roomMap(double resolution) {
+Map room_map(double resolution) {
   Map map(resolution);
-  map.setBox(Aabb{Point(0, 0, 0), Point(6, 4, 3)}, Occupancy::occupied);
-  map.setBox(Aabb{Point(0.2, 0.2, 0.2), Point(5.8, 3.8, 2.8)}, Occupancy::free);
-  map.setBox(Aabb{Point(2.8, 1.8, 0.2), Point(3.2, 2.2, 2.8)}, Occupancy::occupied);  // pillar
+  map.set_box(Aabb{Point(0, 0, 0), Point(6, 4, 3)}, Occupancy::Occupied);
+  map.set_box(Aabb{Point(0.2, 0.2, 0.2), Point(5.8, 3.8, 2.8)}, Occupancy::Free);
+  map.set_box(Aabb{Point(2.8, 1.8, 0.2), Point(3.2, 2.2, 2.8)}, Occupancy::Occupied);  // pillar
   map.prune();
   return map;
 }

@@ -9,13 +9,13 @@
 
 namespace manobra::world::test {
 
-std::filesystem::path sourceDir();
-std::filesystem::path sharedMapsDir();
+std::filesystem::path source_dir();
+std::filesystem::path shared_maps_dir();
 /// maps/*.bt shipped with the repository, sorted.
-std::vector<std::filesystem::path> shippedMaps();
+std::vector<std::filesystem::path> shipped_maps();
 /// The real maps listed in ../shared/maps/SOURCES.md.
-std::vector<std::string> sharedMapNames();
+std::vector<std::string> shared_map_names();
 /// A small map built in code: a 6 x 4 x 3 m room with a pillar, free inside, walls occupied.
-Map roomMap(double resolution = 0.1);
+Map room_map(double resolution = 0.1);
 
 }  // namespace manobra::world::test

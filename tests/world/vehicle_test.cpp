@@ -9,31 +9,31 @@ namespace {
 
 TEST(Vehicle, DefaultsPerKind) {
   for (VehicleKind k :
-       {VehicleKind::multirotor, VehicleKind::auv, VehicleKind::fixed_wing, VehicleKind::ground}) {
+       {VehicleKind::Multirotor, VehicleKind::Auv, VehicleKind::FixedWing, VehicleKind::Ground}) {
     const Vehicle v = Vehicle::defaults(k);
     EXPECT_EQ(v.kind, k);
-    EXPECT_GT(v.maxSpeed, 0.0);
-    EXPECT_GT(v.collisionShape().boundingRadius(), v.shape.boundingRadius());
-    EXPECT_EQ(v.unknown, UnknownSpace::occupied);
-    EXPECT_EQ(parseVehicleKind(toString(k)), k);
+    EXPECT_GT(v.max_speed, 0.0);
+    EXPECT_GT(v.collision_shape().bounding_radius(), v.shape.bounding_radius());
+    EXPECT_EQ(v.unknown, UnknownSpace::Occupied);
+    EXPECT_EQ(parse_vehicle_kind(to_string(k)), k);
   }
-  EXPECT_EQ(Vehicle::defaults(VehicleKind::auv).shape.type, ShapeType::capsule);
-  EXPECT_GT(Vehicle::defaults(VehicleKind::fixed_wing).minTurnRadius, 0.0);
+  EXPECT_EQ(Vehicle::defaults(VehicleKind::Auv).shape.type, ShapeType::Capsule);
+  EXPECT_GT(Vehicle::defaults(VehicleKind::FixedWing).min_turn_radius, 0.0);
 }
 
 TEST(Vehicle, BoundingRadiusAndInflation) {
   Shape box = Shape::box(Eigen::Vector3d(2, 2, 1));
-  EXPECT_DOUBLE_EQ(box.boundingRadius(), 1.5);
-  EXPECT_DOUBLE_EQ(box.inflated(0.5).boundingRadius(), std::sqrt(9 + 9 + 4) / 2);
+  EXPECT_DOUBLE_EQ(box.bounding_radius(), 1.5);
+  EXPECT_DOUBLE_EQ(box.inflated(0.5).bounding_radius(), std::sqrt(9 + 9 + 4) / 2);
   Shape capsule = Shape::capsule(0.5, 2.0, false);
-  EXPECT_DOUBLE_EQ(capsule.boundingRadius(), 1.5);
-  EXPECT_DOUBLE_EQ(capsule.inflated(0.1).boundingRadius(), 1.6);
+  EXPECT_DOUBLE_EQ(capsule.bounding_radius(), 1.5);
+  EXPECT_DOUBLE_EQ(capsule.inflated(0.1).bounding_radius(), 1.6);
   Shape cylinder = Shape::cylinder(0.3, 0.8, true);
-  EXPECT_DOUBLE_EQ(cylinder.boundingRadius(), 0.5);
+  EXPECT_DOUBLE_EQ(cylinder.bounding_radius(), 0.5);
 }
 
 TEST(Vehicle, ParsesAFile) {
-  auto v = parseVehicle(R"(name: inspector
+  auto v = parse_vehicle(R"(name: inspector
 kind: auv
 shape: {type: cylinder, radius: 0.3, length: 1.5}
 max_speed: 2.5
@@ -43,30 +43,30 @@ min_turn_radius: 4
 safety_margin: 0.25
 unknown: free
 )",
-                        "inspector.yaml");
+                         "inspector.yaml");
   ASSERT_TRUE(v) << v.error().text();
   EXPECT_EQ(v->name, "inspector");
-  EXPECT_EQ(v->kind, VehicleKind::auv);
-  EXPECT_EQ(v->shape.type, ShapeType::cylinder);
+  EXPECT_EQ(v->kind, VehicleKind::Auv);
+  EXPECT_EQ(v->shape.type, ShapeType::Cylinder);
   EXPECT_DOUBLE_EQ(v->shape.radius, 0.3);
   EXPECT_DOUBLE_EQ(v->shape.length, 1.5);
-  EXPECT_DOUBLE_EQ(v->maxSpeed, 2.5);
-  EXPECT_DOUBLE_EQ(v->minTurnRadius, 4);
-  EXPECT_DOUBLE_EQ(v->safetyMargin, 0.25);
-  EXPECT_EQ(v->unknown, UnknownSpace::free);
+  EXPECT_DOUBLE_EQ(v->max_speed, 2.5);
+  EXPECT_DOUBLE_EQ(v->min_turn_radius, 4);
+  EXPECT_DOUBLE_EQ(v->safety_margin, 0.25);
+  EXPECT_EQ(v->unknown, UnknownSpace::Free);
 }
 
 TEST(Vehicle, KeysNotGivenKeepTheKindsDefaults) {
-  auto v = parseVehicle("kind: ground\nmax_speed: 0.8\n", "g.yaml");
+  auto v = parse_vehicle("kind: ground\nmax_speed: 0.8\n", "g.yaml");
   ASSERT_TRUE(v);
-  const Vehicle d = Vehicle::defaults(VehicleKind::ground);
+  const Vehicle d = Vehicle::defaults(VehicleKind::Ground);
   EXPECT_EQ(v->shape.type, d.shape.type);
-  EXPECT_DOUBLE_EQ(v->maxSpeed, 0.8);
-  EXPECT_DOUBLE_EQ(v->safetyMargin, d.safetyMargin);
+  EXPECT_DOUBLE_EQ(v->max_speed, 0.8);
+  EXPECT_DOUBLE_EQ(v->safety_margin, d.safety_margin);
 }
 
 TEST(Vehicle, BoxNeedsThreeSizes) {
-  auto v = parseVehicle("shape:\n  type: box\n  size: [1, 2, 0.5]\n", "b.yaml");
+  auto v = parse_vehicle("shape:\n  type: box\n  size: [1, 2, 0.5]\n", "b.yaml");
   ASSERT_TRUE(v) << v.error().text();
   EXPECT_EQ(v->shape.size, Eigen::Vector3d(1, 2, 0.5));
 }
@@ -98,7 +98,7 @@ TEST(Vehicle, ErrorsNameFileLineAndColumn) {
       {"", "v.yaml:1:1: empty vehicle file"},
   };
   for (const auto& c : cases) {
-    auto v = parseVehicle(c.text, "v.yaml");
+    auto v = parse_vehicle(c.text, "v.yaml");
     ASSERT_FALSE(v) << c.text;
     EXPECT_NE(v.error().text().find(c.error), std::string::npos)
         << c.text << " -> " << v.error().text();
@@ -108,8 +108,8 @@ TEST(Vehicle, ErrorsNameFileLineAndColumn) {
 TEST(Vehicle, LoadsShippedVehicles) {
   int n = 0;
   for (const auto& e :
-       std::filesystem::directory_iterator(test::sourceDir() / "maps" / "vehicles")) {
-    auto v = loadVehicle(e.path());
+       std::filesystem::directory_iterator(test::source_dir() / "maps" / "vehicles")) {
+    auto v = load_vehicle(e.path());
     EXPECT_TRUE(v) << (v ? "" : v.error().text());
     ++n;
   }
@@ -117,7 +117,7 @@ TEST(Vehicle, LoadsShippedVehicles) {
 }
 
 TEST(Vehicle, MissingFile) {
-  auto v = loadVehicle("/nonexistent/v.yaml");
+  auto v = load_vehicle("/nonexistent/v.yaml");
   ASSERT_FALSE(v);
   EXPECT_EQ(v.error().text(), "/nonexistent/v.yaml: cannot open the vehicle file");
 }

@@ -22,40 +22,40 @@ struct FclShape {
   Eigen::Quaterniond local = Eigen::Quaterniond::Identity();  // shape axis in the body frame
 };
 
-FclShape makeShape(const Shape& s) {
+FclShape make_shape(const Shape& s) {
   FclShape f;
   switch (s.type) {
-    case ShapeType::sphere:
+    case ShapeType::Sphere:
       f.geometry = std::make_shared<fcl::Sphered>(s.radius);
       break;
-    case ShapeType::box:
+    case ShapeType::Box:
       f.geometry = std::make_shared<fcl::Boxd>(s.size.x(), s.size.y(), s.size.z());
       break;
-    case ShapeType::cylinder:
+    case ShapeType::Cylinder:
       f.geometry = std::make_shared<fcl::Cylinderd>(s.radius, s.length);
       break;
-    case ShapeType::capsule:
+    case ShapeType::Capsule:
       f.geometry = std::make_shared<fcl::Capsuled>(s.radius, s.length);
       break;
   }
-  if ((s.type == ShapeType::cylinder || s.type == ShapeType::capsule) && !s.vertical)
+  if ((s.type == ShapeType::Cylinder || s.type == ShapeType::Capsule) && !s.vertical)
     f.local = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2.0, Eigen::Vector3d::UnitY()));
   return f;
 }
 
 // Exact axis-aligned bounds of the shape at `pose` (always inside its bounding ball).
-Aabb shapeAabb(const Shape& s, const Eigen::Matrix3d& rot, const Point& c) {
+Aabb shape_aabb(const Shape& s, const Eigen::Matrix3d& rot, const Point& c) {
   Eigen::Vector3d e;
-  if (s.type == ShapeType::sphere) {
+  if (s.type == ShapeType::Sphere) {
     e.setConstant(s.radius);
-  } else if (s.type == ShapeType::box) {
+  } else if (s.type == ShapeType::Box) {
     e = rot.cwiseAbs() * (s.size / 2.0);
   } else {
     const Eigen::Vector3d u = rot.col(2);
     const double h = s.length / 2.0;
     for (int i = 0; i < 3; ++i) {
       const double across =
-          s.type == ShapeType::capsule ? 1.0 : std::sqrt(std::max(0.0, 1.0 - u[i] * u[i]));
+          s.type == ShapeType::Capsule ? 1.0 : std::sqrt(std::max(0.0, 1.0 - u[i] * u[i]));
       e[i] = std::abs(u[i]) * h + s.radius * across;
     }
   }
@@ -70,7 +70,7 @@ constexpr double kHalfDiagonalUnits = 1.7320508075688772 / 2.0 * kUnitsPerCell;
 // How far beyond the bounding sphere (cells) a segment's band test looks, to advance further.
 constexpr double kSegmentReach = 2.0;
 
-enum class Band { free, collision, undecided };
+enum class Band { Free, Collision, Undecided };
 
 // Bounds of the distance (cells) from the position f (cells from the grid's origin) to the
 // nearest occupied voxel box, from the field at the eight cell centres around it: the distance
@@ -80,8 +80,8 @@ enum class Band { free, collision, undecided };
 struct Bounds {
   double lower = 0.0, upper = INFINITY;
 };
-Bounds stencilBounds(const detail::Grid& g, const detail::Field& field, int clampUnits, double fx,
-                     double fy, double fz) {
+Bounds stencil_bounds(const detail::Grid& g, const detail::Field& field, int clamp_units, double fx,
+                      double fy, double fz) {
   Bounds b;
   const int x0 = static_cast<int>(std::floor(fx - 0.5));
   const int y0 = static_cast<int>(std::floor(fy - 0.5));
@@ -93,44 +93,44 @@ Bounds stencilBounds(const detail::Grid& g, const detail::Field& field, int clam
     const double dx = fx - x - 0.5, dy = fy - y - 0.5, dz = fz - z - 0.5;
     const double off = std::sqrt(dx * dx + dy * dy + dz * dz);
     b.lower = std::max(b.lower, static_cast<double>(v) / kUnitsPerCell - off);
-    if (v < clampUnits)
+    if (v < clamp_units)
       b.upper = std::min(b.upper, static_cast<double>(v + 1) / kUnitsPerCell + off);
   }
   return b;
 }
 
 // Distance from `p` to a dynamic obstacle (0 inside it), in metres.
-double obstacleDistance(const Obstacle& o, const Point& p) {
-  if (o.kind == Obstacle::Kind::sphere) return std::max(0.0, (p - o.center).norm() - o.radius);
+double obstacle_distance(const Obstacle& o, const Point& p) {
+  if (o.kind == Obstacle::Kind::Sphere) return std::max(0.0, (p - o.center).norm() - o.radius);
   return ((p - o.center).cwiseAbs() - o.size / 2.0).cwiseMax(0.0).norm();
 }
 
 // The own band test: the exact distance from the position to the nearest occupied point (the
 // map's surface voxels, which carry the unknown-space policy, and the dynamic obstacles as the
 // boxes and spheres they are), against the shape's bounding sphere (nothing that close: free at
-// any orientation) and inscribed sphere (something inside it: collision). `clearCells`
+// any orientation) and inscribed sphere (something inside it: collision). `clear_cells`
 // receives a lower bound of that distance minus the bounding radius, in cells, when the answer
-// is free (at most `extraCells`).
-Band surfaceTest(const CollisionChecker::Snapshot& s, const Point& p, double outerCells,
-                 double innerCells, double extraCells, double& clearCells) {
+// is free (at most `extra_cells`).
+Band surface_test(const CollisionChecker::Snapshot& s, const Point& p, double outer_cells,
+                  double inner_cells, double extra_cells, double& clear_cells) {
   const detail::Grid& g = s.base->grid;
   const Eigen::Vector3d f = (p - g.origin) * g.inv;
-  const double outer = outerCells + kTie, inner = innerCells - kTie;
-  const double reach = outer + extraCells;
+  const double outer = outer_cells + kTie, inner = inner_cells - kTie;
+  const double reach = outer + extra_cells;
   const double stop = inner > 0.0 ? inner * inner : 0.0;
-  double best = detail::nearestSurfaceSq(g, s.base->surface.data(), f, reach, stop);
-  if (best < 0.0) return Band::undecided;
+  double best = detail::nearest_surface_sq(g, s.base->surface.data(), f, reach, stop);
+  if (best < 0.0) return Band::Undecided;
   for (const auto& e : s.obstacles) {
     if (best < stop) break;
-    const double d = obstacleDistance(e.obstacle, p) * g.inv;
+    const double d = obstacle_distance(e.obstacle, p) * g.inv;
     best = std::min(best, d * d);
   }
-  if (best < stop) return Band::collision;
+  if (best < stop) return Band::Collision;
   if (best > outer * outer) {
-    clearCells = std::sqrt(std::min(best, reach * reach)) - outer;
-    return Band::free;
+    clear_cells = std::sqrt(std::min(best, reach * reach)) - outer;
+    return Band::Free;
   }
-  return Band::undecided;
+  return Band::Undecided;
 }
 
 Pose interpolate(const Pose& a, const Pose& b, double t) {
@@ -140,22 +140,22 @@ Pose interpolate(const Pose& a, const Pose& b, double t) {
 }  // namespace
 
 CollisionChecker::CollisionChecker(std::shared_ptr<const Snapshot> snapshot, const Vehicle& vehicle)
-    : snap_(std::move(snapshot)), vehicle_(vehicle), shape_(vehicle.collisionShape()) {
+    : snap_(std::move(snapshot)), vehicle_(vehicle), shape_(vehicle.collision_shape()) {
   const detail::Base& base = *snap_->base;
-  radius_ = shape_.boundingRadius();
+  radius_ = shape_.bounding_radius();
   // Thresholds in field units (1/8 cell) for a position at its cell's centre; a position e
   // cells from the centre shifts both by 8 e (see check()).
   // Free: the nearest occupied voxel's box is at least v / 8 - e cells away (the field holds
   // the distance from the cell's centre to it, rounded down; distance is 1-Lipschitz).
-  freeAt_ = radius_ * base.grid.inv * kUnitsPerCell + 1e-6;
+  free_at_ = radius_ * base.grid.inv * kUnitsPerCell + 1e-6;
   // Collision: an occupied voxel's box comes within (v + 1) / 8 + e cells, inside the shape's
   // inscribed ball, so the shape contains a point of that voxel.
-  hitAt_ = shape_.inscribedRadius() * base.grid.inv * kUnitsPerCell - 1.0 - 1e-6;
-  bandStep_ = base.grid.res / 4.0;
-  fclShape_ = std::make_shared<FclShape>(makeShape(shape_));
+  hit_at_ = shape_.inscribed_radius() * base.grid.inv * kUnitsPerCell - 1.0 - 1e-6;
+  band_step_ = base.grid.res / 4.0;
+  fcl_shape_ = std::make_shared<FclShape>(make_shape(shape_));
 }
 
-UnknownSpace CollisionChecker::unknownSpace() const {
+UnknownSpace CollisionChecker::unknown_space() const {
   return snap_->base->policy;
 }
 Aabb CollisionChecker::bounds() const {
@@ -164,14 +164,14 @@ Aabb CollisionChecker::bounds() const {
 double CollisionChecker::resolution() const {
   return snap_->base->grid.res;
 }
-FieldStats CollisionChecker::fieldStats() const {
+FieldStats CollisionChecker::field_stats() const {
   return snap_->base->stats;
 }
-std::size_t CollisionChecker::obstacleCount() const {
+std::size_t CollisionChecker::obstacle_count() const {
   return snap_->obstacles.size();
 }
 
-bool CollisionChecker::fastLookup(const Point& p, int& value, double& offset) const {
+bool CollisionChecker::fast_lookup(const Point& p, int& value, double& offset) const {
   const detail::Grid& g = snap_->base->grid;
   const double fx = (p.x() - g.origin.x()) * g.inv;
   const double fy = (p.y() - g.origin.y()) * g.inv;
@@ -185,18 +185,18 @@ bool CollisionChecker::fastLookup(const Point& p, int& value, double& offset) co
   return true;
 }
 
-bool CollisionChecker::fastLookup(const Point& p, int& value) const {
+bool CollisionChecker::fast_lookup(const Point& p, int& value) const {
   double offset = 0.0;
-  return fastLookup(p, value, offset);
+  return fast_lookup(p, value, offset);
 }
 
-Validity CollisionChecker::exactAt(const Pose& pose) const {
-  const auto& s = *static_cast<const FclShape*>(fclShape_.get());
+Validity CollisionChecker::exact_at(const Pose& pose) const {
+  const auto& s = *static_cast<const FclShape*>(fcl_shape_.get());
   const detail::Base& base = *snap_->base;
   const Eigen::Matrix3d rot = (pose.orientation * s.local).normalized().toRotationMatrix();
-  if (base.policy == UnknownSpace::occupied &&
-      !base.grid.inner.contains(shapeAabb(shape_, rot, pose.position)))
-    return Validity::collision;  // unknown space beyond the map's bounds
+  if (base.policy == UnknownSpace::Occupied &&
+      !base.grid.inner.contains(shape_aabb(shape_, rot, pose.position)))
+    return Validity::Collision;  // unknown space beyond the map's bounds
   fcl::Transform3d tf = fcl::Transform3d::Identity();
   tf.linear() = rot;
   tf.translation() = pose.position;
@@ -204,14 +204,14 @@ Validity CollisionChecker::exactAt(const Pose& pose) const {
   object.computeAABB();
   fcl::CollisionRequestd request;
   fcl::CollisionResultd result;
-  fcl::collide(&object, base.treeObject.get(), request, result);
-  if (result.isCollision()) return Validity::collision;
+  fcl::collide(&object, base.tree_object.get(), request, result);
+  if (result.isCollision()) return Validity::Collision;
   for (const auto& e : snap_->obstacles) {
     result.clear();
     fcl::collide(&object, e.object.get(), request, result);
-    if (result.isCollision()) return Validity::collision;
+    if (result.isCollision()) return Validity::Collision;
   }
-  return Validity::free;
+  return Validity::Free;
 }
 
 Validity CollisionChecker::check(const Pose& pose, CheckCounters* c) const {
@@ -223,113 +223,114 @@ Validity CollisionChecker::check(const Pose& pose, CheckCounters* c) const {
   const double fy = (p.y() - g.origin.y()) * g.inv;
   const double fz = (p.z() - g.origin.z()) * g.inv;
   if (!(fx >= 0.0 && fy >= 0.0 && fz >= 0.0 && fx < g.n.x() && fy < g.n.y() && fz < g.n.z())) {
-    if (snap_->base->policy == UnknownSpace::occupied || !p.allFinite()) {
-      if (c != nullptr) ++c->fastCollision;
-      return Validity::collision;
+    if (snap_->base->policy == UnknownSpace::Occupied || !p.allFinite()) {
+      if (c != nullptr) ++c->fast_collision;
+      return Validity::Collision;
     }
     if (c != nullptr) ++c->exact;
-    return exactAt(pose);
+    return exact_at(pose);
   }
   const int x = static_cast<int>(fx), y = static_cast<int>(fy), z = static_cast<int>(fz);
   const auto bi = static_cast<std::size_t>(
-      g.blockIndex(x >> detail::kBlockBits, y >> detail::kBlockBits, z >> detail::kBlockBits));
+      g.block_index(x >> detail::kBlockBits, y >> detail::kBlockBits, z >> detail::kBlockBits));
   // Every cell of the block's quarter is far enough, wherever the position lies in its cell: no
   // need to touch the block's own bytes (the minima, 8 bytes a block, stay in cache).
-  if (field.low[detail::Field::lowIndex(bi, x, y, z)] > freeAt_ + kHalfDiagonalUnits) {
-    if (c != nullptr) ++c->fastFree;
-    return Validity::free;
+  if (field.low[detail::Field::low_index(bi, x, y, z)] > free_at_ + kHalfDiagonalUnits) {
+    if (c != nullptr) ++c->fast_free;
+    return Validity::Free;
   }
-  const int v = field.data[bi][detail::Grid::cellInBlock(x, y, z)];
+  const int v = field.data[bi][detail::Grid::cell_in_block(x, y, z)];
   const double dx = fx - x - 0.5, dy = fy - y - 0.5, dz = fz - z - 0.5;
   const double e = std::sqrt(dx * dx + dy * dy + dz * dz);  // |p - cell centre| in cells
-  if (v > freeAt_ + e * kUnitsPerCell) {
-    if (c != nullptr) ++c->fastFree;
-    return Validity::free;
+  if (v > free_at_ + e * kUnitsPerCell) {
+    if (c != nullptr) ++c->fast_free;
+    return Validity::Free;
   }
-  if (v == 0 || v <= hitAt_ - e * kUnitsPerCell) {
-    if (c != nullptr) ++c->fastCollision;
-    return Validity::collision;
+  if (v == 0 || v <= hit_at_ - e * kUnitsPerCell) {
+    if (c != nullptr) ++c->fast_collision;
+    return Validity::Collision;
   }
-  const double outer = radius_ * g.inv, inner = shape_.inscribedRadius() * g.inv;
-  const Bounds near = stencilBounds(g, field, snap_->base->clampUnits, fx, fy, fz);
+  const double outer = radius_ * g.inv, inner = shape_.inscribed_radius() * g.inv;
+  const Bounds near = stencil_bounds(g, field, snap_->base->clamp_units, fx, fy, fz);
   if (near.lower > outer + kTie) {
-    if (c != nullptr) ++c->fastFree;
-    return Validity::free;
+    if (c != nullptr) ++c->fast_free;
+    return Validity::Free;
   }
   if (near.upper < inner - kTie) {
-    if (c != nullptr) ++c->fastCollision;
-    return Validity::collision;
+    if (c != nullptr) ++c->fast_collision;
+    return Validity::Collision;
   }
   double clear = 0.0;
-  const Band band = surfaceTest(*snap_, p, outer, inner, 0.0, clear);
-  if (band != Band::undecided) {
+  const Band band = surface_test(*snap_, p, outer, inner, 0.0, clear);
+  if (band != Band::Undecided) {
     if (c != nullptr) ++c->voxel;
-    return band == Band::free ? Validity::free : Validity::collision;
+    return band == Band::Free ? Validity::Free : Validity::Collision;
   }
   if (c != nullptr) ++c->exact;
-  return exactAt(pose);
+  return exact_at(pose);
 }
 
-Validity CollisionChecker::checkExact(const Pose& pose, CheckCounters* c) const {
+Validity CollisionChecker::check_exact(const Pose& pose, CheckCounters* c) const {
   if (c != nullptr) ++c->checks, ++c->exact;
-  if (!pose.position.allFinite()) return Validity::collision;
-  return exactAt(pose);
+  if (!pose.position.allFinite()) return Validity::Collision;
+  return exact_at(pose);
 }
 
-SegmentResult CollisionChecker::checkSegment(const Pose& a, const Pose& b, CheckCounters* c) const {
+SegmentResult CollisionChecker::check_segment(const Pose& a, const Pose& b,
+                                              CheckCounters* c) const {
   SegmentResult r;
   const double length = (b.position - a.position).norm();
   const double turn = a.orientation.angularDistance(b.orientation);
   const double sweep = length + turn * radius_;  // farthest any point of the shape moves
   const double unit = resolution() / kUnitsPerCell;
   double t = 0.0;
-  double lastFree = 0.0;
+  double last_free = 0.0;
   while (true) {
     const Pose p = interpolate(a, b, t);
     ++r.poses;
     if (c != nullptr) ++c->checks;
     int v = 0;
     double e = 0.0;
-    double advance = bandStep_;
+    double advance = band_step_;
     bool exact = false;
-    if (!fastLookup(p.position, v, e)) {
-      if (snap_->base->policy == UnknownSpace::occupied || !p.position.allFinite()) {
-        if (c != nullptr) ++c->fastCollision;
-        return SegmentResult{Validity::collision, lastFree, r.poses};
+    if (!fast_lookup(p.position, v, e)) {
+      if (snap_->base->policy == UnknownSpace::Occupied || !p.position.allFinite()) {
+        if (c != nullptr) ++c->fast_collision;
+        return SegmentResult{Validity::Collision, last_free, r.poses};
       }
       exact = true;
-    } else if (v == 0 || v <= hitAt_ - e * kUnitsPerCell) {
-      if (c != nullptr) ++c->fastCollision;
-      return SegmentResult{Validity::collision, lastFree, r.poses};
+    } else if (v == 0 || v <= hit_at_ - e * kUnitsPerCell) {
+      if (c != nullptr) ++c->fast_collision;
+      return SegmentResult{Validity::Collision, last_free, r.poses};
     } else {
       // Slack: how far every point of the shape may move and stay clear of obstacles.
-      const double slack = (v - freeAt_ - e * kUnitsPerCell) * unit;
+      const double slack = (v - free_at_ - e * kUnitsPerCell) * unit;
       const detail::Grid& g = snap_->base->grid;
-      const double outer = radius_ * g.inv, inner = shape_.inscribedRadius() * g.inv;
+      const double outer = radius_ * g.inv, inner = shape_.inscribed_radius() * g.inv;
       const Eigen::Vector3d f = (p.position - g.origin) * g.inv;
       Bounds near;
-      if (!(slack > 0.0 && slack >= bandStep_))
-        near = stencilBounds(g, *snap_->field, snap_->base->clampUnits, f.x(), f.y(), f.z());
-      const double nearSlack = (near.lower - outer - kTie) * g.res;
-      if (slack > 0.0 && slack >= bandStep_) {
+      if (!(slack > 0.0 && slack >= band_step_))
+        near = stencil_bounds(g, *snap_->field, snap_->base->clamp_units, f.x(), f.y(), f.z());
+      const double near_slack = (near.lower - outer - kTie) * g.res;
+      if (slack > 0.0 && slack >= band_step_) {
         advance = slack;
-        if (c != nullptr) ++c->fastFree;
-      } else if (nearSlack >= bandStep_) {
-        advance = nearSlack;
-        if (c != nullptr) ++c->fastFree;
+        if (c != nullptr) ++c->fast_free;
+      } else if (near_slack >= band_step_) {
+        advance = near_slack;
+        if (c != nullptr) ++c->fast_free;
       } else if (near.upper < inner - kTie) {
-        if (c != nullptr) ++c->fastCollision;
-        return SegmentResult{Validity::collision, lastFree, r.poses};
+        if (c != nullptr) ++c->fast_collision;
+        return SegmentResult{Validity::Collision, last_free, r.poses};
       } else {
         double clear = 0.0;
-        const Band band = surfaceTest(*snap_, p.position, outer, inner, kSegmentReach, clear);
-        if (band == Band::collision) {
+        const Band band = surface_test(*snap_, p.position, outer, inner, kSegmentReach, clear);
+        if (band == Band::Collision) {
           if (c != nullptr) ++c->voxel;
-          return SegmentResult{Validity::collision, lastFree, r.poses};
+          return SegmentResult{Validity::Collision, last_free, r.poses};
         }
-        if (band == Band::free) {
+        if (band == Band::Free) {
           if (c != nullptr) ++c->voxel;
-          advance = std::max(bandStep_, clear * resolution());
+          advance = std::max(band_step_, clear * resolution());
         } else {
           exact = true;
         }
@@ -337,32 +338,32 @@ SegmentResult CollisionChecker::checkSegment(const Pose& a, const Pose& b, Check
     }
     if (exact) {
       if (c != nullptr) ++c->exact;
-      if (exactAt(p) == Validity::collision)
-        return SegmentResult{Validity::collision, lastFree, r.poses};
+      if (exact_at(p) == Validity::Collision)
+        return SegmentResult{Validity::Collision, last_free, r.poses};
     }
-    lastFree = t;
+    last_free = t;
     if (t >= 1.0 || sweep <= 0.0) break;
     t = std::min(1.0, t + advance / sweep);
   }
-  r.lastFree = 1.0;
+  r.last_free = 1.0;
   return r;
 }
 
-SegmentResult CollisionChecker::checkSegmentExact(const Pose& a, const Pose& b,
-                                                  CheckCounters* c) const {
+SegmentResult CollisionChecker::check_segment_exact(const Pose& a, const Pose& b,
+                                                    CheckCounters* c) const {
   SegmentResult r;
   const double sweep =
       (b.position - a.position).norm() + a.orientation.angularDistance(b.orientation) * radius_;
-  const auto steps = static_cast<std::uint64_t>(std::ceil(sweep / bandStep_));
-  double lastFree = 0.0;
+  const auto steps = static_cast<std::uint64_t>(std::ceil(sweep / band_step_));
+  double last_free = 0.0;
   for (std::uint64_t i = 0; i <= steps; ++i) {
     const double t = steps == 0 ? 1.0 : static_cast<double>(i) / static_cast<double>(steps);
     ++r.poses;
-    if (checkExact(interpolate(a, b, t), c) == Validity::collision)
-      return SegmentResult{Validity::collision, lastFree, r.poses};
-    lastFree = t;
+    if (check_exact(interpolate(a, b, t), c) == Validity::Collision)
+      return SegmentResult{Validity::Collision, last_free, r.poses};
+    last_free = t;
   }
-  r.lastFree = 1.0;
+  r.last_free = 1.0;
   return r;
 }
 
@@ -370,9 +371,9 @@ double CollisionChecker::distance(const Point& p) const {
   const detail::Base& base = *snap_->base;
   int v = 0;
   double e = 0.0;
-  if (!fastLookup(p, v, e))
-    return base.policy == UnknownSpace::occupied ? 0.0 : base.stats.maxDistance;
-  if (v >= base.clampUnits) return base.stats.maxDistance;
+  if (!fast_lookup(p, v, e))
+    return base.policy == UnknownSpace::Occupied ? 0.0 : base.stats.max_distance;
+  if (v >= base.clamp_units) return base.stats.max_distance;
   return std::max(0.0, (static_cast<double>(v) / kUnitsPerCell - e) * resolution());
 }
 
@@ -382,21 +383,21 @@ double CollisionChecker::clearance(const Pose& pose) const {
 
 Occupancy CollisionChecker::occupancy(const Point& p) const {
   int v = 0;
-  if (!fastLookup(p, v))
-    return snap_->base->policy == UnknownSpace::occupied ? Occupancy::occupied : Occupancy::free;
-  return v == 0 ? Occupancy::occupied : Occupancy::free;
+  if (!fast_lookup(p, v))
+    return snap_->base->policy == UnknownSpace::Occupied ? Occupancy::Occupied : Occupancy::Free;
+  return v == 0 ? Occupancy::Occupied : Occupancy::Free;
 }
 
-RayHit CollisionChecker::castRay(const Point& origin, const Eigen::Vector3d& direction,
-                                 double maxRange) const {
+RayHit CollisionChecker::cast_ray(const Point& origin, const Eigen::Vector3d& direction,
+                                  double max_range) const {
   RayHit hit;
   const detail::Grid& g = snap_->base->grid;
-  const bool outsideBlocks = snap_->base->policy == UnknownSpace::occupied;
+  const bool outside_blocks = snap_->base->policy == UnknownSpace::Occupied;
   const double norm = direction.norm();
   if (!(norm > 0.0) || !origin.allFinite() || !direction.allFinite()) return hit;
   const Eigen::Vector3d d = direction / norm;
   const Eigen::Vector3d hi = g.origin + g.n.cast<double>() * g.res;
-  double range = maxRange > 0.0 ? maxRange : (hi - g.origin).norm() + (origin - g.origin).norm();
+  double range = max_range > 0.0 ? max_range : (hi - g.origin).norm() + (origin - g.origin).norm();
   // Clip the ray to the grid.
   double t0 = 0.0, t1 = range;
   for (int i = 0; i < 3; ++i) {
@@ -409,7 +410,7 @@ RayHit CollisionChecker::castRay(const Point& origin, const Eigen::Vector3d& dir
     t0 = std::max(t0, ta);
     t1 = std::min(t1, tb);
   }
-  if (t0 > 0.0 && outsideBlocks) return RayHit{true, origin, 0.0};
+  if (t0 > 0.0 && outside_blocks) return RayHit{true, origin, 0.0};
   if (t1 < t0) {
     hit.point = origin + d * range;
     hit.distance = range;
@@ -420,12 +421,12 @@ RayHit CollisionChecker::castRay(const Point& origin, const Eigen::Vector3d& dir
   Eigen::Vector3i cell = ((start - g.origin) * g.inv).array().floor().cast<int>();
   cell = cell.cwiseMax(0).cwiseMin(g.n - Eigen::Vector3i::Ones());
   Eigen::Vector3i step;
-  Eigen::Vector3d tNext, tDelta;
+  Eigen::Vector3d t_next, t_delta;
   for (int i = 0; i < 3; ++i) {
     step[i] = d[i] > 0 ? 1 : -1;
-    tDelta[i] = std::abs(d[i]) < 1e-15 ? INFINITY : g.res / std::abs(d[i]);
+    t_delta[i] = std::abs(d[i]) < 1e-15 ? INFINITY : g.res / std::abs(d[i]);
     const double boundary = g.origin[i] + (cell[i] + (d[i] > 0 ? 1 : 0)) * g.res;
-    tNext[i] = std::abs(d[i]) < 1e-15 ? INFINITY : (boundary - origin[i]) / d[i];
+    t_next[i] = std::abs(d[i]) < 1e-15 ? INFINITY : (boundary - origin[i]) / d[i];
   }
   double t = t0;
   while (t <= t1) {
@@ -436,9 +437,9 @@ RayHit CollisionChecker::castRay(const Point& origin, const Eigen::Vector3d& dir
       return hit;
     }
     int axis = 0;
-    tNext.minCoeff(&axis);
-    t = tNext[axis];
-    tNext[axis] += tDelta[axis];
+    t_next.minCoeff(&axis);
+    t = t_next[axis];
+    t_next[axis] += t_delta[axis];
     cell[axis] += step[axis];
     if (cell[axis] < 0 || cell[axis] >= g.n[axis]) break;
   }

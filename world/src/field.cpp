@@ -61,7 +61,7 @@ void envelope(const std::int64_t* f, std::int64_t* out, int n, std::int64_t inf,
 
 }  // namespace
 
-void distanceTransform(std::vector<Squared>& d, const Eigen::Vector3i& n, Squared inf) {
+void distance_transform(std::vector<Squared>& d, const Eigen::Vector3i& n, Squared inf) {
   const int longest = n.maxCoeff();
   std::vector<std::int64_t> f(static_cast<std::size_t>(longest)), out(f.size());
   std::vector<int> v(f.size());
@@ -85,20 +85,20 @@ void distanceTransform(std::vector<Squared>& d, const Eigen::Vector3i& n, Square
   }
 }
 
-Squared squaredCap(int clampUnits) {
-  const int halfCells = 2 * (clampUnits / kUnitsPerCell + 2);
-  return static_cast<Squared>(halfCells * halfCells);
+Squared squared_cap(int clamp_units) {
+  const int half_cells = 2 * (clamp_units / kUnitsPerCell + 2);
+  return static_cast<Squared>(half_cells * half_cells);
 }
 
-std::uint8_t quantize(Squared sq, int clampUnits) {
-  if (sq >= squaredCap(clampUnits)) return static_cast<std::uint8_t>(clampUnits);
+std::uint8_t quantize(Squared sq, int clamp_units) {
+  if (sq >= squared_cap(clamp_units)) return static_cast<std::uint8_t>(clamp_units);
   const double units = std::floor(std::sqrt(static_cast<double>(sq)) * (kUnitsPerCell / 2));
-  return static_cast<std::uint8_t>(std::min<double>(units, clampUnits));
+  return static_cast<std::uint8_t>(std::min<double>(units, clamp_units));
 }
 
-std::shared_ptr<const Field> buildField(const Grid& g, std::vector<Squared>& d, int clampUnits,
-                                        const std::vector<std::shared_ptr<const Block>>& uniform) {
-  distanceTransform(d, g.n, squaredCap(clampUnits));
+std::shared_ptr<const Field> build_field(const Grid& g, std::vector<Squared>& d, int clamp_units,
+                                         const std::vector<std::shared_ptr<const Block>>& uniform) {
+  distance_transform(d, g.n, squared_cap(clamp_units));
   auto field = std::make_shared<Field>();
   const auto blocks = static_cast<std::size_t>(g.nb.x()) * g.nb.y() * g.nb.z();
   field->blocks.resize(blocks);
@@ -120,21 +120,21 @@ std::shared_ptr<const Field> buildField(const Grid& g, std::vector<Squared>& d, 
                   static_cast<std::size_t>(g.n.x()) *
                       (static_cast<std::size_t>(y) +
                        static_cast<std::size_t>(g.n.y()) * static_cast<std::size_t>(z));
-              block[static_cast<std::size_t>(Grid::cellInBlock(cx, cy, cz))] =
-                  quantize(d[i], clampUnits);
+              block[static_cast<std::size_t>(Grid::cell_in_block(cx, cy, cz))] =
+                  quantize(d[i], clamp_units);
             }
-        const auto bi = static_cast<std::size_t>(g.blockIndex(bx, by, bz));
+        const auto bi = static_cast<std::size_t>(g.block_index(bx, by, bz));
         const bool same =
             std::all_of(block.begin(), block.end(), [&](std::uint8_t x) { return x == block[0]; });
         field->blocks[bi] = same ? uniform[block[0]] : std::make_shared<const Block>(block);
         field->data[bi] = field->blocks[bi]->data();
-        field->setLow(bi, block);
+        field->set_low(bi, block);
       }
   return field;
 }
 
-void obstacleCells(const Grid& g, const Obstacle& o, Eigen::Vector3i& lo, Eigen::Vector3i& hi) {
-  const Eigen::Vector3d half = o.kind == Obstacle::Kind::box ? Eigen::Vector3d(o.size / 2.0)
+void obstacle_cells(const Grid& g, const Obstacle& o, Eigen::Vector3i& lo, Eigen::Vector3i& hi) {
+  const Eigen::Vector3d half = o.kind == Obstacle::Kind::Box ? Eigen::Vector3d(o.size / 2.0)
                                                              : Eigen::Vector3d::Constant(o.radius);
   const Eigen::Vector3d a = ((o.center - half - g.origin) * g.inv).array() - 1.0;
   const Eigen::Vector3d b = (o.center + half - g.origin) * g.inv;
@@ -146,10 +146,10 @@ void obstacleCells(const Grid& g, const Obstacle& o, Eigen::Vector3i& lo, Eigen:
   hi = hi.cwiseMin(g.n - Eigen::Vector3i::Ones());
 }
 
-bool obstacleTouches(const Grid& g, const Obstacle& o, int x, int y, int z) {
+bool obstacle_touches(const Grid& g, const Obstacle& o, int x, int y, int z) {
   const Point c = g.center(x, y, z);
   const double h = g.res / 2.0;
-  if (o.kind == Obstacle::Kind::box) {
+  if (o.kind == Obstacle::Kind::Box) {
     const Eigen::Vector3d gap = ((c - o.center).cwiseAbs() - o.size / 2.0).array() - h;
     return (gap.array() <= 1e-9).all();
   }

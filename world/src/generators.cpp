@@ -27,7 +27,7 @@ Points tunnel(VoxelGrid& g, Rng& rng) {
                p1 = rng.uniform(0, kTwoPi);
   const double a2 = rng.uniform(0.5, 1.2), l2 = rng.uniform(15, 25), p2 = rng.uniform(0, kTwoPi);
   const double p3 = rng.uniform(0, kTwoPi), p4 = rng.uniform(0, kTwoPi);
-  const double floorBase = 0.2 * size.z();
+  const double floor_base = 0.2 * size.z();
   const auto yc = [&](double x) {
     return size.y() / 2 + a1 * std::sin(kTwoPi * x / l1 + p1) + a2 * std::sin(kTwoPi * x / l2 + p2);
   };
@@ -35,8 +35,8 @@ Points tunnel(VoxelGrid& g, Rng& rng) {
     return a1 * kTwoPi / l1 * std::cos(kTwoPi * x / l1 + p1) +
            a2 * kTwoPi / l2 * std::cos(kTwoPi * x / l2 + p2);
   };
-  const auto zf = [&](double x) { return floorBase + 0.6 * std::sin(kTwoPi * x / size.x() + p3); };
-  const auto halfWidth = [&](double x) {
+  const auto zf = [&](double x) { return floor_base + 0.6 * std::sin(kTwoPi * x / size.x() + p3); };
+  const auto half_width = [&](double x) {
     return 2.3 + 0.15 * std::sin(kTwoPi * x / 7.3 + p4) + 0.1 * std::sin(kTwoPi * x / 2.9);
   };
   const double h1 = 2.4, height = 4.6, wall = 2.0 * g.res;
@@ -52,7 +52,7 @@ Points tunnel(VoxelGrid& g, Rng& rng) {
     const double w = rng.uniform(2.0, 3.0), d = rng.uniform(1.2, 2.0), h = rng.uniform(2.0, 2.4);
     if (ok) niches.push_back({x, side, w, d, h});
   }
-  const auto inSection = [&](double u, double v, double hw, double t) {
+  const auto in_section = [&](double u, double v, double hw, double t) {
     if (v < -t) return false;
     if (v <= h1) return std::abs(u) <= hw;
     const double a = u / hw, b = (v - h1) / (height - h1 + t);
@@ -60,12 +60,12 @@ Points tunnel(VoxelGrid& g, Rng& rng) {
   };
   for (int x = 0; x < g.n.x(); ++x) {
     const double px = (x + 0.5) * g.res;
-    const double c = yc(px), f = zf(px), hw = halfWidth(px),
+    const double c = yc(px), f = zf(px), hw = half_width(px),
                  cosine = 1.0 / std::sqrt(1.0 + slope(px) * slope(px));
     for (int z = 0; z < g.n.z(); ++z)
       for (int y = 0; y < g.n.y(); ++y) {
         const double u = ((y + 0.5) * g.res - c) * cosine, v = (z + 0.5) * g.res - f;
-        bool inside = inSection(u, v, hw, 0.0), shell = inSection(u, v, hw + wall, wall);
+        bool inside = in_section(u, v, hw, 0.0), shell = in_section(u, v, hw + wall, wall);
         for (const auto& n : niches) {
           if (std::abs(px - n.x) > n.width / 2 + wall) continue;
           const double s = u * n.side;
@@ -79,15 +79,15 @@ Points tunnel(VoxelGrid& g, Rng& rng) {
         g.at(x, y, z) = inside ? kFree : shell ? kOccupied : kUnknown;
       }
   }
-  const auto onAxis = [&](double x) { return Point(x, yc(x), zf(x) + 1.5); };
-  Points pts{{"home", onAxis(1.0)},
-             {"tunnel_entry", onAxis(3.0)},
-             {"tunnel_mid", onAxis(size.x() / 2)},
-             {"tunnel_exit", onAxis(size.x() - 3.0)}};
+  const auto on_axis = [&](double x) { return Point(x, yc(x), zf(x) + 1.5); };
+  Points pts{{"home", on_axis(1.0)},
+             {"tunnel_entry", on_axis(3.0)},
+             {"tunnel_mid", on_axis(size.x() / 2)},
+             {"tunnel_exit", on_axis(size.x() - 3.0)}};
   for (std::size_t i = 0; i < niches.size(); ++i) {
     const auto& n = niches[i];
     const double cosine = 1.0 / std::sqrt(1.0 + slope(n.x) * slope(n.x));
-    const double off = (halfWidth(n.x) + n.depth / 2 - 0.25) / cosine * n.side;
+    const double off = (half_width(n.x) + n.depth / 2 - 0.25) / cosine * n.side;
     pts.push_back({fmt::format("niche_{}", i + 1), Point(n.x, yc(n.x) + off, zf(n.x) + 1.2)});
   }
   return pts;
@@ -96,48 +96,49 @@ Points tunnel(VoxelGrid& g, Rng& rng) {
 // ---- warehouse: a hall with racks in rows, aisles, a cross aisle and a loading bay ----
 Points warehouse(VoxelGrid& g, Rng& rng) {
   const Eigen::Vector3d s = g.size();
-  const double apron = 4.0, wall = 0.4, roofZ = s.z() - 1.2;
-  const Aabb hall{Point(0, apron, 0), Point(s.x(), s.y(), roofZ + 0.4)};
-  g.setBox(Aabb{Point(0, 0, 0), Point(s.x(), s.y(), 0.2)}, kOccupied);  // ground
-  g.setBox(Aabb{Point(0, 0, 0.2), Point(s.x(), apron, 5.0)}, kFree);    // apron
-  g.setBox(Aabb{hall.min + Point(0, 0, 0.2), hall.max}, kOccupied);     // shell
-  g.setBox(Aabb{Point(wall, apron + wall, 0.2), Point(s.x() - wall, s.y() - wall, roofZ)}, kFree);
+  const double apron = 4.0, wall = 0.4, roof_z = s.z() - 1.2;
+  const Aabb hall{Point(0, apron, 0), Point(s.x(), s.y(), roof_z + 0.4)};
+  g.set_box(Aabb{Point(0, 0, 0), Point(s.x(), s.y(), 0.2)}, kOccupied);  // ground
+  g.set_box(Aabb{Point(0, 0, 0.2), Point(s.x(), apron, 5.0)}, kFree);    // apron
+  g.set_box(Aabb{hall.min + Point(0, 0, 0.2), hall.max}, kOccupied);     // shell
+  g.set_box(Aabb{Point(wall, apron + wall, 0.2), Point(s.x() - wall, s.y() - wall, roof_z)}, kFree);
   std::vector<double> doors;
   for (double x = 8; x + 6 < s.x(); x += 14) {
     doors.push_back(x + 2);
-    g.setBox(Aabb{Point(x, apron - 0.1, 0.2), Point(x + 4, apron + wall + 0.1, 4.5)}, kFree);
+    g.set_box(Aabb{Point(x, apron - 0.1, 0.2), Point(x + 4, apron + wall + 0.1, 4.5)}, kFree);
   }
-  const double stagingEnd = apron + 10;
+  const double staging_end = apron + 10;
   for (int i = 0; i < 6; ++i) {  // pallets in the staging area
-    const double x = rng.uniform(3, s.x() - 5), y = rng.uniform(apron + 3, stagingEnd - 2);
-    g.setBox(Aabb{Point(x, y, 0.2), Point(x + 1.2, y + 1.0, 0.2 + rng.uniform(0.5, 1.5))},
-             kOccupied);
+    const double x = rng.uniform(3, s.x() - 5), y = rng.uniform(apron + 3, staging_end - 2);
+    g.set_box(Aabb{Point(x, y, 0.2), Point(x + 1.2, y + 1.0, 0.2 + rng.uniform(0.5, 1.5))},
+              kOccupied);
   }
-  const double depth = 1.2, aisle = 3.0, bay = 2.7, crossLo = s.x() / 2 - 1.5,
-               crossHi = s.x() / 2 + 1.5;
+  const double depth = 1.2, aisle = 3.0, bay = 2.7, cross_lo = s.x() / 2 - 1.5,
+               cross_hi = s.x() / 2 + 1.5;
   const std::vector<double> levels{0.2, 1.8, 3.4, 5.0, 6.6};
   std::vector<double> aisles;
   int row = 0;
-  for (double y = stagingEnd + aisle; y + depth < s.y() - wall - aisle; y += depth + aisle, ++row) {
+  for (double y = staging_end + aisle; y + depth < s.y() - wall - aisle;
+       y += depth + aisle, ++row) {
     aisles.push_back(y - aisle / 2);
     for (double x = 4; x + bay <= s.x() - 4; x += bay) {
-      if (x + bay > crossLo && x < crossHi) continue;
+      if (x + bay > cross_lo && x < cross_hi) continue;
       for (double px : {x, x + bay - 0.2})
         for (double py : {y, y + depth - 0.2})
-          g.setBox(Aabb{Point(px, py, 0.2), Point(px + 0.2, py + 0.2, 7.4)}, kOccupied);
+          g.set_box(Aabb{Point(px, py, 0.2), Point(px + 0.2, py + 0.2, 7.4)}, kOccupied);
       for (std::size_t l = 0; l < levels.size(); ++l) {
         const double z = levels[l];
-        if (l > 0) g.setBox(Aabb{Point(x, y, z), Point(x + bay, y + depth, z + 0.2)}, kOccupied);
+        if (l > 0) g.set_box(Aabb{Point(x, y, z), Point(x + bay, y + depth, z + 0.2)}, kOccupied);
         if (l + 1 < levels.size() && rng.chance(0.7)) {
           const double w = rng.uniform(0.6, 1.0) * (bay - 0.6), h = rng.uniform(0.5, 1.2);
           const double x0 = x + 0.3 + rng.uniform(0, bay - 0.6 - w);
-          g.setBox(Aabb{Point(x0, y + 0.1, z + 0.2), Point(x0 + w, y + depth - 0.1, z + 0.2 + h)},
-                   kOccupied);
+          g.set_box(Aabb{Point(x0, y + 0.1, z + 0.2), Point(x0 + w, y + depth - 0.1, z + 0.2 + h)},
+                    kOccupied);
         }
       }
     }
   }
-  aisles.push_back(aisles.empty() ? stagingEnd + aisle / 2 : aisles.back() + depth + aisle);
+  aisles.push_back(aisles.empty() ? staging_end + aisle / 2 : aisles.back() + depth + aisle);
   Points pts{{"home", Point(s.x() / 2, apron + 5, 1.5)},
              {"cross_aisle", Point(s.x() / 2, s.y() - 3, 2.0)}};
   for (std::size_t i = 0; i < doors.size(); ++i)
@@ -182,20 +183,21 @@ Points forest(VoxelGrid& g, Rng& rng) {
     if (!ok) continue;
     trees.push_back(p);
     const double r = rng.uniform(0.15, 0.35), height = std::min(rng.uniform(8, 16), s.z() - 3.0);
-    const double base = ground(p.x(), p.y()), crownLow = base + height * rng.uniform(0.35, 0.55);
-    const double rx = rng.uniform(1.5, 3.0), rz = (base + height - crownLow) / 2,
-                 cz = crownLow + rz;
-    g.forBox(Aabb{Point(p.x() - r, p.y() - r, base - 0.4), Point(p.x() + r, p.y() + r, cz)},
-             [&](int x, int y, int z, const Point& c) {
-               if ((c.head<2>() - p).norm() <= r) g.at(x, y, z) = kOccupied;
-             });
-    g.forBox(Aabb{Point(p.x() - rx, p.y() - rx, crownLow), Point(p.x() + rx, p.y() + rx, cz + rz)},
-             [&](int x, int y, int z, const Point& c) {
-               const double e = (c.head<2>() - p).squaredNorm() / (rx * rx) +
-                                (c.z() - cz) * (c.z() - cz) / (rz * rz);
-               const double inner = 1.0 - 0.5 / std::min(rx, rz);
-               if (e <= 1.0) g.at(x, y, z) = e >= inner * inner ? kOccupied : kUnknown;
-             });
+    const double base = ground(p.x(), p.y()), crown_low = base + height * rng.uniform(0.35, 0.55);
+    const double rx = rng.uniform(1.5, 3.0), rz = (base + height - crown_low) / 2,
+                 cz = crown_low + rz;
+    g.for_box(Aabb{Point(p.x() - r, p.y() - r, base - 0.4), Point(p.x() + r, p.y() + r, cz)},
+              [&](int x, int y, int z, const Point& c) {
+                if ((c.head<2>() - p).norm() <= r) g.at(x, y, z) = kOccupied;
+              });
+    g.for_box(
+        Aabb{Point(p.x() - rx, p.y() - rx, crown_low), Point(p.x() + rx, p.y() + rx, cz + rz)},
+        [&](int x, int y, int z, const Point& c) {
+          const double e =
+              (c.head<2>() - p).squaredNorm() / (rx * rx) + (c.z() - cz) * (c.z() - cz) / (rz * rz);
+          const double inner = 1.0 - 0.5 / std::min(rx, rz);
+          if (e <= 1.0) g.at(x, y, z) = e >= inner * inner ? kOccupied : kUnknown;
+        });
   }
   const auto above = [&](const Point& p) {
     return Point(p.x(), p.y(), ground(p.x(), p.y()) + 1.5);
@@ -207,8 +209,8 @@ Points forest(VoxelGrid& g, Rng& rng) {
 Points urban(VoxelGrid& g, Rng& rng) {
   const Eigen::Vector3d s = g.size();
   const double street = 10.0, block = 22.0, wall = std::max(0.4, g.res);
-  g.setBox(Aabb{Point(0, 0, 0), Point(s.x(), s.y(), 0.4)}, kOccupied);
-  g.setBox(Aabb{Point(0, 0, 0.4), Point(s.x(), s.y(), s.z())}, kFree);
+  g.set_box(Aabb{Point(0, 0, 0), Point(s.x(), s.y(), 0.4)}, kOccupied);
+  g.set_box(Aabb{Point(0, 0, 0.4), Point(s.x(), s.y(), s.z())}, kFree);
   Point tallest(0, 0, 0);
   for (double bx = street; bx + block <= s.x(); bx += block + street)
     for (double by = street; by + block <= s.y(); by += block + street) {
@@ -219,12 +221,12 @@ Points urban(VoxelGrid& g, Rng& rng) {
           const double x0 = bx + i * lot + 1.0, y0 = by + j * lot + 1.0,
                        x1 = bx + (i + 1) * lot - 1.0, y1 = by + (j + 1) * lot - 1.0;
           const double h = std::min(s.z() - 4.0, rng.uniform(6, 35));
-          g.setBox(Aabb{Point(x0, y0, 0.4), Point(x1, y1, h)}, kOccupied);
-          g.setBox(Aabb{Point(x0 + wall, y0 + wall, 0.4), Point(x1 - wall, y1 - wall, h - wall)},
-                   kUnknown);
+          g.set_box(Aabb{Point(x0, y0, 0.4), Point(x1, y1, h)}, kOccupied);
+          g.set_box(Aabb{Point(x0 + wall, y0 + wall, 0.4), Point(x1 - wall, y1 - wall, h - wall)},
+                    kUnknown);
           if (rng.chance(0.4)) {  // a rooftop plant room
             const double cx = rng.uniform(x0 + 2, x1 - 5), cy = rng.uniform(y0 + 2, y1 - 5);
-            g.setBox(Aabb{Point(cx, cy, h), Point(cx + 3, cy + 3, h + 2.5)}, kOccupied);
+            g.set_box(Aabb{Point(cx, cy, h), Point(cx + 3, cy + 3, h + 2.5)}, kOccupied);
           }
           if (h > tallest.z()) tallest = Point((x0 + x1) / 2, (y0 + y1) / 2, h);
         }
@@ -278,21 +280,21 @@ Points cave(VoxelGrid& g, Rng& rng) {
     balls.push_back({Point(x, entrance.y(), entrance.z()), 1.8});
   const Point end =
       walk(Point(4.5, entrance.y(), entrance.z()), 0.0, std::floor(s.x() * 2.2), true);
-  const std::size_t mainBalls = balls.size();
+  const std::size_t main_balls = balls.size();
   for (int b = 0; b < 3; ++b) {
     const Ball& from = balls[static_cast<std::size_t>(
-        rng.integer(static_cast<int>(mainBalls / 4), static_cast<int>(mainBalls - 1)))];
+        rng.integer(static_cast<int>(main_balls / 4), static_cast<int>(main_balls - 1)))];
     walk(from.c, rng.uniform(0, kTwoPi), rng.uniform(20, 40), false);
   }
   const double shell = 3.0 * g.res;
   for (const auto& b : balls)
-    g.forBox(Aabb{b.c.array() - (b.r + shell), b.c.array() + (b.r + shell)},
-             [&](int x, int y, int z, const Point& c) {
-               if ((c - b.c).norm() <= b.r + shell && g.at(x, y, z) == kUnknown)
-                 g.at(x, y, z) = kOccupied;
-             });
+    g.for_box(Aabb{b.c.array() - (b.r + shell), b.c.array() + (b.r + shell)},
+              [&](int x, int y, int z, const Point& c) {
+                if ((c - b.c).norm() <= b.r + shell && g.at(x, y, z) == kUnknown)
+                  g.at(x, y, z) = kOccupied;
+              });
   for (const auto& b : balls)
-    g.forBox(Aabb{b.c.array() - b.r, b.c.array() + b.r}, [&](int x, int y, int z, const Point& c) {
+    g.for_box(Aabb{b.c.array() - b.r, b.c.array() + b.r}, [&](int x, int y, int z, const Point& c) {
       if ((c - b.c).norm() <= b.r) g.at(x, y, z) = kFree;
     });
   pts.insert(pts.begin(), {{"home", Point(1.0, entrance.y(), entrance.z())},
@@ -303,11 +305,11 @@ Points cave(VoxelGrid& g, Rng& rng) {
 
 // ---- maze: a perfect maze (recursive backtracker) of 2 m corridors, open to the sky ----
 Points maze(VoxelGrid& g, Rng& rng) {
-  const double cell = 2.4, wall = 0.4, wallTop = 3.2;
+  const double cell = 2.4, wall = 0.4, wall_top = 3.2;
   const int cx = std::max(2, static_cast<int>((g.size().x() - wall) / cell));
   const int cy = std::max(2, static_cast<int>((g.size().y() - wall) / cell));
-  g.setBox(Aabb{Point(0, 0, 0), Point(g.size().x(), g.size().y(), 0.2)}, kOccupied);
-  g.setBox(Aabb{Point(0, 0, 0.2), g.size()}, kFree);
+  g.set_box(Aabb{Point(0, 0, 0), Point(g.size().x(), g.size().y(), 0.2)}, kOccupied);
+  g.set_box(Aabb{Point(0, 0, 0.2), g.size()}, kFree);
   std::vector<std::uint8_t> open(static_cast<std::size_t>(cx * cy),
                                  0);  // bit 0: east, bit 1: north
   std::vector<std::uint8_t> seen(open.size(), 0);
@@ -333,18 +335,18 @@ Points maze(VoxelGrid& g, Rng& rng) {
     seen[static_cast<std::size_t>(next)] = 1;
     stack.push_back(next);
   }
-  const auto wallBox = [&](double x0, double y0, double x1, double y1) {
-    g.setBox(Aabb{Point(x0, y0, 0.2), Point(x1, y1, wallTop)}, kOccupied);
+  const auto wall_box = [&](double x0, double y0, double x1, double y1) {
+    g.set_box(Aabb{Point(x0, y0, 0.2), Point(x1, y1, wall_top)}, kOccupied);
   };
   for (int y = 0; y <= cy; ++y)
     for (int x = 0; x <= cx; ++x) {
       const double px = x * cell, py = y * cell;
-      wallBox(px, py, px + wall, py + wall);  // posts
+      wall_box(px, py, px + wall, py + wall);  // posts
       const int c = y * cx + x;
       if (x < cx && (y == 0 || y == cy || !(open[static_cast<std::size_t>(c - cx)] & 2)))
-        wallBox(px, py, px + cell + wall, py + wall);
+        wall_box(px, py, px + cell + wall, py + wall);
       if (y < cy && (x == 0 || x == cx || !(open[static_cast<std::size_t>(c - 1)] & 1)))
-        wallBox(px, py, px + wall, py + cell + wall);
+        wall_box(px, py, px + wall, py + cell + wall);
     }
   const auto centre = [&](int x, int y) {
     return Point(x * cell + wall + (cell - wall) / 2, y * cell + wall + (cell - wall) / 2, 1.5);
@@ -356,51 +358,51 @@ Points maze(VoxelGrid& g, Rng& rng) {
 
 }  // namespace
 
-std::string_view toString(MapKind kind) {
+std::string_view to_string(MapKind kind) {
   switch (kind) {
-    case MapKind::tunnel:
+    case MapKind::Tunnel:
       return "tunnel";
-    case MapKind::warehouse:
+    case MapKind::Warehouse:
       return "warehouse";
-    case MapKind::forest:
+    case MapKind::Forest:
       return "forest";
-    case MapKind::urban:
+    case MapKind::Urban:
       return "urban";
-    case MapKind::cave:
+    case MapKind::Cave:
       return "cave";
-    case MapKind::maze:
+    case MapKind::Maze:
       return "maze";
   }
   return "tunnel";
 }
 
-std::optional<MapKind> parseMapKind(std::string_view t) {
-  for (MapKind k : {MapKind::tunnel, MapKind::warehouse, MapKind::forest, MapKind::urban,
-                    MapKind::cave, MapKind::maze})
-    if (t == toString(k)) return k;
+std::optional<MapKind> parse_map_kind(std::string_view t) {
+  for (MapKind k : {MapKind::Tunnel, MapKind::Warehouse, MapKind::Forest, MapKind::Urban,
+                    MapKind::Cave, MapKind::Maze})
+    if (t == to_string(k)) return k;
   return std::nullopt;
 }
 
-GeneratorOptions withDefaults(MapKind kind, GeneratorOptions o) {
+GeneratorOptions with_defaults(MapKind kind, GeneratorOptions o) {
   Eigen::Vector3d size;
   double res = 0.2;
   switch (kind) {
-    case MapKind::tunnel:
+    case MapKind::Tunnel:
       size = {100, 40, 10};
       break;
-    case MapKind::warehouse:
+    case MapKind::Warehouse:
       size = {60, 46, 10};
       break;
-    case MapKind::forest:
+    case MapKind::Forest:
       size = {60, 60, 20};
       break;
-    case MapKind::urban:
+    case MapKind::Urban:
       size = {100, 100, 40}, res = 0.4;
       break;
-    case MapKind::cave:
+    case MapKind::Cave:
       size = {50, 50, 20};
       break;
-    case MapKind::maze:
+    case MapKind::Maze:
       size = {39, 39, 4};
       break;
   }
@@ -410,17 +412,18 @@ GeneratorOptions withDefaults(MapKind kind, GeneratorOptions o) {
   return o;
 }
 
-tl::expected<GeneratedMap, std::string> generateMap(MapKind kind, const GeneratorOptions& options) {
-  const GeneratorOptions o = withDefaults(kind, options);
+tl::expected<GeneratedMap, std::string> generate_map(MapKind kind,
+                                                     const GeneratorOptions& options) {
+  const GeneratorOptions o = with_defaults(kind, options);
   if (!std::isfinite(o.resolution) || o.resolution < 0.05 || o.resolution > 2.0)
     return tl::unexpected(fmt::format("resolution {} m is outside 0.05 to 2 m", o.resolution));
-  const Eigen::Vector3d minSize =
-      kind == MapKind::maze ? Eigen::Vector3d(6, 6, 4) : Eigen::Vector3d(20, 20, 8);
-  if (!o.size.allFinite() || (o.size.array() < minSize.array()).any() ||
+  const Eigen::Vector3d min_size =
+      kind == MapKind::Maze ? Eigen::Vector3d(6, 6, 4) : Eigen::Vector3d(20, 20, 8);
+  if (!o.size.allFinite() || (o.size.array() < min_size.array()).any() ||
       (o.size.array() > 1000.0).any())
     return tl::unexpected(fmt::format("size {}x{}x{} m is outside {}x{}x{} to 1000 m per side",
-                                      o.size.x(), o.size.y(), o.size.z(), minSize.x(), minSize.y(),
-                                      minSize.z()));
+                                      o.size.x(), o.size.y(), o.size.z(), min_size.x(),
+                                      min_size.y(), min_size.z()));
   const double voxels = (o.size / o.resolution).prod();
   if (voxels > 2e8)
     return tl::unexpected(fmt::format("{:.0f} voxels is too many (at most 200 million)", voxels));
@@ -428,26 +431,26 @@ tl::expected<GeneratedMap, std::string> generateMap(MapKind kind, const Generato
   Rng rng(o.seed);
   Points pts;
   switch (kind) {
-    case MapKind::tunnel:
+    case MapKind::Tunnel:
       pts = tunnel(g, rng);
       break;
-    case MapKind::warehouse:
+    case MapKind::Warehouse:
       pts = warehouse(g, rng);
       break;
-    case MapKind::forest:
+    case MapKind::Forest:
       pts = forest(g, rng);
       break;
-    case MapKind::urban:
+    case MapKind::Urban:
       pts = urban(g, rng);
       break;
-    case MapKind::cave:
+    case MapKind::Cave:
       pts = cave(g, rng);
       break;
-    case MapKind::maze:
+    case MapKind::Maze:
       pts = maze(g, rng);
       break;
   }
-  return GeneratedMap{detail::mapFromGrid(g.res, g.n, g.cls), std::move(pts)};
+  return GeneratedMap{detail::map_from_grid(g.res, g.n, g.cls), std::move(pts)};
 }
 
 }  // namespace manobra::world

@@ -19,8 +19,8 @@ Map::~Map() = default;
 Map::Map(Map&&) noexcept = default;
 Map& Map::operator=(Map&&) noexcept = default;
 
-tl::expected<Map, MapError> Map::fromBytes(std::string_view bytes, const std::string& name) {
-  auto tree = detail::readOcTree(bytes, name);
+tl::expected<Map, MapError> Map::from_bytes(std::string_view bytes, const std::string& name) {
+  auto tree = detail::read_oc_tree(bytes, name);
   if (!tree) return tl::unexpected(tree.error());
   auto impl = std::make_unique<Impl>();
   impl->tree = std::move(*tree);
@@ -37,19 +37,19 @@ tl::expected<Map, MapError> Map::load(const std::filesystem::path& file) {
   std::ostringstream bytes;
   bytes << in.rdbuf();
   if (in.bad()) return tl::unexpected(MapError{name, "read error"});
-  return fromBytes(bytes.str(), name);
+  return from_bytes(bytes.str(), name);
 }
 
-std::string Map::toBytes(MapFormat format) const {
+std::string Map::to_bytes(MapFormat format) const {
   // The headers OctoMap writes, written here because its writers print progress to stderr.
   const auto& t = *impl_->tree;
   std::ostringstream out(std::ios::binary);
-  out << (format == MapFormat::binary ? "# Octomap OcTree binary file\n"
+  out << (format == MapFormat::Binary ? "# Octomap OcTree binary file\n"
                                       : "# Octomap OcTree file\n")
       << "# (feel free to add / change comments, but leave the first line as it is!)\n#\n";
   out << "id " << t.getTreeType() << "\nsize " << t.size() << "\nres " << t.getResolution()
       << "\ndata\n";
-  if (format == MapFormat::binary)
+  if (format == MapFormat::Binary)
     t.writeBinaryData(out);
   else
     t.writeData(out);
@@ -57,8 +57,8 @@ std::string Map::toBytes(MapFormat format) const {
 }
 
 tl::expected<void, MapError> Map::save(const std::filesystem::path& file) const {
-  const MapFormat format = file.extension() == ".ot" ? MapFormat::full : MapFormat::binary;
-  const std::string bytes = toBytes(format);
+  const MapFormat format = file.extension() == ".ot" ? MapFormat::Full : MapFormat::Binary;
+  const std::string bytes = to_bytes(format);
   std::ofstream out(file, std::ios::binary | std::ios::trunc);
   if (!out) return tl::unexpected(MapError{file.string(), "cannot open for writing"});
   out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
@@ -73,7 +73,7 @@ double Map::resolution() const {
 
 Aabb Map::bounds() const {
   octomap::OcTreeKey lo, hi;
-  if (!detail::leafKeyBounds(*impl_->tree, lo, hi)) return Aabb{};
+  if (!detail::leaf_key_bounds(*impl_->tree, lo, hi)) return Aabb{};
   const auto& t = *impl_->tree;
   const double r = t.getResolution();
   const Point a(t.keyToCoord(lo[0]), t.keyToCoord(lo[1]), t.keyToCoord(lo[2]));
@@ -88,39 +88,39 @@ MapStats Map::stats() const {
   s.bounds = bounds();
   s.depth = t.getTreeDepth();
   s.nodes = t.size();
-  s.memoryBytes = t.memoryUsage();
+  s.memory_bytes = t.memoryUsage();
   std::uint64_t known = 0;
   for (auto it = t.begin_leafs(), end = t.end_leafs(); it != end; ++it) {
-    (t.isNodeOccupied(*it) ? s.occupiedLeaves : s.freeLeaves) += 1;
+    (t.isNodeOccupied(*it) ? s.occupied_leaves : s.free_leaves) += 1;
     const std::uint64_t span = 1ULL << (s.depth - it.getDepth());
     known += span * span * span;
   }
   if (!s.bounds.empty()) {
     const Eigen::Vector3d n = (s.bounds.size() / s.resolution).array().round();
-    s.totalVoxels = static_cast<std::uint64_t>(n.x()) * static_cast<std::uint64_t>(n.y()) *
-                    static_cast<std::uint64_t>(n.z());
+    s.total_voxels = static_cast<std::uint64_t>(n.x()) * static_cast<std::uint64_t>(n.y()) *
+                     static_cast<std::uint64_t>(n.z());
   }
-  s.unknownVoxels = s.totalVoxels > known ? s.totalVoxels - known : 0;
+  s.unknown_voxels = s.total_voxels > known ? s.total_voxels - known : 0;
   return s;
 }
 
 Occupancy Map::occupancy(const Point& p) const {
   const auto& t = *impl_->tree;
   octomap::OcTreeKey key;
-  if (!t.coordToKeyChecked(p.x(), p.y(), p.z(), key)) return Occupancy::unknown;
+  if (!t.coordToKeyChecked(p.x(), p.y(), p.z(), key)) return Occupancy::Unknown;
   const octomap::OcTreeNode* node = t.search(key);
-  if (node == nullptr) return Occupancy::unknown;
-  return t.isNodeOccupied(node) ? Occupancy::occupied : Occupancy::free;
+  if (node == nullptr) return Occupancy::Unknown;
+  return t.isNodeOccupied(node) ? Occupancy::Occupied : Occupancy::Free;
 }
 
-RayHit Map::castRay(const Point& origin, const Eigen::Vector3d& direction, double maxRange,
-                    UnknownSpace unknown) const {
+RayHit Map::cast_ray(const Point& origin, const Eigen::Vector3d& direction, double max_range,
+                     UnknownSpace unknown) const {
   RayHit hit;
   const double norm = direction.norm();
   if (!(norm > 0.0) || !origin.allFinite() || !direction.allFinite()) return hit;
   const Eigen::Vector3d d = direction / norm;
   const Aabb box = bounds();
-  double range = maxRange;
+  double range = max_range;
   if (!(range > 0.0))
     range = box.empty() ? 0.0 : box.size().norm() + (box.center() - origin).norm();
   const auto& t = *impl_->tree;
@@ -136,7 +136,7 @@ RayHit Map::castRay(const Point& origin, const Eigen::Vector3d& direction, doubl
   for (const auto& key : ray) {
     const octomap::OcTreeNode* node = t.search(key);
     const bool blocks =
-        node == nullptr ? unknown == UnknownSpace::occupied : t.isNodeOccupied(node);
+        node == nullptr ? unknown == UnknownSpace::Occupied : t.isNodeOccupied(node);
     if (blocks) {
       const octomap::point3d c = t.keyToCoord(key);
       hit.hit = true;
@@ -150,17 +150,17 @@ RayHit Map::castRay(const Point& origin, const Eigen::Vector3d& direction, doubl
   return hit;
 }
 
-void Map::setVoxel(const Point& p, Occupancy value) {
+void Map::set_voxel(const Point& p, Occupancy value) {
   auto& t = *impl_->tree;
   octomap::OcTreeKey key;
   if (!t.coordToKeyChecked(p.x(), p.y(), p.z(), key)) return;
-  if (value == Occupancy::unknown) return;  // voxels start unknown; knowledge is not erased
+  if (value == Occupancy::Unknown) return;  // voxels start unknown; knowledge is not erased
   const float v =
-      value == Occupancy::occupied ? t.getClampingThresMaxLog() : t.getClampingThresMinLog();
+      value == Occupancy::Occupied ? t.getClampingThresMaxLog() : t.getClampingThresMinLog();
   t.setNodeValue(key, v, true);
 }
 
-void Map::setBox(const Aabb& box, Occupancy value) {
+void Map::set_box(const Aabb& box, Occupancy value) {
   if (box.empty()) return;
   const double r = resolution();
   const auto first = [&](double lo) { return std::ceil(lo / r - 0.5); };
@@ -168,7 +168,7 @@ void Map::setBox(const Aabb& box, Occupancy value) {
   for (double i = first(box.min.x()); i <= last(box.max.x()); ++i)
     for (double j = first(box.min.y()); j <= last(box.max.y()); ++j)
       for (double k = first(box.min.z()); k <= last(box.max.z()); ++k)
-        setVoxel(Point((i + 0.5) * r, (j + 0.5) * r, (k + 0.5) * r), value);
+        set_voxel(Point((i + 0.5) * r, (j + 0.5) * r, (k + 0.5) * r), value);
 }
 
 void Map::prune() {
@@ -197,7 +197,7 @@ void TmpNode::settle() {
   }
 }
 
-void emitTmp(BuildTree& tree, octomap::OcTreeNode* node, TmpNode& tmp) {
+void emit_tmp(BuildTree& tree, octomap::OcTreeNode* node, TmpNode& tmp) {
   const float occ = tree.getClampingThresMaxLog(), free = tree.getClampingThresMinLog();
   if (!tmp.kids) {
     node->setLogOdds(tmp.kind == 2 ? occ : free);
@@ -206,7 +206,7 @@ void emitTmp(BuildTree& tree, octomap::OcTreeNode* node, TmpNode& tmp) {
   for (unsigned i = 0; i < 8; ++i) {
     TmpNode& k = tmp.kids[i];
     if (k.kind == 0) continue;
-    emitTmp(tree, tree.createNodeChild(node, i), k);
+    emit_tmp(tree, tree.createNodeChild(node, i), k);
   }
   tmp.kids.reset();
   node->setLogOdds(node->getMaxChildLogOdds());
@@ -214,8 +214,8 @@ void emitTmp(BuildTree& tree, octomap::OcTreeNode* node, TmpNode& tmp) {
 
 namespace {
 
-TmpNode fromGrid(const std::vector<std::uint8_t>& cls, const Eigen::Vector3i& n, int span,
-                 const std::array<int, 3>& corner) {
+TmpNode from_grid(const std::vector<std::uint8_t>& cls, const Eigen::Vector3i& n, int span,
+                  const std::array<int, 3>& corner) {
   TmpNode t;
   if (corner[0] >= n.x() || corner[1] >= n.y() || corner[2] >= n.z()) return t;
   if (span == 1) {
@@ -228,31 +228,32 @@ TmpNode fromGrid(const std::vector<std::uint8_t>& cls, const Eigen::Vector3i& n,
   const int half = span / 2;
   t.kids = std::make_unique<TmpNode[]>(8);
   for (unsigned i = 0; i < 8; ++i)
-    t.kids[i] = fromGrid(cls, n, half,
-                         {corner[0] + ((i & 1) ? half : 0), corner[1] + ((i & 2) ? half : 0),
-                          corner[2] + ((i & 4) ? half : 0)});
+    t.kids[i] = from_grid(cls, n, half,
+                          {corner[0] + ((i & 1) ? half : 0), corner[1] + ((i & 2) ? half : 0),
+                           corner[2] + ((i & 4) ? half : 0)});
   t.settle();
   return t;
 }
 
 }  // namespace
 
-Map mapFromGrid(double resolution, const Eigen::Vector3i& n, const std::vector<std::uint8_t>& cls) {
+Map map_from_grid(double resolution, const Eigen::Vector3i& n,
+                  const std::vector<std::uint8_t>& cls) {
   auto impl = std::make_unique<Map::Impl>();
   auto tree = std::make_unique<BuildTree>(resolution);
   int span = 1;
   while (span < n.maxCoeff()) span *= 2;
-  TmpNode top = fromGrid(cls, n, span, {0, 0, 0});
+  TmpNode top = from_grid(cls, n, span, {0, 0, 0});
   if (top.kind != 0) {
     // The grid's voxel (0,0,0) is key 32768: the root's child 7 starts there, and child 0 of
     // every cube below it starts there again, down to the cube of `span` voxels.
-    octomap::OcTreeNode* node = tree->makeRoot();
+    octomap::OcTreeNode* node = tree->make_root();
     std::vector<octomap::OcTreeNode*> path{node};
     for (int cube = 1 << 16; cube > span; cube /= 2) {
       node = tree->createNodeChild(node, cube == (1 << 16) ? 7 : 0);
       path.push_back(node);
     }
-    emitTmp(*tree, node, top);
+    emit_tmp(*tree, node, top);
     for (auto it = path.rbegin() + 1; it != path.rend(); ++it)
       (*it)->setLogOdds((*it)->getMaxChildLogOdds());
   }

@@ -24,7 +24,7 @@ struct Header {
   std::string id;
   unsigned long long size = 0;
   double resolution = 0.0;
-  std::size_t dataOffset = 0;
+  std::size_t data_offset = 0;
 };
 
 std::string_view trim(std::string_view s) {
@@ -39,22 +39,22 @@ tl::unexpected<MapError> fail(const std::string& name, std::string message) {
   return tl::unexpected(MapError{name, std::move(message)});
 }
 
-tl::expected<Header, MapError> parseHeader(std::string_view bytes, const std::string& name) {
+tl::expected<Header, MapError> parse_header(std::string_view bytes, const std::string& name) {
   Header h;
   std::size_t pos = 0;
-  int lineNo = 0;
-  bool haveId = false, haveSize = false, haveRes = false;
-  const auto nextLine = [&](std::string_view& line) {
+  int line_no = 0;
+  bool have_id = false, have_size = false, have_res = false;
+  const auto next_line = [&](std::string_view& line) {
     if (pos >= bytes.size()) return false;
     const std::size_t end = bytes.find('\n', pos);
     const std::size_t stop = end == std::string_view::npos ? bytes.size() : end;
     line = bytes.substr(pos, stop - pos);
     pos = end == std::string_view::npos ? bytes.size() : end + 1;
-    ++lineNo;
+    ++line_no;
     return true;
   };
   std::string_view line;
-  if (!nextLine(line)) return fail(name, "empty file, expected an OctoMap header");
+  if (!next_line(line)) return fail(name, "empty file, expected an OctoMap header");
   line = trim(line);
   if (line.substr(0, kBinaryHeader.size()) == kBinaryHeader) {
     h.binary = true;
@@ -65,8 +65,8 @@ tl::expected<Header, MapError> parseHeader(std::string_view bytes, const std::st
                                   kBinaryHeader, kFullHeader));
   }
   while (true) {
-    if (!nextLine(line))
-      return fail(name, fmt::format("line {}: header ends before \"data\"", lineNo));
+    if (!next_line(line))
+      return fail(name, fmt::format("line {}: header ends before \"data\"", line_no));
     line = trim(line);
     if (line.empty() || line.front() == '#') continue;
     const std::size_t space = line.find_first_of(" \t");
@@ -76,15 +76,15 @@ tl::expected<Header, MapError> parseHeader(std::string_view bytes, const std::st
     if (key == "data") break;
     if (key == "id") {
       h.id = std::string(value);
-      haveId = true;
+      have_id = true;
     } else if (key == "size") {
       const std::string v(value);
       char* end = nullptr;
       errno = 0;
       h.size = std::strtoull(v.c_str(), &end, 10);
       if (v.empty() || *end != '\0' || errno != 0 || v.front() == '-')
-        return fail(name, fmt::format("line {}: bad node count \"{}\"", lineNo, v));
-      haveSize = true;
+        return fail(name, fmt::format("line {}: bad node count \"{}\"", line_no, v));
+      have_size = true;
     } else if (key == "res") {
       const std::string v(value);
       char* end = nullptr;
@@ -92,41 +92,41 @@ tl::expected<Header, MapError> parseHeader(std::string_view bytes, const std::st
       if (v.empty() || *end != '\0' || !std::isfinite(h.resolution) || h.resolution < 1e-4 ||
           h.resolution > 100.0)
         return fail(name, fmt::format("line {}: bad resolution \"{}\" (expected 0.0001 to 100 m)",
-                                      lineNo, v));
-      haveRes = true;
+                                      line_no, v));
+      have_res = true;
     } else {
-      return fail(name, fmt::format("line {}: unknown header field \"{}\"", lineNo, key));
+      return fail(name, fmt::format("line {}: unknown header field \"{}\"", line_no, key));
     }
-    if (lineNo > 1000) return fail(name, "header has no \"data\" line in its first 1000 lines");
+    if (line_no > 1000) return fail(name, "header has no \"data\" line in its first 1000 lines");
   }
-  if (!haveId) return fail(name, fmt::format("line {}: header has no \"id\"", lineNo));
+  if (!have_id) return fail(name, fmt::format("line {}: header has no \"id\"", line_no));
   if (h.id != "OcTree")
     return fail(name,
                 fmt::format("holds a {} tree, not an OcTree", h.id.empty() ? "nameless" : h.id));
-  if (!haveSize) return fail(name, fmt::format("line {}: header has no \"size\"", lineNo));
-  if (!haveRes) return fail(name, fmt::format("line {}: header has no \"res\"", lineNo));
-  h.dataOffset = pos;
+  if (!have_size) return fail(name, fmt::format("line {}: header has no \"size\"", line_no));
+  if (!have_res) return fail(name, fmt::format("line {}: header has no \"res\"", line_no));
+  h.data_offset = pos;
   return h;
 }
 
 // Walks the stream depth first exactly as OctoMap will read it; returns the bytes it used.
 tl::expected<std::size_t, MapError> walk(std::string_view data, const Header& h,
                                          const std::string& name) {
-  const std::size_t recordBytes = h.binary ? 2 : 5;
+  const std::size_t record_bytes = h.binary ? 2 : 5;
   // Each record describes at most 8 children: bound the count before anything else.
-  const unsigned long long maxNodes = h.binary ? 1 + 4ULL * data.size() : data.size() / 5;
-  if (h.size > maxNodes)
+  const unsigned long long max_nodes = h.binary ? 1 + 4ULL * data.size() : data.size() / 5;
+  if (h.size > max_nodes)
     return fail(
         name,
         fmt::format(
             "truncated or corrupt: header claims {} nodes but {} bytes of data hold at most {}",
-            h.size, data.size(), maxNodes));
+            h.size, data.size(), max_nodes));
   std::size_t pos = 0;
   unsigned long long nodes = 1;
   std::array<std::uint8_t, kMaxDepth + 1> pending{};  // children still to read, per level
   unsigned level = 0;                                 // depth of the node being read
-  const auto readRecord = [&](unsigned depth) -> tl::expected<std::uint8_t, MapError> {
-    if (pos + recordBytes > data.size())
+  const auto read_record = [&](unsigned depth) -> tl::expected<std::uint8_t, MapError> {
+    if (pos + record_bytes > data.size())
       return fail(name, fmt::format("truncated: data ends inside node {} at byte {} of the tree",
                                     nodes, pos));
     std::uint8_t inner = 0;     // children that are records of their own
@@ -157,10 +157,10 @@ tl::expected<std::size_t, MapError> walk(std::string_view data, const Header& h,
       return fail(name, fmt::format("tree deeper than OctoMap's {} levels", kMaxDepth));
     if (nodes > h.size)
       return fail(name, fmt::format("data holds more nodes than the header's {}", h.size));
-    pos += recordBytes;
+    pos += record_bytes;
     return inner;
   };
-  auto root = readRecord(0);
+  auto root = read_record(0);
   if (!root) return tl::unexpected(root.error());
   pending[0] = *root;
   while (true) {
@@ -171,7 +171,7 @@ tl::expected<std::size_t, MapError> walk(std::string_view data, const Header& h,
     }
     const unsigned i = static_cast<unsigned>(__builtin_ctz(pending[level]));
     pending[level] = static_cast<std::uint8_t>(pending[level] & ~(1U << i));
-    auto child = readRecord(level + 1);
+    auto child = read_record(level + 1);
     if (!child) return tl::unexpected(child.error());
     ++level;
     pending[level] = *child;
@@ -183,13 +183,13 @@ tl::expected<std::size_t, MapError> walk(std::string_view data, const Header& h,
 
 }  // namespace
 
-tl::expected<std::unique_ptr<octomap::OcTree>, MapError> readOcTree(std::string_view bytes,
-                                                                    const std::string& name) {
-  auto header = parseHeader(bytes, name);
+tl::expected<std::unique_ptr<octomap::OcTree>, MapError> read_oc_tree(std::string_view bytes,
+                                                                      const std::string& name) {
+  auto header = parse_header(bytes, name);
   if (!header) return tl::unexpected(header.error());
   auto tree = std::make_unique<octomap::OcTree>(header->resolution);
   if (header->size == 0) return tree;
-  const std::string_view data = bytes.substr(header->dataOffset);
+  const std::string_view data = bytes.substr(header->data_offset);
   auto used = walk(data, *header, name);
   if (!used) return tl::unexpected(used.error());
   std::istringstream in(std::string(data.substr(0, *used)), std::ios::binary);
@@ -201,7 +201,7 @@ tl::expected<std::unique_ptr<octomap::OcTree>, MapError> readOcTree(std::string_
   return tree;
 }
 
-bool leafKeyBounds(const octomap::OcTree& tree, octomap::OcTreeKey& lo, octomap::OcTreeKey& hi) {
+bool leaf_key_bounds(const octomap::OcTree& tree, octomap::OcTreeKey& lo, octomap::OcTreeKey& hi) {
   bool any = false;
   const unsigned depth = tree.getTreeDepth();
   for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {

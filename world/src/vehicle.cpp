@@ -12,29 +12,29 @@
 
 namespace manobra::world {
 
-double Shape::boundingRadius() const {
+double Shape::bounding_radius() const {
   switch (type) {
-    case ShapeType::sphere:
+    case ShapeType::Sphere:
       return radius;
-    case ShapeType::box:
+    case ShapeType::Box:
       return size.norm() / 2.0;
-    case ShapeType::cylinder:
+    case ShapeType::Cylinder:
       return std::hypot(radius, length / 2.0);
-    case ShapeType::capsule:
+    case ShapeType::Capsule:
       return radius + length / 2.0;
   }
   return radius;
 }
 
-double Shape::inscribedRadius() const {
+double Shape::inscribed_radius() const {
   switch (type) {
-    case ShapeType::sphere:
+    case ShapeType::Sphere:
       return radius;
-    case ShapeType::box:
+    case ShapeType::Box:
       return size.minCoeff() / 2.0;
-    case ShapeType::cylinder:
+    case ShapeType::Cylinder:
       return std::min(radius, length / 2.0);
-    case ShapeType::capsule:
+    case ShapeType::Capsule:
       return radius;
   }
   return radius;
@@ -44,72 +44,72 @@ Shape Shape::inflated(double margin) const {
   Shape s = *this;
   s.radius += margin;
   s.size = size.array() + 2.0 * margin;
-  if (type == ShapeType::cylinder) s.length += 2.0 * margin;
+  if (type == ShapeType::Cylinder) s.length += 2.0 * margin;
   return s;
 }
 
 Vehicle Vehicle::defaults(VehicleKind kind) {
   Vehicle v;
   v.kind = kind;
-  v.name = std::string(toString(kind));
+  v.name = std::string(to_string(kind));
   switch (kind) {
-    case VehicleKind::multirotor:
-      v.shape = Shape{ShapeType::sphere, 0.35, 0.0, Eigen::Vector3d::Zero(), false};
-      v.maxSpeed = 3.0, v.climbRate = 2.0, v.diveRate = 1.5, v.minTurnRadius = 0.0;
-      v.safetyMargin = 0.15;
+    case VehicleKind::Multirotor:
+      v.shape = Shape{ShapeType::Sphere, 0.35, 0.0, Eigen::Vector3d::Zero(), false};
+      v.max_speed = 3.0, v.climb_rate = 2.0, v.dive_rate = 1.5, v.min_turn_radius = 0.0;
+      v.safety_margin = 0.15;
       break;
-    case VehicleKind::auv:
-      v.shape = Shape{ShapeType::capsule, 0.25, 1.2, Eigen::Vector3d::Zero(), false};
-      v.maxSpeed = 1.5, v.climbRate = 0.5, v.diveRate = 0.5, v.minTurnRadius = 3.0;
-      v.safetyMargin = 0.2;
+    case VehicleKind::Auv:
+      v.shape = Shape{ShapeType::Capsule, 0.25, 1.2, Eigen::Vector3d::Zero(), false};
+      v.max_speed = 1.5, v.climb_rate = 0.5, v.dive_rate = 0.5, v.min_turn_radius = 3.0;
+      v.safety_margin = 0.2;
       break;
-    case VehicleKind::fixed_wing:
-      v.shape = Shape{ShapeType::box, 0.0, 0.0, Eigen::Vector3d(1.2, 2.4, 0.4), false};
-      v.maxSpeed = 15.0, v.climbRate = 3.0, v.diveRate = 4.0, v.minTurnRadius = 25.0;
-      v.safetyMargin = 0.5;
+    case VehicleKind::FixedWing:
+      v.shape = Shape{ShapeType::Box, 0.0, 0.0, Eigen::Vector3d(1.2, 2.4, 0.4), false};
+      v.max_speed = 15.0, v.climb_rate = 3.0, v.dive_rate = 4.0, v.min_turn_radius = 25.0;
+      v.safety_margin = 0.5;
       break;
-    case VehicleKind::ground:
-      v.shape = Shape{ShapeType::cylinder, 0.4, 0.6, Eigen::Vector3d::Zero(), true};
-      v.maxSpeed = 1.5, v.climbRate = 0.3, v.diveRate = 0.3, v.minTurnRadius = 0.0;
-      v.safetyMargin = 0.1;
+    case VehicleKind::Ground:
+      v.shape = Shape{ShapeType::Cylinder, 0.4, 0.6, Eigen::Vector3d::Zero(), true};
+      v.max_speed = 1.5, v.climb_rate = 0.3, v.dive_rate = 0.3, v.min_turn_radius = 0.0;
+      v.safety_margin = 0.1;
       break;
   }
   return v;
 }
 
-std::string_view toString(VehicleKind kind) {
+std::string_view to_string(VehicleKind kind) {
   switch (kind) {
-    case VehicleKind::multirotor:
+    case VehicleKind::Multirotor:
       return "multirotor";
-    case VehicleKind::auv:
+    case VehicleKind::Auv:
       return "auv";
-    case VehicleKind::fixed_wing:
+    case VehicleKind::FixedWing:
       return "fixed-wing";
-    case VehicleKind::ground:
+    case VehicleKind::Ground:
       return "ground";
   }
   return "multirotor";
 }
 
-std::string_view toString(ShapeType type) {
+std::string_view to_string(ShapeType type) {
   switch (type) {
-    case ShapeType::sphere:
+    case ShapeType::Sphere:
       return "sphere";
-    case ShapeType::box:
+    case ShapeType::Box:
       return "box";
-    case ShapeType::cylinder:
+    case ShapeType::Cylinder:
       return "cylinder";
-    case ShapeType::capsule:
+    case ShapeType::Capsule:
       return "capsule";
   }
   return "sphere";
 }
 
-std::optional<VehicleKind> parseVehicleKind(std::string_view t) {
-  if (t == "multirotor" || t == "drone") return VehicleKind::multirotor;
-  if (t == "auv" || t == "underwater") return VehicleKind::auv;
-  if (t == "fixed-wing" || t == "fixed_wing" || t == "plane") return VehicleKind::fixed_wing;
-  if (t == "ground" || t == "ugv") return VehicleKind::ground;
+std::optional<VehicleKind> parse_vehicle_kind(std::string_view t) {
+  if (t == "multirotor" || t == "drone") return VehicleKind::Multirotor;
+  if (t == "auv" || t == "underwater") return VehicleKind::Auv;
+  if (t == "fixed-wing" || t == "fixed_wing" || t == "plane") return VehicleKind::FixedWing;
+  if (t == "ground" || t == "ugv") return VehicleKind::Ground;
   return std::nullopt;
 }
 
@@ -125,65 +125,65 @@ struct Failure {
   std::string message;
 };
 
-[[noreturn]] void failAt(const YAML::Node& node, std::string message) {
+[[noreturn]] void fail_at(const YAML::Node& node, std::string message) {
   throw Failure{node.Mark(), std::move(message)};
 }
 
-double number(const YAML::Node& node, const std::string& key, bool allowZero) {
-  if (!node.IsScalar()) failAt(node, fmt::format("\"{}\" must be a number", key));
+double number(const YAML::Node& node, const std::string& key, bool allow_zero) {
+  if (!node.IsScalar()) fail_at(node, fmt::format("\"{}\" must be a number", key));
   double v = 0.0;
   if (!YAML::convert<double>::decode(node, v) || !std::isfinite(v))
-    failAt(node, fmt::format("\"{}\" must be a number, not \"{}\"", key, node.Scalar()));
-  if (v < 0.0 || (!allowZero && v == 0.0))
-    failAt(node, fmt::format("\"{}\" must be {}, not {}", key, allowZero ? ">= 0" : "> 0", v));
+    fail_at(node, fmt::format("\"{}\" must be a number, not \"{}\"", key, node.Scalar()));
+  if (v < 0.0 || (!allow_zero && v == 0.0))
+    fail_at(node, fmt::format("\"{}\" must be {}, not {}", key, allow_zero ? ">= 0" : "> 0", v));
   return v;
 }
 
 std::string text(const YAML::Node& node, const std::string& key) {
-  if (!node.IsScalar()) failAt(node, fmt::format("\"{}\" must be a word", key));
+  if (!node.IsScalar()) fail_at(node, fmt::format("\"{}\" must be a word", key));
   return node.Scalar();
 }
 
-void checkKeys(const YAML::Node& map, const std::set<std::string>& allowed) {
+void check_keys(const YAML::Node& map, const std::set<std::string>& allowed) {
   for (const auto& kv : map) {
     const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "";
     if (!allowed.contains(key)) {
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      failAt(kv.first, fmt::format("unknown key \"{}\" (expected one of: {})", key, list));
+      fail_at(kv.first, fmt::format("unknown key \"{}\" (expected one of: {})", key, list));
     }
   }
 }
 
-Shape parseShape(const YAML::Node& node, Shape shape) {
-  if (!node.IsMap()) failAt(node, "\"shape\" must be a mapping with a \"type\"");
-  checkKeys(node, {"type", "radius", "length", "size", "vertical"});
-  if (!node["type"]) failAt(node, "\"shape\" needs a \"type\" (sphere, box, cylinder or capsule)");
+Shape parse_shape(const YAML::Node& node, Shape shape) {
+  if (!node.IsMap()) fail_at(node, "\"shape\" must be a mapping with a \"type\"");
+  check_keys(node, {"type", "radius", "length", "size", "vertical"});
+  if (!node["type"]) fail_at(node, "\"shape\" needs a \"type\" (sphere, box, cylinder or capsule)");
   const std::string type = text(node["type"], "type");
   if (type == "sphere")
-    shape.type = ShapeType::sphere;
+    shape.type = ShapeType::Sphere;
   else if (type == "box")
-    shape.type = ShapeType::box;
+    shape.type = ShapeType::Box;
   else if (type == "cylinder")
-    shape.type = ShapeType::cylinder;
+    shape.type = ShapeType::Cylinder;
   else if (type == "capsule")
-    shape.type = ShapeType::capsule;
+    shape.type = ShapeType::Capsule;
   else
-    failAt(node["type"],
-           fmt::format("unknown shape \"{}\" (sphere, box, cylinder, capsule)", type));
-  const bool round = shape.type != ShapeType::box;
+    fail_at(node["type"],
+            fmt::format("unknown shape \"{}\" (sphere, box, cylinder, capsule)", type));
+  const bool round = shape.type != ShapeType::Box;
   if (round) {
-    if (!node["radius"]) failAt(node, fmt::format("a {} needs a \"radius\"", type));
+    if (!node["radius"]) fail_at(node, fmt::format("a {} needs a \"radius\"", type));
     shape.radius = number(node["radius"], "radius", false);
   }
-  if (shape.type == ShapeType::cylinder || shape.type == ShapeType::capsule) {
-    if (!node["length"]) failAt(node, fmt::format("a {} needs a \"length\"", type));
-    shape.length = number(node["length"], "length", shape.type == ShapeType::capsule);
+  if (shape.type == ShapeType::Cylinder || shape.type == ShapeType::Capsule) {
+    if (!node["length"]) fail_at(node, fmt::format("a {} needs a \"length\"", type));
+    shape.length = number(node["length"], "length", shape.type == ShapeType::Capsule);
   }
-  if (shape.type == ShapeType::box) {
+  if (shape.type == ShapeType::Box) {
     const YAML::Node size = node["size"];
-    if (!size) failAt(node, "a box needs \"size: [x, y, z]\"");
-    if (!size.IsSequence() || size.size() != 3) failAt(size, "\"size\" must be [x, y, z]");
+    if (!size) fail_at(node, "a box needs \"size: [x, y, z]\"");
+    if (!size.IsSequence() || size.size() != 3) fail_at(size, "\"size\" must be [x, y, z]");
     for (std::size_t i = 0; i < 3; ++i)
       shape.size[static_cast<Eigen::Index>(i)] = number(size[i], "size", false);
   }
@@ -191,13 +191,13 @@ Shape parseShape(const YAML::Node& node, Shape shape) {
     const bool used = (std::string(key) == "size") ? !round
                       : (std::string(key) == "radius")
                           ? round
-                          : (shape.type == ShapeType::cylinder || shape.type == ShapeType::capsule);
-    if (node[key] && !used) failAt(node[key], fmt::format("a {} has no \"{}\"", type, key));
+                          : (shape.type == ShapeType::Cylinder || shape.type == ShapeType::Capsule);
+    if (node[key] && !used) fail_at(node[key], fmt::format("a {} has no \"{}\"", type, key));
   }
   if (node["vertical"]) {
     bool v = false;
     if (!node["vertical"].IsScalar() || !YAML::convert<bool>::decode(node["vertical"], v))
-      failAt(node["vertical"], "\"vertical\" must be true or false");
+      fail_at(node["vertical"], "\"vertical\" must be true or false");
     shape.vertical = v;
   }
   return shape;
@@ -205,42 +205,43 @@ Shape parseShape(const YAML::Node& node, Shape shape) {
 
 Vehicle parse(const YAML::Node& root) {
   if (!root.IsMap())
-    failAt(root, "a vehicle file is a mapping of keys (kind, shape, max_speed, ...)");
-  checkKeys(root, {"name", "kind", "shape", "max_speed", "climb_rate", "dive_rate",
-                   "min_turn_radius", "safety_margin", "unknown"});
-  VehicleKind kind = VehicleKind::multirotor;
+    fail_at(root, "a vehicle file is a mapping of keys (kind, shape, max_speed, ...)");
+  check_keys(root, {"name", "kind", "shape", "max_speed", "climb_rate", "dive_rate",
+                    "min_turn_radius", "safety_margin", "unknown"});
+  VehicleKind kind = VehicleKind::Multirotor;
   if (root["kind"]) {
     const std::string k = text(root["kind"], "kind");
-    const auto parsed = parseVehicleKind(k);
+    const auto parsed = parse_vehicle_kind(k);
     if (!parsed)
-      failAt(root["kind"],
-             fmt::format("unknown kind \"{}\" (multirotor, auv, fixed-wing, ground)", k));
+      fail_at(root["kind"],
+              fmt::format("unknown kind \"{}\" (multirotor, auv, fixed-wing, ground)", k));
     kind = *parsed;
   }
   Vehicle v = Vehicle::defaults(kind);
   if (root["name"]) v.name = text(root["name"], "name");
-  if (root["shape"]) v.shape = parseShape(root["shape"], v.shape);
-  if (root["max_speed"]) v.maxSpeed = number(root["max_speed"], "max_speed", false);
-  if (root["climb_rate"]) v.climbRate = number(root["climb_rate"], "climb_rate", true);
-  if (root["dive_rate"]) v.diveRate = number(root["dive_rate"], "dive_rate", true);
+  if (root["shape"]) v.shape = parse_shape(root["shape"], v.shape);
+  if (root["max_speed"]) v.max_speed = number(root["max_speed"], "max_speed", false);
+  if (root["climb_rate"]) v.climb_rate = number(root["climb_rate"], "climb_rate", true);
+  if (root["dive_rate"]) v.dive_rate = number(root["dive_rate"], "dive_rate", true);
   if (root["min_turn_radius"])
-    v.minTurnRadius = number(root["min_turn_radius"], "min_turn_radius", true);
-  if (root["safety_margin"]) v.safetyMargin = number(root["safety_margin"], "safety_margin", true);
+    v.min_turn_radius = number(root["min_turn_radius"], "min_turn_radius", true);
+  if (root["safety_margin"]) v.safety_margin = number(root["safety_margin"], "safety_margin", true);
   if (root["unknown"]) {
     const std::string u = text(root["unknown"], "unknown");
     if (u == "occupied")
-      v.unknown = UnknownSpace::occupied;
+      v.unknown = UnknownSpace::Occupied;
     else if (u == "free")
-      v.unknown = UnknownSpace::free;
+      v.unknown = UnknownSpace::Free;
     else
-      failAt(root["unknown"], fmt::format("\"unknown\" must be occupied or free, not \"{}\"", u));
+      fail_at(root["unknown"], fmt::format("\"unknown\" must be occupied or free, not \"{}\"", u));
   }
   return v;
 }
 
 }  // namespace
 
-tl::expected<Vehicle, VehicleError> parseVehicle(std::string_view source, const std::string& name) {
+tl::expected<Vehicle, VehicleError> parse_vehicle(std::string_view source,
+                                                  const std::string& name) {
   try {
     const YAML::Node root = YAML::Load(std::string(source));
     if (!root || root.IsNull())
@@ -253,14 +254,14 @@ tl::expected<Vehicle, VehicleError> parseVehicle(std::string_view source, const 
   }
 }
 
-tl::expected<Vehicle, VehicleError> loadVehicle(const std::filesystem::path& file) {
+tl::expected<Vehicle, VehicleError> load_vehicle(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   std::error_code ec;
   if (!in || std::filesystem::is_directory(file, ec))
     return tl::unexpected(VehicleError{file.string(), 0, 0, "cannot open the vehicle file"});
   std::ostringstream text;
   text << in.rdbuf();
-  return parseVehicle(text.str(), file.string());
+  return parse_vehicle(text.str(), file.string());
 }
 
 }  // namespace manobra::world

@@ -27,8 +27,8 @@ struct KeyBox {
 
 // The occupied part of `src` below `sn` (a cube of 2^(16-depth) keys at `corner`); unknown cubes
 // inside `g` become occupied when `fill` is set. `sn` is null for a cube nobody observed.
-detail::TmpNode copyOccupied(const octomap::OcTree& src, const OcTreeNode* sn, unsigned depth,
-                             const std::array<unsigned, 3>& corner, bool fill, const KeyBox& g) {
+detail::TmpNode copy_occupied(const octomap::OcTree& src, const OcTreeNode* sn, unsigned depth,
+                              const std::array<unsigned, 3>& corner, bool fill, const KeyBox& g) {
   detail::TmpNode t;
   const unsigned span = 1U << (kDepth - depth);
   if (sn == nullptr) {
@@ -53,10 +53,10 @@ detail::TmpNode copyOccupied(const octomap::OcTree& src, const OcTreeNode* sn, u
   for (unsigned i = 0; i < 8; ++i) {
     const OcTreeNode* child =
         sn != nullptr && src.nodeChildExists(sn, i) ? src.getNodeChild(sn, i) : nullptr;
-    t.kids[i] = copyOccupied(src, child, depth + 1,
-                             {corner[0] + ((i & 1) ? half : 0), corner[1] + ((i & 2) ? half : 0),
-                              corner[2] + ((i & 4) ? half : 0)},
-                             fill, g);
+    t.kids[i] = copy_occupied(src, child, depth + 1,
+                              {corner[0] + ((i & 1) ? half : 0), corner[1] + ((i & 2) ? half : 0),
+                               corner[2] + ((i & 4) ? half : 0)},
+                              fill, g);
   }
   t.settle();
   return t;
@@ -66,9 +66,9 @@ struct ObstacleBuild {
   std::shared_ptr<fcl::CollisionObjectd> object;
 };
 
-std::shared_ptr<fcl::CollisionObjectd> makeObstacleObject(const Obstacle& o) {
+std::shared_ptr<fcl::CollisionObjectd> make_obstacle_object(const Obstacle& o) {
   std::shared_ptr<fcl::CollisionGeometryd> geom;
-  if (o.kind == Obstacle::Kind::box)
+  if (o.kind == Obstacle::Kind::Box)
     geom = std::make_shared<fcl::Boxd>(o.size.x(), o.size.y(), o.size.z());
   else
     geom = std::make_shared<fcl::Sphered>(o.radius);
@@ -86,7 +86,7 @@ struct World::State {
   std::mutex write;            // serialises updates
   mutable std::mutex publish;  // guards `current` for the pointer copy only
   std::shared_ptr<const CollisionChecker::Snapshot> current;
-  ObstacleId nextId = 1;
+  ObstacleId next_id = 1;
 };
 
 World::World(std::unique_ptr<State> state) : state_(std::move(state)) {}
@@ -100,7 +100,8 @@ tl::expected<World, std::string> World::create(std::shared_ptr<const Map> map,
   if (!map) return tl::unexpected(std::string("no map"));
   const octomap::OcTree& src = *map->impl().tree;
   OcTreeKey klo, khi;
-  if (!detail::leafKeyBounds(src, klo, khi)) return tl::unexpected(std::string("the map is empty"));
+  if (!detail::leaf_key_bounds(src, klo, khi))
+    return tl::unexpected(std::string("the map is empty"));
   auto base = std::make_shared<Base>();
   base->policy = vehicle.unknown;
   Grid& g = base->grid;
@@ -124,18 +125,18 @@ tl::expected<World, std::string> World::create(std::shared_ptr<const Map> map,
   tree->setOccupancyThres(src.getOccupancyThres());
   const KeyBox box{{klo[0], klo[1], klo[2]}, {khi[0], khi[1], khi[2]}};
   detail::TmpNode top =
-      copyOccupied(src, src.getRoot(), 0, {0, 0, 0}, base->policy == UnknownSpace::occupied, box);
-  if (top.kind != 0) detail::emitTmp(*tree, tree->makeRoot(), top);
+      copy_occupied(src, src.getRoot(), 0, {0, 0, 0}, base->policy == UnknownSpace::Occupied, box);
+  if (top.kind != 0) detail::emit_tmp(*tree, tree->make_root(), top);
   tree->finish();
 
   // Occupancy grid of the field from the same effective tree.
-  const double bounding = vehicle.collisionShape().boundingRadius();
-  double maxDistance =
-      options.maxDistance > 0.0 ? options.maxDistance : std::max(2.0, 3.0 * bounding);
-  maxDistance = std::max(maxDistance, 2.0 * (bounding + detail::kSqrt3 * g.res));
-  base->clampUnits = static_cast<int>(
-      std::clamp(std::floor(maxDistance * g.inv * detail::kUnitsPerCell), 16.0, 255.0));
-  const detail::Squared far = detail::squaredCap(base->clampUnits);
+  const double bounding = vehicle.collision_shape().bounding_radius();
+  double max_distance =
+      options.max_distance > 0.0 ? options.max_distance : std::max(2.0, 3.0 * bounding);
+  max_distance = std::max(max_distance, 2.0 * (bounding + detail::kSqrt3 * g.res));
+  base->clamp_units = static_cast<int>(
+      std::clamp(std::floor(max_distance * g.inv * detail::kUnitsPerCell), 16.0, 255.0));
+  const detail::Squared far = detail::squared_cap(base->clamp_units);
   std::vector<detail::Squared> occupied(static_cast<std::size_t>(cells), far);
   const auto idx = [&](int x, int y, int z) {
     return static_cast<std::size_t>(x) +
@@ -143,7 +144,7 @@ tl::expected<World, std::string> World::create(std::shared_ptr<const Map> map,
                (static_cast<std::size_t>(y) +
                 static_cast<std::size_t>(g.n.y()) * static_cast<std::size_t>(z));
   };
-  if (base->policy == UnknownSpace::occupied)
+  if (base->policy == UnknownSpace::Occupied)
     for (int z = 0; z < g.n.z(); ++z)
       for (int y = 0; y < g.n.y(); ++y)
         for (int x = 0; x < g.n.x(); ++x)
@@ -170,14 +171,15 @@ tl::expected<World, std::string> World::create(std::shared_ptr<const Map> map,
     b->fill(static_cast<std::uint8_t>(v));
     base->uniform[static_cast<std::size_t>(v)] = std::move(b);
   }
-  base->field = detail::buildField(g, occupied, base->clampUnits, base->uniform);
+  base->field = detail::build_field(g, occupied, base->clamp_units, base->uniform);
   occupied = {};
-  base->surface = detail::surfaceMasks(g, *base->field);
+  base->surface = detail::surface_masks(g, *base->field);
 
   base->tree = tree;
-  auto fclTree = std::make_shared<fcl::OcTreed>(std::shared_ptr<const octomap::OcTree>(tree));
-  base->treeObject = std::make_shared<fcl::CollisionObjectd>(fclTree, fcl::Transform3d::Identity());
-  base->treeObject->computeAABB();
+  auto fcl_tree = std::make_shared<fcl::OcTreed>(std::shared_ptr<const octomap::OcTree>(tree));
+  base->tree_object =
+      std::make_shared<fcl::CollisionObjectd>(fcl_tree, fcl::Transform3d::Identity());
+  base->tree_object->computeAABB();
 
   FieldStats& st = base->stats;
   st.cells = g.n;
@@ -185,13 +187,13 @@ tl::expected<World, std::string> World::create(std::shared_ptr<const Map> map,
   std::vector<const detail::Block*> seen;
   for (const auto& b : base->field->blocks) seen.push_back(b.get());
   std::sort(seen.begin(), seen.end());
-  st.uniqueBlocks =
+  st.unique_blocks =
       static_cast<std::uint64_t>(std::unique(seen.begin(), seen.end()) - seen.begin());
-  st.fieldBytes = st.uniqueBlocks * sizeof(detail::Block) + st.blocks * (sizeof(void*) * 3 + 8) +
-                  base->surface.size() * sizeof(std::uint64_t);
-  st.treeBytes = tree->memoryUsage();
-  st.maxDistance = base->clampUnits * g.res / detail::kUnitsPerCell;
-  st.buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  st.field_bytes = st.unique_blocks * sizeof(detail::Block) + st.blocks * (sizeof(void*) * 3 + 8) +
+                   base->surface.size() * sizeof(std::uint64_t);
+  st.tree_bytes = tree->memoryUsage();
+  st.max_distance = base->clamp_units * g.res / detail::kUnitsPerCell;
+  st.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   auto state = std::make_unique<State>();
   state->vehicle = vehicle;
@@ -213,58 +215,58 @@ CollisionChecker World::checker() const {
 
 namespace {
 
-std::shared_ptr<CollisionChecker::Snapshot> rebuildAround(
+std::shared_ptr<CollisionChecker::Snapshot> rebuild_around(
     const CollisionChecker::Snapshot& old, std::vector<detail::ObstacleEntry> obstacles,
     const Obstacle& changed) {
   const Base& base = *old.base;
   const Grid& g = base.grid;
   Eigen::Vector3i lo, hi;
-  detail::obstacleCells(g, changed, lo, hi);
-  const int reach = base.clampUnits / detail::kUnitsPerCell + 2;
+  detail::obstacle_cells(g, changed, lo, hi);
+  const int reach = base.clamp_units / detail::kUnitsPerCell + 2;
   lo = lo.array() - reach;
   hi = hi.array() + reach;
-  const detail::Field& mapField = *base.field;
+  const detail::Field& map_field = *base.field;
   const auto occupied = [&](int x, int y, int z) {
-    if (mapField.at(g, x, y, z) == 0) return true;
+    if (map_field.at(g, x, y, z) == 0) return true;
     for (const auto& e : obstacles)
-      if (detail::obstacleTouches(g, e.obstacle, x, y, z)) return true;
+      if (detail::obstacle_touches(g, e.obstacle, x, y, z)) return true;
     return false;
   };
   auto snap = std::make_shared<CollisionChecker::Snapshot>();
   snap->base = old.base;
-  snap->field = detail::updateField(g, *old.field, lo, hi, base.clampUnits, occupied);
+  snap->field = detail::update_field(g, *old.field, lo, hi, base.clamp_units, occupied);
   snap->obstacles = std::move(obstacles);
   return snap;
 }
 
 }  // namespace
 
-tl::expected<ObstacleId, std::string> World::addObstacle(const Obstacle& o) {
+tl::expected<ObstacleId, std::string> World::add_obstacle(const Obstacle& o) {
   const bool valid =
       o.center.allFinite() &&
-      (o.kind == Obstacle::Kind::box ? (o.size.array() > 0.0).all() && o.size.allFinite()
+      (o.kind == Obstacle::Kind::Box ? (o.size.array() > 0.0).all() && o.size.allFinite()
                                      : o.radius > 0.0 && std::isfinite(o.radius));
   if (!valid)
     return tl::unexpected(std::string("an obstacle needs a finite centre and a positive size"));
   std::lock_guard write(state_->write);
   const auto old = state_->current;
   const Aabb inner = old->base->grid.inner;
-  const Eigen::Vector3d half = o.kind == Obstacle::Kind::box ? Eigen::Vector3d(o.size / 2.0)
+  const Eigen::Vector3d half = o.kind == Obstacle::Kind::Box ? Eigen::Vector3d(o.size / 2.0)
                                                              : Eigen::Vector3d::Constant(o.radius);
   if (!inner.contains(Aabb{o.center - half, o.center + half}))
     return tl::unexpected(
         fmt::format("the obstacle at ({:.2f}, {:.2f}, {:.2f}) leaves the map's bounds",
                     o.center.x(), o.center.y(), o.center.z()));
-  const ObstacleId id = state_->nextId++;
+  const ObstacleId id = state_->next_id++;
   auto obstacles = old->obstacles;
-  obstacles.push_back(detail::ObstacleEntry{id, o, makeObstacleObject(o)});
-  auto snap = rebuildAround(*old, std::move(obstacles), o);
+  obstacles.push_back(detail::ObstacleEntry{id, o, make_obstacle_object(o)});
+  auto snap = rebuild_around(*old, std::move(obstacles), o);
   std::lock_guard publish(state_->publish);
   state_->current = std::move(snap);
   return id;
 }
 
-tl::expected<void, std::string> World::removeObstacle(ObstacleId id) {
+tl::expected<void, std::string> World::remove_obstacle(ObstacleId id) {
   std::lock_guard write(state_->write);
   const auto old = state_->current;
   auto obstacles = old->obstacles;
@@ -273,7 +275,7 @@ tl::expected<void, std::string> World::removeObstacle(ObstacleId id) {
   if (it == obstacles.end()) return tl::unexpected(fmt::format("no obstacle with id {}", id));
   const Obstacle removed = it->obstacle;
   obstacles.erase(it);
-  auto snap = rebuildAround(*old, std::move(obstacles), removed);
+  auto snap = rebuild_around(*old, std::move(obstacles), removed);
   std::lock_guard publish(state_->publish);
   state_->current = std::move(snap);
   return {};

@@ -16,7 +16,7 @@ class CurveAction final : public FlyAction {
     const Pose& from = flight.pose();
     const double angle = ctx.param_number("ANGLE").value_or(0.0) * std::numbers::pi / 180.0;
     const double radius =
-        std::max(ctx.param_number("RADIUS").value_or(1.0), flight.vehicle().minTurnRadius);
+        std::max(ctx.param_number("RADIUS").value_or(1.0), flight.vehicle().min_turn_radius);
     const double side = angle >= 0.0 ? 1.0 : -1.0;
     const Eigen::Vector3d left(-std::sin(from.yaw), std::cos(from.yaw), 0.0);
     const Eigen::Vector3d centre = from.position + side * radius * left;

@@ -137,10 +137,10 @@ tl::expected<Prepared, std::vector<SpecError>> prepare(const Spec& spec, const P
   auto map = world::Map::load(problem.map);
   if (!map) return fail(problem.map_where, map.error().text());
   world::Vehicle vehicle;
-  if (auto kind = world::parseVehicleKind(problem.vehicle)) {
+  if (auto kind = world::parse_vehicle_kind(problem.vehicle)) {
     vehicle = world::Vehicle::defaults(*kind);
   } else {
-    auto loaded = world::loadVehicle(problem.vehicle);
+    auto loaded = world::load_vehicle(problem.vehicle);
     if (!loaded) return fail(problem.where, "vehicle: " + loaded.error().text());
     vehicle = *loaded;
   }
@@ -186,7 +186,8 @@ tl::expected<Prepared, std::vector<SpecError>> prepare(const Spec& spec, const P
       return fail(param(problem, "MAX_DEVIATION")->where, "MAX_DEVIATION must be greater than 0");
   } else if (a == "curve") {
     const double angle = number(problem, "ANGLE").value_or(0.0) * std::numbers::pi / 180.0;
-    const double radius = std::max(number(problem, "RADIUS").value_or(1.0), vehicle.minTurnRadius);
+    const double radius =
+        std::max(number(problem, "RADIUS").value_or(1.0), vehicle.min_turn_radius);
     if (!(radius > 0)) return fail(problem.where, "curve needs a RADIUS greater than 0");
     const double side = angle >= 0.0 ? 1.0 : -1.0;
     const Eigen::Vector3d left(-std::sin(start.yaw), std::cos(start.yaw), 0.0);

@@ -172,7 +172,7 @@ class Drawing {
     const Rgb orange{0.95, 0.45, 0.0};
     for (const PictureObstacle& o : in_.obstacles) {
       const auto& c = o.obstacle.center;
-      if (o.obstacle.kind == world::Obstacle::Kind::box) {
+      if (o.obstacle.kind == world::Obstacle::Kind::Box) {
         const auto& s = o.obstacle.size;
         cairo_rectangle(cr_, p.px(c.x() - s.x() / 2), p.py(c.y() + s.y() / 2), s.x() * p.kx,
                         s.y() * p.ky);
@@ -184,7 +184,7 @@ class Drawing {
       picture::set_colour(cr_, orange);
       cairo_set_line_width(cr_, 2.0);
       cairo_stroke(cr_);
-      const double half = o.obstacle.kind == world::Obstacle::Kind::box ? o.obstacle.size.y() / 2
+      const double half = o.obstacle.kind == world::Obstacle::Kind::Box ? o.obstacle.size.y() / 2
                                                                         : o.obstacle.radius;
       cairo_set_source_rgb(cr_, 0.55, 0.2, 0.0);
       picture::text(cr_, p.px(c.x()), p.py(c.y() + half) - 5, obstacle_label(o), 11, 0.5, true);
@@ -194,7 +194,7 @@ class Drawing {
   void obstacles_side(const Panel& p) {
     for (const PictureObstacle& o : in_.obstacles) {
       const auto& ob = o.obstacle;
-      const bool box = ob.kind == world::Obstacle::Kind::box;
+      const bool box = ob.kind == world::Obstacle::Kind::Box;
       const Eigen::Vector3d half =
           box ? Eigen::Vector3d(ob.size / 2) : Eigen::Vector3d::Constant(ob.radius);
       double lo = 1e300, hi = -1e300;

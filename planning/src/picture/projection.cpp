@@ -19,7 +19,7 @@ double highest_path_point(const PictureInput& in) {
 }
 
 bool occupied(const world::CollisionChecker& c, const Eigen::Vector3d& p) {
-  return c.occupancy(p) == world::Occupancy::occupied;
+  return c.occupancy(p) == world::Occupancy::Occupied;
 }
 
 }  // namespace

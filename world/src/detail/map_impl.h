@@ -22,7 +22,7 @@ namespace detail {
 /// An OcTree filled node by node (OctoMap keeps the root protected).
 struct BuildTree : octomap::OcTree {
   using octomap::OcTree::OcTree;
-  octomap::OcTreeNode* makeRoot() {
+  octomap::OcTreeNode* make_root() {
     if (root == nullptr) root = new octomap::OcTreeNode();
     return root;
   }
@@ -42,15 +42,15 @@ struct TmpNode {
 };
 
 /// Moves `tmp`'s children under `node` of `tree`, freeing `tmp` as it goes (depth <= 16).
-void emitTmp(BuildTree& tree, octomap::OcTreeNode* node, TmpNode& tmp);
+void emit_tmp(BuildTree& tree, octomap::OcTreeNode* node, TmpNode& tmp);
 
 /// Validates an OctoMap file held in memory and builds its tree; never lets OctoMap read
 /// unchecked bytes. Errors name `name`.
-tl::expected<std::unique_ptr<octomap::OcTree>, MapError> readOcTree(std::string_view bytes,
-                                                                    const std::string& name);
+tl::expected<std::unique_ptr<octomap::OcTree>, MapError> read_oc_tree(std::string_view bytes,
+                                                                      const std::string& name);
 
 /// Inclusive key range of the finest voxels a tree's leaves cover; false for an empty tree.
-bool leafKeyBounds(const octomap::OcTree& tree, octomap::OcTreeKey& lo, octomap::OcTreeKey& hi);
+bool leaf_key_bounds(const octomap::OcTree& tree, octomap::OcTreeKey& lo, octomap::OcTreeKey& hi);
 
 }  // namespace detail
 }  // namespace manobra::world
@@ -59,6 +59,7 @@ namespace manobra::world::detail {
 
 /// Builds a Map from a dense grid of voxel classes (0 unknown, 1 free, 2 occupied), x fastest,
 /// whose voxel (0,0,0) has its corner at the map's origin. Pruned as it is built.
-Map mapFromGrid(double resolution, const Eigen::Vector3i& n, const std::vector<std::uint8_t>& cls);
+Map map_from_grid(double resolution, const Eigen::Vector3i& n,
+                  const std::vector<std::uint8_t>& cls);
 
 }  // namespace manobra::world::detail

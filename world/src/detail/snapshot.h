@@ -35,10 +35,10 @@ struct Grid {
   Aabb inner;                 // the map's bounds (grid without its padding), metres
 
   std::int64_t cells() const { return std::int64_t{n.x()} * n.y() * n.z(); }
-  std::int64_t blockIndex(int bx, int by, int bz) const {
+  std::int64_t block_index(int bx, int by, int bz) const {
     return bx + std::int64_t{nb.x()} * (by + std::int64_t{nb.y()} * bz);
   }
-  static int cellInBlock(int x, int y, int z) {
+  static int cell_in_block(int x, int y, int z) {
     return (x & (kBlockSide - 1)) | ((y & (kBlockSide - 1)) << kBlockBits) |
            ((z & (kBlockSide - 1)) << (2 * kBlockBits));
   }
@@ -51,34 +51,34 @@ struct Field {
   std::vector<std::shared_ptr<const Block>> blocks;
   std::vector<const std::uint8_t*> data;  // blocks[i]->data(), for the hot path
   std::vector<std::uint8_t> low;          // smallest value of each 4x4x4 quarter: 8 per block
-  static std::size_t lowIndex(std::size_t block, int x, int y, int z) {
+  static std::size_t low_index(std::size_t block, int x, int y, int z) {
     return block * 8 +
            static_cast<std::size_t>(((x >> 2) & 1) | (((y >> 2) & 1) << 1) | (((z >> 2) & 1) << 2));
   }
-  void setLow(std::size_t block, const Block& b) {
+  void set_low(std::size_t block, const Block& b) {
     for (int k = 0; k < 8; ++k) {
       std::uint8_t m = 255;
       for (int z = 0; z < 4; ++z)
         for (int y = 0; y < 4; ++y)
           for (int x = 0; x < 4; ++x)
-            m = std::min(m, b[static_cast<std::size_t>(Grid::cellInBlock(
+            m = std::min(m, b[static_cast<std::size_t>(Grid::cell_in_block(
                                 x + 4 * (k & 1), y + 4 * ((k >> 1) & 1), z + 4 * (k >> 2)))]);
       low[block * 8 + static_cast<std::size_t>(k)] = m;
     }
   }
   std::uint8_t at(const Grid& g, int x, int y, int z) const {
-    return data[static_cast<std::size_t>(g.blockIndex(
-        x >> kBlockBits, y >> kBlockBits, z >> kBlockBits))][Grid::cellInBlock(x, y, z)];
+    return data[static_cast<std::size_t>(g.block_index(
+        x >> kBlockBits, y >> kBlockBits, z >> kBlockBits))][Grid::cell_in_block(x, y, z)];
   }
 };
 
 /// Shared by every snapshot of one World.
 struct Base {
   Grid grid;
-  UnknownSpace policy = UnknownSpace::occupied;
-  int clampUnits = 255;                         // field values saturate here
+  UnknownSpace policy = UnknownSpace::Occupied;
+  int clamp_units = 255;                        // field values saturate here
   std::shared_ptr<const octomap::OcTree> tree;  // occupied leaves only, unknown filled per policy
-  std::shared_ptr<fcl::CollisionObjectd> treeObject;
+  std::shared_ptr<fcl::CollisionObjectd> tree_object;
   std::shared_ptr<const Field> field;  // the map alone
   // Surface voxels of the map alone (occupied cells with a free or outside-the-grid face
   // neighbour): eight words per block, one per z layer, bit x + 8 y. Dynamic obstacles are not
@@ -110,42 +110,42 @@ namespace manobra::world::detail {
 /// truncated: the transform only needs to be exact below the cap (capping every pass at C gives
 /// min(true distance^2, C)), so 16 bits are enough.
 using Squared = std::uint16_t;
-/// The cap for a field saturating at `clampUnits`.
-Squared squaredCap(int clampUnits);
+/// The cap for a field saturating at `clamp_units`.
+Squared squared_cap(int clamp_units);
 
-/// Builds the field of the whole grid from `d`: 0 for occupied cells, squaredCap() for the
+/// Builds the field of the whole grid from `d`: 0 for occupied cells, squared_cap() for the
 /// others, x fastest. `d` is used as scratch space.
-std::shared_ptr<const Field> buildField(const Grid& g, std::vector<Squared>& d, int clampUnits,
-                                        const std::vector<std::shared_ptr<const Block>>& uniform);
+std::shared_ptr<const Field> build_field(const Grid& g, std::vector<Squared>& d, int clamp_units,
+                                         const std::vector<std::shared_ptr<const Block>>& uniform);
 
 /// Recomputes `field` over the cell box [lo, hi] (inclusive) with `occupied(x, y, z)` as the
 /// occupancy; the returned field shares every block the box does not touch.
 template <class Occ>
-std::shared_ptr<const Field> updateField(const Grid& g, const Field& field, Eigen::Vector3i lo,
-                                         Eigen::Vector3i hi, int clampUnits, const Occ& occupied);
+std::shared_ptr<const Field> update_field(const Grid& g, const Field& field, Eigen::Vector3i lo,
+                                          Eigen::Vector3i hi, int clamp_units, const Occ& occupied);
 
 /// Truncated squared box-distance transform (half cells^2) of a box of cells, in place: input 0
 /// for occupied and `inf` (the cap) for free, x fastest; output min(distance^2, inf), the
 /// distance being from each cell's centre to the nearest occupied cell's box.
-void distanceTransform(std::vector<Squared>& d, const Eigen::Vector3i& n, Squared inf);
+void distance_transform(std::vector<Squared>& d, const Eigen::Vector3i& n, Squared inf);
 
 /// The surface masks (Base::surface) of a field.
-std::vector<std::uint64_t> surfaceMasks(const Grid& g, const Field& field);
+std::vector<std::uint64_t> surface_masks(const Grid& g, const Field& field);
 
 /// Squared distance (cells^2) from `f` (a position in cell units from the grid's origin) to the
 /// nearest surface voxel box within `reach` cells; +infinity when there is none. Returns early
-/// with a value below `stopBelow` as soon as one is found; -1 when the window is too large to
+/// with a value below `stop_below` as soon as one is found; -1 when the window is too large to
 /// enumerate (the caller must then ask FCL). Exact over the surface voxels: for
 /// a position outside every occupied voxel, the nearest occupied point lies on a surface face.
-double nearestSurfaceSq(const Grid& g, const std::uint64_t* surface, const Eigen::Vector3d& f,
-                        double reach, double stopBelow);
+double nearest_surface_sq(const Grid& g, const std::uint64_t* surface, const Eigen::Vector3d& f,
+                          double reach, double stop_below);
 
 /// Field value (1/8 cell, rounded down) of a squared distance in half cells.
-std::uint8_t quantize(Squared sq, int clampUnits);
+std::uint8_t quantize(Squared sq, int clamp_units);
 
 /// Cells whose voxel touches the obstacle, as an inclusive box (may be empty: lo > hi).
-void obstacleCells(const Grid& g, const Obstacle& o, Eigen::Vector3i& lo, Eigen::Vector3i& hi);
-bool obstacleTouches(const Grid& g, const Obstacle& o, int x, int y, int z);
+void obstacle_cells(const Grid& g, const Obstacle& o, Eigen::Vector3i& lo, Eigen::Vector3i& hi);
+bool obstacle_touches(const Grid& g, const Obstacle& o, int x, int y, int z);
 
 }  // namespace manobra::world::detail
 

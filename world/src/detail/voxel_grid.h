@@ -54,7 +54,7 @@ struct VoxelGrid {
 
   /// Visits every voxel whose centre is inside the metric box.
   template <class F>
-  void forBox(const Aabb& box, F&& f) {
+  void for_box(const Aabb& box, F&& f) {
     const auto lo = [&](double v, int a) {
       return std::clamp(static_cast<int>(std::ceil(v / res - 0.5)), 0, n[a]);
     };
@@ -65,12 +65,12 @@ struct VoxelGrid {
       for (int y = lo(box.min.y(), 1); y <= hi(box.max.y(), 1); ++y)
         for (int x = lo(box.min.x(), 0); x <= hi(box.max.x(), 0); ++x) f(x, y, z, center(x, y, z));
   }
-  void setBox(const Aabb& box, std::uint8_t c) {
-    forBox(box, [&](int x, int y, int z, const Point&) { at(x, y, z) = c; });
+  void set_box(const Aabb& box, std::uint8_t c) {
+    for_box(box, [&](int x, int y, int z, const Point&) { at(x, y, z) = c; });
   }
   /// Marks unknown voxels in the box (keeps what is already known).
-  void fillUnknown(const Aabb& box, std::uint8_t c) {
-    forBox(box, [&](int x, int y, int z, const Point&) {
+  void fill_unknown(const Aabb& box, std::uint8_t c) {
+    for_box(box, [&](int x, int y, int z, const Point&) {
       auto& v = at(x, y, z);
       if (v == kUnknown) v = c;
     });

@@ -22,12 +22,12 @@ class WorldSpace final : public SpaceQuery {
                       Checking checking = Checking::Field);
 
   /// Distance field first, then the exact voxel test and FCL for what is left
-  /// (world::CollisionChecker::check); FclOnly: FCL alone (checkExact).
+  /// (world::CollisionChecker::check); FclOnly: FCL alone (check_exact).
   bool pose_free(const Pose& pose) const override;
   /// Field distance minus the collision shape's bounding radius.
   double clearance(const Pose& pose) const override;
   double resolution() const override { return resolution_; }
-  /// The world's own segment check (exact in the band); FclOnly: checkSegmentExact.
+  /// The world's own segment check (exact in the band); FclOnly: check_segment_exact.
   bool segment_free(const Pose& a, const Pose& b) const override;
   /// Field: clearance balls; FclOnly: FCL at every resolution() along the motion.
   MotionChecking motion_checking() const override {

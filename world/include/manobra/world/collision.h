@@ -21,34 +21,34 @@
 
 namespace manobra::world {
 
-enum class Validity { free, collision };
+enum class Validity { Free, Collision };
 
 /// Counts of what a check did; owned by the caller (one per thread), never shared.
 struct CheckCounters {
-  std::uint64_t checks = 0;         ///< poses checked
-  std::uint64_t fastFree = 0;       ///< answered free by the distance field
-  std::uint64_t fastCollision = 0;  ///< answered in collision by the distance field
-  std::uint64_t exact = 0;          ///< sent to FCL
-  std::uint64_t voxel = 0;          ///< answered by the own shape-vs-surface-voxel test
+  std::uint64_t checks = 0;          ///< poses checked
+  std::uint64_t fast_free = 0;       ///< answered free by the distance field
+  std::uint64_t fast_collision = 0;  ///< answered in collision by the distance field
+  std::uint64_t exact = 0;           ///< sent to FCL
+  std::uint64_t voxel = 0;           ///< answered by the own shape-vs-surface-voxel test
 };
 
 struct SegmentResult {
-  Validity validity = Validity::free;
-  double lastFree = 1.0;  ///< fraction of the segment known free before the first collision
+  Validity validity = Validity::Free;
+  double last_free = 1.0;  ///< fraction of the segment known free before the first collision
   std::uint64_t poses = 0;
 };
 
 /// A dynamic obstacle: an axis-aligned box (centre, full size) or a sphere (centre, radius).
 struct Obstacle {
-  enum class Kind { box, sphere };
-  Kind kind = Kind::box;
+  enum class Kind { Box, Sphere };
+  Kind kind = Kind::Box;
   Point center = Point::Zero();
   Eigen::Vector3d size = Eigen::Vector3d::Ones();
   double radius = 0.5;
 
-  static Obstacle box(const Point& c, const Eigen::Vector3d& s) { return {Kind::box, c, s, 0.0}; }
+  static Obstacle box(const Point& c, const Eigen::Vector3d& s) { return {Kind::Box, c, s, 0.0}; }
   static Obstacle sphere(const Point& c, double r) {
-    return {Kind::sphere, c, Eigen::Vector3d::Zero(), r};
+    return {Kind::Sphere, c, Eigen::Vector3d::Zero(), r};
   }
 };
 using ObstacleId = std::uint64_t;
@@ -56,12 +56,12 @@ using ObstacleId = std::uint64_t;
 /// Memory and build figures of the distance field behind a checker.
 struct FieldStats {
   Eigen::Vector3i cells = Eigen::Vector3i::Zero();
-  std::uint64_t blocks = 0;        ///< 8x8x8 blocks in the grid
-  std::uint64_t uniqueBlocks = 0;  ///< blocks with their own storage (uniform ones are shared)
-  std::uint64_t fieldBytes = 0;    ///< bytes of the field (distances, block tables, surface masks)
-  std::uint64_t treeBytes = 0;     ///< bytes of the FCL-side octree (OctoMap's estimate)
-  double maxDistance = 0.0;        ///< distances beyond this read as this
-  double buildSeconds = 0.0;
+  std::uint64_t blocks = 0;         ///< 8x8x8 blocks in the grid
+  std::uint64_t unique_blocks = 0;  ///< blocks with their own storage (uniform ones are shared)
+  std::uint64_t field_bytes = 0;    ///< bytes of the field (distances, block tables, surface masks)
+  std::uint64_t tree_bytes = 0;     ///< bytes of the FCL-side octree (OctoMap's estimate)
+  double max_distance = 0.0;        ///< distances beyond this read as this
+  double build_seconds = 0.0;
 };
 
 /// An immutable view of the world for one vehicle. Cheap to copy (one shared pointer).
@@ -74,57 +74,58 @@ class CollisionChecker {
   /// Is the vehicle free at `pose`? Distance field first, then the surface-voxel test, then FCL.
   Validity check(const Pose& pose, CheckCounters* counters = nullptr) const;
   /// FCL only (the ground truth the fast path is measured against).
-  Validity checkExact(const Pose& pose, CheckCounters* counters = nullptr) const;
+  Validity check_exact(const Pose& pose, CheckCounters* counters = nullptr) const;
   /// Is the straight motion from `a` to `b` free (position linear, orientation slerp)? Advances
-  /// by the field's clearance where it can; in the band it decides poses at least bandStep()
+  /// by the field's clearance where it can; in the band it decides poses at least band_step()
   /// apart with the surface-voxel test (advancing by its clearance) or FCL.
-  SegmentResult checkSegment(const Pose& a, const Pose& b, CheckCounters* counters = nullptr) const;
-  /// The same with FCL at every bandStep() along the whole motion (for comparison).
-  SegmentResult checkSegmentExact(const Pose& a, const Pose& b,
-                                  CheckCounters* counters = nullptr) const;
+  SegmentResult check_segment(const Pose& a, const Pose& b,
+                              CheckCounters* counters = nullptr) const;
+  /// The same with FCL at every band_step() along the whole motion (for comparison).
+  SegmentResult check_segment_exact(const Pose& a, const Pose& b,
+                                    CheckCounters* counters = nullptr) const;
 
   /// Lower bound of the distance from `p` to the nearest obstacle (unknown space counts as an
-  /// obstacle when the policy says so), at most fieldStats().maxDistance; 0 inside an obstacle.
+  /// obstacle when the policy says so), at most field_stats().max_distance; 0 inside an obstacle.
   double distance(const Point& p) const;
   /// distance(pose.position) minus the collision shape's bounding radius (may be negative).
   double clearance(const Pose& pose) const;
   /// First voxel along the ray that is occupied for this checker (map, policy and obstacles).
-  RayHit castRay(const Point& origin, const Eigen::Vector3d& direction, double maxRange) const;
+  RayHit cast_ray(const Point& origin, const Eigen::Vector3d& direction, double max_range) const;
   /// Occupancy with the policy and the dynamic obstacles applied (never `unknown`).
   Occupancy occupancy(const Point& p) const;
 
   /// A checker for another vehicle over the same snapshot (the snapshot's unknown-space policy
   /// stays; a vehicle much larger than the field's range gets few fast answers).
-  CollisionChecker forVehicle(const Vehicle& vehicle) const {
+  CollisionChecker for_vehicle(const Vehicle& vehicle) const {
     return CollisionChecker(snap_, vehicle);
   }
 
   const Vehicle& vehicle() const { return vehicle_; }
   const Shape& shape() const { return shape_; }
-  UnknownSpace unknownSpace() const;
+  UnknownSpace unknown_space() const;
   Aabb bounds() const;  ///< the grid the field covers (the map's bounds, voxel aligned)
   double resolution() const;
-  double bandStep() const { return bandStep_; }
-  FieldStats fieldStats() const;
-  std::size_t obstacleCount() const;
+  double band_step() const { return band_step_; }
+  FieldStats field_stats() const;
+  std::size_t obstacle_count() const;
 
  private:
-  bool fastLookup(const Point& p, int& value) const;
-  bool fastLookup(const Point& p, int& value, double& offset) const;
-  Validity exactAt(const Pose& pose) const;
+  bool fast_lookup(const Point& p, int& value) const;
+  bool fast_lookup(const Point& p, int& value, double& offset) const;
+  Validity exact_at(const Pose& pose) const;
 
   std::shared_ptr<const Snapshot> snap_;
   Vehicle vehicle_;
   Shape shape_;
-  double radius_ = 0.0;  ///< bounding radius of shape_
-  double freeAt_ = 0.0;  ///< field values above this (+ 8 x offset) are clearly free
-  double hitAt_ = 0.0;   ///< field values up to this (- 8 x offset) are clearly in collision
-  double bandStep_ = 0.0;
-  std::shared_ptr<const void> fclShape_;  ///< fcl::CollisionGeometry, kept opaque
+  double radius_ = 0.0;   ///< bounding radius of shape_
+  double free_at_ = 0.0;  ///< field values above this (+ 8 x offset) are clearly free
+  double hit_at_ = 0.0;   ///< field values up to this (- 8 x offset) are clearly in collision
+  double band_step_ = 0.0;
+  std::shared_ptr<const void> fcl_shape_;  ///< fcl::CollisionGeometry, kept opaque
 };
 
 struct WorldOptions {
-  double maxDistance = 0.0;  ///< field truncation in m; 0 chooses max(2 m, 3 x bounding radius)
+  double max_distance = 0.0;  ///< field truncation in m; 0 chooses max(2 m, 3 x bounding radius)
 };
 
 /// The owner of a map's collision state for one vehicle and its dynamic obstacles.
@@ -142,8 +143,8 @@ class World {
 
   CollisionChecker checker() const;
   /// Adds an obstacle (it must lie inside the map's bounds); the field is updated around it.
-  tl::expected<ObstacleId, std::string> addObstacle(const Obstacle& obstacle);
-  tl::expected<void, std::string> removeObstacle(ObstacleId id);
+  tl::expected<ObstacleId, std::string> add_obstacle(const Obstacle& obstacle);
+  tl::expected<void, std::string> remove_obstacle(ObstacleId id);
 
   struct State;
 

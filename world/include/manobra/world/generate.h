@@ -13,10 +13,10 @@
 
 namespace manobra::world {
 
-enum class MapKind { tunnel, warehouse, forest, urban, cave, maze };
+enum class MapKind { Tunnel, Warehouse, Forest, Urban, Cave, Maze };
 
-std::string_view toString(MapKind kind);
-std::optional<MapKind> parseMapKind(std::string_view text);
+std::string_view to_string(MapKind kind);
+std::optional<MapKind> parse_map_kind(std::string_view text);
 
 struct GeneratorOptions {
   std::uint64_t seed = 1;
@@ -36,8 +36,8 @@ struct GeneratedMap {
 };
 
 /// The kind's defaults (resolution, size) filled into `options`.
-GeneratorOptions withDefaults(MapKind kind, GeneratorOptions options);
+GeneratorOptions with_defaults(MapKind kind, GeneratorOptions options);
 /// Generates a map; errors when the size or resolution is out of range.
-tl::expected<GeneratedMap, std::string> generateMap(MapKind kind, const GeneratorOptions& options);
+tl::expected<GeneratedMap, std::string> generate_map(MapKind kind, const GeneratorOptions& options);
 
 }  // namespace manobra::world

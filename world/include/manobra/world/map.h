@@ -23,13 +23,13 @@ struct MapError {
 /// Counts describe the leaves of the octree (a leaf may be a coarse pruned cube).
 struct MapStats {
   double resolution = 0.0;
-  Aabb bounds;                       ///< metric bounds of all known leaves
-  std::uint64_t occupiedLeaves = 0;  ///< leaves above the occupancy threshold
-  std::uint64_t freeLeaves = 0;      ///< known leaves below it
-  std::uint64_t unknownVoxels = 0;   ///< finest voxels inside `bounds` no leaf covers
-  std::uint64_t totalVoxels = 0;     ///< finest voxels inside `bounds`
-  std::uint64_t nodes = 0;           ///< all octree nodes, inner ones included
-  std::uint64_t memoryBytes = 0;     ///< OctoMap's own estimate of the tree in memory
+  Aabb bounds;                        ///< metric bounds of all known leaves
+  std::uint64_t occupied_leaves = 0;  ///< leaves above the occupancy threshold
+  std::uint64_t free_leaves = 0;      ///< known leaves below it
+  std::uint64_t unknown_voxels = 0;   ///< finest voxels inside `bounds` no leaf covers
+  std::uint64_t total_voxels = 0;     ///< finest voxels inside `bounds`
+  std::uint64_t nodes = 0;            ///< all octree nodes, inner ones included
+  std::uint64_t memory_bytes = 0;     ///< OctoMap's own estimate of the tree in memory
   unsigned depth = 16;
 };
 
@@ -41,11 +41,11 @@ struct RayHit {
 };
 
 /// File formats OctoMap writes: binary (.bt, occupied/free only) and full (.ot, log-odds values).
-enum class MapFormat { binary, full };
+enum class MapFormat { Binary, Full };
 
 /// An occupancy map (octomap::OcTree inside). Movable, not copyable.
 /// Thread-safety: const members may be called from many threads at once; the mutating members
-/// (setVoxel, setBox, prune) must not run concurrently with anything else on the same map.
+/// (set_voxel, set_box, prune) must not run concurrently with anything else on the same map.
 class Map {
  public:
   /// An empty map (everything unknown) with the given voxel size in metres.
@@ -58,28 +58,28 @@ class Map {
   /// sees it: a truncated, foreign, too deep or oversized file is an error naming the file.
   static tl::expected<Map, MapError> load(const std::filesystem::path& file);
   /// The same from bytes in memory; `name` is used in the errors.
-  static tl::expected<Map, MapError> fromBytes(std::string_view bytes, const std::string& name);
+  static tl::expected<Map, MapError> from_bytes(std::string_view bytes, const std::string& name);
 
   /// Writes .bt or, when the extension is .ot, the full format.
   tl::expected<void, MapError> save(const std::filesystem::path& file) const;
   /// The file's bytes, deterministic for a given tree.
-  std::string toBytes(MapFormat format) const;
+  std::string to_bytes(MapFormat format) const;
 
   double resolution() const;
   Aabb bounds() const;
   MapStats stats() const;
   /// Occupancy of the finest voxel containing `p`.
   Occupancy occupancy(const Point& p) const;
-  /// Walks voxels from `origin` along `direction` up to `maxRange` metres (<= 0: unbounded,
+  /// Walks voxels from `origin` along `direction` up to `max_range` metres (<= 0: unbounded,
   /// stopped at the map's bounds). Unknown voxels stop the ray when `unknown` is `occupied`.
-  RayHit castRay(const Point& origin, const Eigen::Vector3d& direction, double maxRange,
-                 UnknownSpace unknown) const;
+  RayHit cast_ray(const Point& origin, const Eigen::Vector3d& direction, double max_range,
+                  UnknownSpace unknown) const;
 
   /// Builders (generators use these): mark the finest voxel at `p`, or every voxel whose centre
   /// is inside `box`, free or occupied (`unknown` changes nothing: voxels start unknown and
   /// knowledge is not erased). Call prune() once when done.
-  void setVoxel(const Point& p, Occupancy value);
-  void setBox(const Aabb& box, Occupancy value);
+  void set_voxel(const Point& p, Occupancy value);
+  void set_box(const Aabb& box, Occupancy value);
   void prune();
 
   /// OctoMap-side state, defined only inside the library's sources.

@@ -9,16 +9,16 @@ namespace manobra::world {
 
 using Point = Eigen::Vector3d;
 
-/// A rigid pose: position and full orientation. Vehicles that only yaw use fromYaw().
+/// A rigid pose: position and full orientation. Vehicles that only yaw use from_yaw().
 struct Pose {
   Point position = Point::Zero();
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
 
-  static Pose fromYaw(const Point& p, double yaw) {
+  static Pose from_yaw(const Point& p, double yaw) {
     return Pose{p, Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()))};
   }
   static Pose at(double x, double y, double z, double yaw = 0.0) {
-    return fromYaw(Point(x, y, z), yaw);
+    return from_yaw(Point(x, y, z), yaw);
   }
   /// Heading about +z of the body x axis.
   double yaw() const {
@@ -32,7 +32,7 @@ struct Aabb {
   Point min = Point::Constant(1.0);
   Point max = Point::Constant(-1.0);
 
-  static Aabb fromCenterSize(const Point& c, const Eigen::Vector3d& size) {
+  static Aabb from_center_size(const Point& c, const Eigen::Vector3d& size) {
     return Aabb{c - size / 2.0, c + size / 2.0};
   }
   bool empty() const { return (min.array() > max.array()).any(); }
@@ -51,10 +51,10 @@ struct Aabb {
 };
 
 /// What a map knows about one place.
-enum class Occupancy { free, occupied, unknown };
+enum class Occupancy { Free, Occupied, Unknown };
 
 /// How space the map knows nothing about is treated by collision checks.
 /// Real sensor maps should use `occupied` (the default): unknown may hide a wall.
-enum class UnknownSpace { occupied, free };
+enum class UnknownSpace { Occupied, Free };
 
 }  // namespace manobra::world
