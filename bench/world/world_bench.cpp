@@ -2,8 +2,8 @@
 // the real maps (../shared/maps when present) and the shipped generated ones; field build time
 // and memory, including an Atlas-size map (200 x 170 x 10 m at 0.2 m).
 #include <benchmark/benchmark.h>
-#include <manobra/world/collision.h>
 #include <manobra/world/generate.h>
+#include <manobra/world/world.h>
 #include <sys/resource.h>
 #include <unistd.h>
 

@@ -7,6 +7,7 @@
 #include "manobra/planning/plan.h"
 #include "manobra/planning/planners.h"
 #include "manobra/planning/world_space.h"
+#include "manobra/world/world.h"
 
 namespace manobra::planning {
 namespace {

@@ -1,6 +1,6 @@
 // Collision checking on small maps where the answers are known by construction.
 #include <gtest/gtest.h>
-#include <manobra/world/collision.h>
+#include <manobra/world/world.h>
 
 #include "test_maps.h"
 

@@ -1,6 +1,6 @@
 // Dynamic obstacles: poses become blocked and free again; readers keep consistent snapshots.
 #include <gtest/gtest.h>
-#include <manobra/world/collision.h>
+#include <manobra/world/world.h>
 
 #include <atomic>
 #include <thread>

@@ -2,7 +2,7 @@
 // poses on every shipped and shared map, for each collision shape, under both unknown policies;
 // short motions from free poses against FCL sampled four times finer than the band step.
 #include <gtest/gtest.h>
-#include <manobra/world/collision.h>
+#include <manobra/world/world.h>
 
 #include <random>
 

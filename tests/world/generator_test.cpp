@@ -1,7 +1,7 @@
 // Generators: same seed gives the same bytes; the named points lie in free space.
 #include <gtest/gtest.h>
-#include <manobra/world/collision.h>
 #include <manobra/world/generate.h>
+#include <manobra/world/world.h>
 
 namespace manobra::world {
 namespace {

@@ -259,7 +259,7 @@ Map map_from_grid(double resolution, const Eigen::Vector3i& n,
   }
   tree->finish();
   impl->tree = std::move(tree);
-  return Map(std::move(impl));
+  return MapAccess::make(std::move(impl));
 }
 
 }  // namespace manobra::world::detail

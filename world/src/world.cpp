@@ -1,5 +1,7 @@
 // World: builds the shared base (effective octree, FCL object, distance field) and publishes
 // immutable snapshots as dynamic obstacles come and go.
+#include "manobra/world/world.h"
+
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fmt/format.h>
@@ -9,7 +11,6 @@
 
 #include "detail/map_impl.h"
 #include "detail/snapshot.h"
-#include "manobra/world/collision.h"
 
 namespace manobra::world {
 namespace {
@@ -98,7 +99,7 @@ tl::expected<World, std::string> World::create(std::shared_ptr<const Map> map,
                                                const Vehicle& vehicle, WorldOptions options) {
   const auto t0 = std::chrono::steady_clock::now();
   if (!map) return tl::unexpected(std::string("no map"));
-  const octomap::OcTree& src = *map->impl().tree;
+  const octomap::OcTree& src = *detail::map_impl(*map).tree;
   OcTreeKey klo, khi;
   if (!detail::leaf_key_bounds(src, klo, khi))
     return tl::unexpected(std::string("the map is empty"));

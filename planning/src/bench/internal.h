@@ -16,7 +16,7 @@
 #include "manobra/planning/bench_run.h"
 #include "manobra/planning/plan.h"
 #include "manobra/planning/world_space.h"
-#include "manobra/world/collision.h"
+#include "manobra/world/world.h"
 
 namespace manobra::planning::bench::detail {
 

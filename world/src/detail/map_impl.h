@@ -19,6 +19,17 @@ struct Map::Impl {
 
 namespace detail {
 
+/// The one way into a Map's private state (Map befriends it; only world/src includes this).
+struct MapAccess {
+  static const Map::Impl& impl(const Map& map) { return *map.impl_; }
+  static Map make(std::unique_ptr<Map::Impl> impl) { return Map(std::move(impl)); }
+};
+
+/// A map's OctoMap-side state.
+inline const Map::Impl& map_impl(const Map& map) {
+  return MapAccess::impl(map);
+}
+
 /// An OcTree filled node by node (OctoMap keeps the root protected).
 struct BuildTree : octomap::OcTree {
   using octomap::OcTree::OcTree;

@@ -13,7 +13,7 @@
 #include <memory>
 #include <vector>
 
-#include "manobra/world/collision.h"
+#include "manobra/world/world.h"
 
 namespace manobra::world::detail {
 

@@ -17,7 +17,7 @@
 #include "manobra/mission/behaviour.h"
 #include "manobra/planning/follower.h"
 #include "manobra/planning/world_space.h"
-#include "manobra/world/collision.h"
+#include "manobra/world/world.h"
 
 namespace manobra::planning {
 

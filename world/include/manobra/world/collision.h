@@ -12,7 +12,6 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <tl/expected.hpp>
 #include <vector>
 
 #include "manobra/world/map.h"
@@ -122,35 +121,6 @@ class CollisionChecker {
   double hit_at_ = 0.0;   ///< field values up to this (- 8 x offset) are clearly in collision
   double band_step_ = 0.0;
   std::shared_ptr<const void> fcl_shape_;  ///< fcl::CollisionGeometry, kept opaque
-};
-
-struct WorldOptions {
-  double max_distance = 0.0;  ///< field truncation in m; 0 chooses max(2 m, 3 x bounding radius)
-};
-
-/// The owner of a map's collision state for one vehicle and its dynamic obstacles.
-/// Consistency: each update builds a new immutable snapshot that shares every unchanged part
-/// (copy-on-write 8x8x8 blocks) and publishes it with one pointer swap. checker() returns the
-/// current snapshot; a planner holding it sees one consistent world for as long as it keeps it.
-/// Thread-safety: all members may be called from any thread; updates are serialised.
-class World {
- public:
-  static tl::expected<World, std::string> create(std::shared_ptr<const Map> map,
-                                                 const Vehicle& vehicle, WorldOptions options = {});
-  ~World();
-  World(World&&) noexcept;
-  World& operator=(World&&) noexcept;
-
-  CollisionChecker checker() const;
-  /// Adds an obstacle (it must lie inside the map's bounds); the field is updated around it.
-  tl::expected<ObstacleId, std::string> add_obstacle(const Obstacle& obstacle);
-  tl::expected<void, std::string> remove_obstacle(ObstacleId id);
-
-  struct State;
-
- private:
-  explicit World(std::unique_ptr<State> state);
-  std::unique_ptr<State> state_;
 };
 
 }  // namespace manobra::world

@@ -43,6 +43,10 @@ struct RayHit {
 /// File formats OctoMap writes: binary (.bt, occupied/free only) and full (.ot, log-odds values).
 enum class MapFormat { Binary, Full };
 
+namespace detail {
+struct MapAccess;  ///< defined in world/src/detail/map_impl.h only
+}  // namespace detail
+
 /// An occupancy map (octomap::OcTree inside). Movable, not copyable.
 /// Thread-safety: const members may be called from many threads at once; the mutating members
 /// (set_voxel, set_box, prune) must not run concurrently with anything else on the same map.
@@ -84,11 +88,11 @@ class Map {
 
   /// OctoMap-side state, defined only inside the library's sources.
   struct Impl;
-  explicit Map(std::unique_ptr<Impl> impl);
-  const Impl& impl() const { return *impl_; }
-  Impl& impl() { return *impl_; }
 
  private:
+  /// The library's sources reach the state through detail::map_impl() (src/detail/map_impl.h).
+  friend struct detail::MapAccess;
+  explicit Map(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };
 

@@ -1,0 +1,44 @@
+// The owner of a map's collision state: one vehicle, its dynamic obstacles, the snapshots that
+// CollisionChecker reads (collision.h).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <tl/expected.hpp>
+
+#include "manobra/world/collision.h"
+#include "manobra/world/map.h"
+#include "manobra/world/vehicle.h"
+
+namespace manobra::world {
+
+struct WorldOptions {
+  double max_distance = 0.0;  ///< field truncation in m; 0 chooses max(2 m, 3 x bounding radius)
+};
+
+/// The owner of a map's collision state for one vehicle and its dynamic obstacles.
+/// Consistency: each update builds a new immutable snapshot that shares every unchanged part
+/// (copy-on-write 8x8x8 blocks) and publishes it with one pointer swap. checker() returns the
+/// current snapshot; a planner holding it sees one consistent world for as long as it keeps it.
+/// Thread-safety: all members may be called from any thread; updates are serialised.
+class World {
+ public:
+  static tl::expected<World, std::string> create(std::shared_ptr<const Map> map,
+                                                 const Vehicle& vehicle, WorldOptions options = {});
+  ~World();
+  World(World&&) noexcept;
+  World& operator=(World&&) noexcept;
+
+  CollisionChecker checker() const;
+  /// Adds an obstacle (it must lie inside the map's bounds); the field is updated around it.
+  tl::expected<ObstacleId, std::string> add_obstacle(const Obstacle& obstacle);
+  tl::expected<void, std::string> remove_obstacle(ObstacleId id);
+
+  struct State;
+
+ private:
+  explicit World(std::unique_ptr<State> state);
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace manobra::world
