@@ -39,13 +39,13 @@ std::optional<double> variable(const mission::MissionModel& m, std::string_view 
 
 }  // namespace
 
-tl::expected<Pose, std::string> parse_pose(const std::string& text) {
+tl::expected<YawPose, std::string> parse_pose(const std::string& text) {
   auto v = numbers(text);
   if (!v) return tl::unexpected("bad pose \"" + text + "\": " + v.error());
   if (v->size() != 3 && v->size() != 4) {
     return tl::unexpected("bad pose \"" + text + "\": give x,y,z or x,y,z,yaw");
   }
-  Pose p{{(*v)[0], (*v)[1], (*v)[2]}, 0.0};
+  YawPose p{{(*v)[0], (*v)[1], (*v)[2]}, 0.0};
   // Degrees reduced to [-180, 180] first (exactly): 1e308° is a heading, not an infinite angle.
   if (v->size() == 4) p.yaw = std::remainder((*v)[3], 360.0) * std::numbers::pi / 180.0;
   return p;
@@ -151,7 +151,7 @@ tl::expected<std::unique_ptr<Binding>, std::string> Binding::create(
     }
     events.insert(events.end(), more->begin(), more->end());
   }
-  Pose start;
+  YawPose start;
   if (options.start) {
     auto p = parse_pose(*options.start);
     if (!p) return tl::unexpected("--start: " + p.error());

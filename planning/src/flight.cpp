@@ -6,7 +6,7 @@
 
 namespace manobra::planning {
 
-Flight::Flight(world::World& world, Pose start, std::map<std::string, Eigen::Vector3d> points,
+Flight::Flight(world::World& world, YawPose start, std::map<std::string, Eigen::Vector3d> points,
                std::vector<WorldEvent> events, EnergyModel energy)
     : world_(world),
       vehicle_(world.checker().vehicle()),
@@ -59,7 +59,7 @@ MotionLimits Flight::limits() const {
   return MotionLimits{vehicle_.max_speed, std::max(vehicle_.climb_rate, 0.0), 0.0};
 }
 
-void Flight::move_to(const Pose& pose, mission::Micros now, std::string_view maneuver) {
+void Flight::move_to(const YawPose& pose, mission::Micros now, std::string_view maneuver) {
   const double metres = (pose.position - pose_.position).norm();
   const double seconds = static_cast<double>(now - last_move_) / 1e6;
   battery_ = std::max(0.0, battery_ - metres * energy_.percent_per_metre -

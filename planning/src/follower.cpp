@@ -19,7 +19,7 @@ tl::expected<PathFollower, std::string> PathFollower::make(Path path, double spe
       !std::isfinite(limits.max_yaw_rate) || limits.max_yaw_rate < 0.0) {
     return tl::unexpected(std::string("climb and yaw rates must be zero (unlimited) or positive"));
   }
-  for (const Pose& p : path) {
+  for (const YawPose& p : path) {
     if (!p.position.allFinite() || !std::isfinite(p.yaw)) {
       return tl::unexpected(std::string("the path has a non-finite pose"));
     }
@@ -34,8 +34,8 @@ PathFollower::PathFollower(Path path, double speed, MotionLimits limits)
 }
 
 double PathFollower::segment_time(std::size_t i) const {
-  const Pose& a = path_[i];
-  const Pose& b = path_[i + 1];
+  const YawPose& a = path_[i];
+  const YawPose& b = path_[i + 1];
   const Eigen::Vector3d d = b.position - a.position;
   double t = d.norm() / speed_;
   if (limits_.max_climb_rate > 0.0) t = std::max(t, std::abs(d.z()) / limits_.max_climb_rate);

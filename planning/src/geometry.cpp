@@ -8,6 +8,10 @@
 
 namespace manobra::planning {
 
+bool plannable(const world::Aabb& box) {
+  return (box.min.array() < box.max.array()).all() && box.min.allFinite() && box.max.allFinite();
+}
+
 double path_length(const Path& path) {
   double total = 0.0;
   for (std::size_t i = 1; i < path.size(); ++i) {
@@ -22,14 +26,14 @@ double angle_diff(double from, double to) {
   return d;
 }
 
-Pose interpolate(const Pose& a, const Pose& b, double t) {
-  Pose p;
+YawPose interpolate(const YawPose& a, const YawPose& b, double t) {
+  YawPose p;
   p.position = a.position + t * (b.position - a.position);
   p.yaw = std::remainder(a.yaw + t * angle_diff(a.yaw, b.yaw), 2.0 * std::numbers::pi);
   return p;
 }
 
-bool SpaceQuery::segment_free(const Pose& a, const Pose& b) const {
+bool SpaceQuery::segment_free(const YawPose& a, const YawPose& b) const {
   const double length = (b.position - a.position).norm();
   const auto at = [&](double t) { return clearance(interpolate(a, b, t)); };
   return detail::cover(at, length, clearance(a), resolution()).free;

@@ -21,21 +21,21 @@ namespace {
 /// the bounds on each axis).
 class PositionProjection final : public ob::ProjectionEvaluator {
  public:
-  PositionProjection(const ob::StateSpace* space, SpaceKind kind, const Bounds& bounds)
+  PositionProjection(const ob::StateSpace* space, SpaceKind kind, const world::Aabb& bounds)
       : ob::ProjectionEvaluator(space), kind_(kind), bounds_(bounds) {}
   unsigned int getDimension() const override { return 3; }
   void defaultCellSizes() override {
     cellSizes_.resize(3);
-    for (int i = 0; i < 3; ++i) cellSizes_[i] = (bounds_.hi[i] - bounds_.lo[i]) / 20.0;
+    for (int i = 0; i < 3; ++i) cellSizes_[i] = (bounds_.max[i] - bounds_.min[i]) / 20.0;
   }
   void project(const ob::State* state, Eigen::Ref<Eigen::VectorXd> out) const override {
-    const Pose p = from_state(kind_, state);
+    const YawPose p = from_state(kind_, state);
     out = p.position;
   }
 
  private:
   SpaceKind kind_;
-  Bounds bounds_;
+  world::Aabb bounds_;
 };
 
 class ClearanceIntegralObjective final : public ob::StateCostIntegralObjective {
@@ -69,7 +69,7 @@ class LengthObjective final : public ob::PathLengthOptimizationObjective {
 }  // namespace
 
 ob::StateSpacePtr make_space(const PlanRequest& request) {
-  const Bounds& b = request.bounds;
+  const world::Aabb& b = request.bounds;
   std::shared_ptr<ob::CompoundStateSpace> compound;
   if (request.space == SpaceKind::PositionYaw) {
     compound = std::make_shared<ob::CompoundStateSpace>();
@@ -80,8 +80,8 @@ ob::StateSpacePtr make_space(const PlanRequest& request) {
     auto r3 = std::make_shared<ob::RealVectorStateSpace>(3);
     ob::RealVectorBounds rb(3);
     for (int i = 0; i < 3; ++i) {
-      rb.setLow(i, b.lo[i]);
-      rb.setHigh(i, b.hi[i]);
+      rb.setLow(i, b.min[i]);
+      rb.setHigh(i, b.max[i]);
     }
     r3->setBounds(rb);
     compound->addSubspace(r3, 1.0);
@@ -90,12 +90,12 @@ ob::StateSpacePtr make_space(const PlanRequest& request) {
     auto dubins = std::make_shared<DubinsSpace>(request.turn_radius);
     ob::RealVectorBounds xy(2);
     for (int i = 0; i < 2; ++i) {
-      xy.setLow(i, b.lo[i]);
-      xy.setHigh(i, b.hi[i]);
+      xy.setLow(i, b.min[i]);
+      xy.setHigh(i, b.max[i]);
     }
     dubins->setBounds(xy);
     auto z = std::make_shared<ob::RealVectorStateSpace>(1);
-    z->setBounds(b.lo.z(), b.hi.z());
+    z->setBounds(b.min.z(), b.max.z());
     compound->addSubspace(dubins, 1.0);
     compound->addSubspace(z, 1.0);
   }
@@ -114,7 +114,7 @@ double to_ompl_angle(double yaw) {
 }
 }  // namespace
 
-void to_state(SpaceKind kind, const Pose& pose, ob::State* state) {
+void to_state(SpaceKind kind, const YawPose& pose, ob::State* state) {
   auto* c = state->as<ob::CompoundState>();
   if (kind == SpaceKind::PositionYaw) {
     auto* r = c->as<ob::RealVectorStateSpace::StateType>(0);
@@ -128,9 +128,9 @@ void to_state(SpaceKind kind, const Pose& pose, ob::State* state) {
   }
 }
 
-Pose from_state(SpaceKind kind, const ob::State* state) {
+YawPose from_state(SpaceKind kind, const ob::State* state) {
   const auto* c = state->as<ob::CompoundState>();
-  Pose p;
+  YawPose p;
   if (kind == SpaceKind::PositionYaw) {
     const auto* r = c->as<ob::RealVectorStateSpace::StateType>(0);
     p.position = {r->values[0], r->values[1], r->values[2]};
@@ -162,11 +162,11 @@ QueryValidityChecker::QueryValidityChecker(const ob::SpaceInformationPtr& si,
   specs_.clearanceComputationType = ob::StateValidityCheckerSpecs::BOUNDED_APPROXIMATE;
 }
 
-bool QueryValidityChecker::in_region(const Pose& pose) const {
+bool QueryValidityChecker::in_region(const YawPose& pose) const {
   return !corridor_ || corridor_->contains(pose.position);
 }
 
-bool QueryValidityChecker::valid_pose(const Pose& pose) const {
+bool QueryValidityChecker::valid_pose(const YawPose& pose) const {
   return in_region(pose) && query_.pose_free(pose);
 }
 
@@ -199,16 +199,16 @@ QueryMotionValidator::QueryMotionValidator(const ob::SpaceInformationPtr& si,
 
 bool QueryMotionValidator::straight_cover(const ob::State* s1, const ob::State* s2,
                                           std::pair<ob::State*, double>& last_valid) const {
-  const Pose a = from_state(kind_, s1), b = from_state(kind_, s2);
+  const YawPose a = from_state(kind_, s1), b = from_state(kind_, s2);
   const Eigen::Vector3d d = b.position - a.position;
   // Outside the bounds or the corridor counts as blocked.
-  const auto clearance_at = [&](const Pose& p) {
+  const auto clearance_at = [&](const YawPose& p) {
     if (!((p.position.array() >= lo_.array()).all() && (p.position.array() <= hi_.array()).all()) ||
         !checker_.in_region(p))
       return -1.0;
     return query_.clearance(p);
   };
-  const auto at = [&](double t) { return clearance_at(Pose{a.position + t * d, a.yaw}); };
+  const auto at = [&](double t) { return clearance_at(YawPose{a.position + t * d, a.yaw}); };
   const detail::CoverResult r = detail::cover(at, d.norm(), clearance_at(a), query_.resolution());
   counters_.checks.fetch_add(r.evaluations + 1, std::memory_order_relaxed);
   if (r.free) {
@@ -286,7 +286,7 @@ bool QueryMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
   ob::State* probe = si_->allocState();
   // Outside the bounds or the corridor counts as blocked.
   const auto clearance_of = [&](const ob::State* s) {
-    const Pose p = from_state(kind_, s);
+    const YawPose p = from_state(kind_, s);
     if (!si_->satisfiesBounds(s) || !checker_.in_region(p)) return -1.0;
     return query_.clearance(p);
   };

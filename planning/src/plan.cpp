@@ -68,12 +68,12 @@ class ScopedCapture {
   ompl::msg::OutputHandler* previous_;
 };
 
-bool finite(const Pose& p) {
+bool finite(const YawPose& p) {
   return p.position.allFinite() && std::isfinite(p.yaw);
 }
 
 std::string check_request(const PlanRequest& r, const SpaceQuery& query) {
-  if (!r.bounds.valid() || !r.bounds.lo.allFinite() || !r.bounds.hi.allFinite()) {
+  if (!plannable(r.bounds)) {
     return "the planning bounds are empty or not finite";
   }
   if (!finite(r.start) || !finite(r.goal)) return "the start or goal pose is not finite";

@@ -5,7 +5,9 @@
 
 namespace manobra::planning {
 
-world::Pose to_world(const Pose& pose) {
+// The one conversion between planning's poses and the world's (keep it the only one: the same
+// arithmetic everywhere keeps traces reproducible).
+world::Pose to_world(const YawPose& pose) {
   return world::Pose::from_yaw(pose.position, pose.yaw);
 }
 
@@ -15,28 +17,27 @@ WorldSpace::WorldSpace(world::CollisionChecker checker, double resolution, Check
       checking_(checking),
       bounding_radius_(checker_.shape().bounding_radius()) {}
 
-bool WorldSpace::pose_free(const Pose& pose) const {
+bool WorldSpace::pose_free(const YawPose& pose) const {
   const world::Pose p = to_world(pose);
   const auto v = checking_ == Checking::FclOnly ? checker_.check_exact(p) : checker_.check(p);
   return v == world::Validity::Free;
 }
 
-double WorldSpace::clearance(const Pose& pose) const {
+double WorldSpace::clearance(const YawPose& pose) const {
   // The field's distance at the position: the orientation (a quaternion from the yaw) is not
   // needed for the bounding sphere.
   return checker_.distance(pose.position) - bounding_radius_;
 }
 
-bool WorldSpace::segment_free(const Pose& a, const Pose& b) const {
+bool WorldSpace::segment_free(const YawPose& a, const YawPose& b) const {
   const world::Pose wa = to_world(a), wb = to_world(b);
   const auto r = checking_ == Checking::FclOnly ? checker_.check_segment_exact(wa, wb)
                                                 : checker_.check_segment(wa, wb);
   return r.validity == world::Validity::Free;
 }
 
-Bounds WorldSpace::bounds() const {
-  const world::Aabb box = checker_.bounds();
-  return Bounds{box.min, box.max};
+world::Aabb WorldSpace::bounds() const {
+  return checker_.bounds();
 }
 
 bool path_free_exact(const world::CollisionChecker& checker, const Path& path, double step) {
@@ -47,7 +48,7 @@ bool path_free_exact(const world::CollisionChecker& checker, const Path& path, d
     const double len = (path[i].position - path[i - 1].position).norm();
     const auto n = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(len / step)));
     for (std::size_t k = 1; k < n; ++k) {
-      const Pose p = interpolate(path[i - 1], path[i], static_cast<double>(k) / n);
+      const YawPose p = interpolate(path[i - 1], path[i], static_cast<double>(k) / n);
       if (checker.check_exact(to_world(p)) != world::Validity::Free) return false;
     }
   }

@@ -59,7 +59,7 @@ ob::StateSpacePtr curve_space(double rho) {
   PlanRequest r;
   r.space = SpaceKind::DubinsAltitude;
   r.turn_radius = rho;
-  r.bounds = Bounds{{-60, -60, 0}, {60, 60, 10}};
+  r.bounds = world::Aabb{{-60, -60, 0}, {60, 60, 10}};
   return detail::make_space(r);
 }
 
@@ -68,7 +68,7 @@ const detail::DubinsSpace& planar(const ob::StateSpacePtr& space) {
 }
 
 void set(ob::State* s, double x, double y, double yaw, double z) {
-  detail::to_state(SpaceKind::DubinsAltitude, Pose{{x, y, z}, yaw}, s);
+  detail::to_state(SpaceKind::DubinsAltitude, YawPose{{x, y, z}, yaw}, s);
 }
 
 /// The shortest path from a to b ends on b, and its length is the space's distance, at least
@@ -155,7 +155,8 @@ TEST(DubinsSpace, SeededSweepOfPlannerLikeQueries) {
         sampler->sampleUniform(target);
       } else {
         // Along a line from a tree state, headings within a few µrad of it.
-        const Pose from = detail::from_state(SpaceKind::DubinsAltitude, tree[gen() % tree.size()]);
+        const YawPose from =
+            detail::from_state(SpaceKind::DubinsAltitude, tree[gen() % tree.size()]);
         const double len = kind == 3 ? 1e-7 * u(gen) : 40.0 * std::abs(u(gen));
         const double th = from.yaw + 2e-6 * u(gen);
         set(target, std::clamp(from.position.x() + len * std::cos(th), -60.0, 60.0),

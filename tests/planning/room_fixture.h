@@ -75,7 +75,7 @@ struct Outcome {
 
 struct FlyOptions {
   std::vector<WorldEvent> events;
-  Pose start{{2, 2, 1.5}, 0};
+  YawPose start{{2, 2, 1.5}, 0};
   std::map<std::string, Eigen::Vector3d> points{{"far_corner", {9, 1, 1}}};
   std::uint64_t seed = 42;
 };

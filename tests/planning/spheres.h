@@ -21,8 +21,8 @@ class SpheresSpace final : public SpaceQuery {
   SpheresSpace(std::vector<Sphere> obstacles, double vehicle_radius, double resolution = 0.001)
       : obstacles_(std::move(obstacles)), vehicle_(vehicle_radius), resolution_(resolution) {}
 
-  bool pose_free(const Pose& p) const override { return distance(p.position) > 0.0; }
-  double clearance(const Pose& p) const override { return distance(p.position); }
+  bool pose_free(const YawPose& p) const override { return distance(p.position) > 0.0; }
+  double clearance(const YawPose& p) const override { return distance(p.position); }
   double resolution() const override { return resolution_; }
 
   /// Signed distance from the vehicle's surface to the nearest obstacle surface.
@@ -65,8 +65,8 @@ inline std::vector<Sphere> wall_with_gap() {
   return out;
 }
 
-inline Bounds box(double half_x, double half_y, double half_z) {
-  return Bounds{{-half_x, -half_y, -half_z}, {half_x, half_y, half_z}};
+inline world::Aabb box(double half_x, double half_y, double half_z) {
+  return world::Aabb{{-half_x, -half_y, -half_z}, {half_x, half_y, half_z}};
 }
 
 }  // namespace manobra::planning::testing

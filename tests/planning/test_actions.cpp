@@ -11,7 +11,7 @@ using testing::Outcome;
 using world::Point;
 
 Outcome fly(const std::string& text, std::vector<WorldEvent> events = {},
-            Pose start = {{2, 2, 1.5}, 0}) {
+            YawPose start = {{2, 2, 1.5}, 0}) {
   testing::FlyOptions o;
   o.events = std::move(events);
   o.start = start;

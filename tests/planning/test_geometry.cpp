@@ -16,9 +16,9 @@ TEST(Geometry, AngleDiffTakesTheShortestTurn) {
 }
 
 TEST(Geometry, InterpolateIsLinearInPositionAndTurnsTheShortWay) {
-  const Pose a{{0, 0, 0}, 3.0};
-  const Pose b{{2, 4, -2}, -3.0};
-  const Pose m = interpolate(a, b, 0.5);
+  const YawPose a{{0, 0, 0}, 3.0};
+  const YawPose b{{2, 4, -2}, -3.0};
+  const YawPose m = interpolate(a, b, 0.5);
   EXPECT_TRUE(m.position.isApprox(Eigen::Vector3d(1, 2, -1)));
   EXPECT_NEAR(std::abs(m.yaw), std::numbers::pi, 1e-9);
 }

@@ -155,7 +155,7 @@ TEST(Plan, UnknownPlanner) {
 TEST(Plan, InvalidRequests) {
   const SpheresSpace space({}, 0.2);
   PlanRequest empty = through_wall();
-  empty.bounds = Bounds{};
+  empty.bounds = world::Aabb{world::Point::Zero(), world::Point::Zero()};
   EXPECT_EQ(plan(empty, space).status, PlanStatus::InvalidRequest);
   PlanRequest radius = through_wall();
   radius.space = SpaceKind::DubinsAltitude;
@@ -190,7 +190,7 @@ TEST(Plan, CorridorKeepsTheDetourClose) {
   const PlanResult r = plan(req, space);
   ASSERT_EQ(r.status, PlanStatus::Solved) << r.message;
   EXPECT_TRUE(path_free_fine(space, r.path));
-  for (const Pose& p : r.path) EXPECT_LE(std::hypot(p.position.y(), p.position.z()), 1.5 + 1e-9);
+  for (const YawPose& p : r.path) EXPECT_LE(std::hypot(p.position.y(), p.position.z()), 1.5 + 1e-9);
   // A corridor too narrow to pass the obstacle: no path.
   req.max_deviation = 0.5;
   req.budget.max_checks = 5'000;

@@ -56,12 +56,12 @@ TEST(WorldSpace, FclOnlyCheckingAsksFclAndStillPlansThroughTheDoor) {
   // On and around the wall, every pose is answered as FCL answers it.
   for (double x = 4.3; x <= 5.7; x += 0.05)
     for (double y = 3.0; y <= 6.0; y += 0.1) {
-      const Pose p{{x, y, 1.5}, 0.3};
+      const YawPose p{{x, y, 1.5}, 0.3};
       EXPECT_EQ(fcl.pose_free(p), w.checker().check_exact(to_world(p)) == world::Validity::Free)
           << x << "," << y;
     }
   // A motion through the wall is refused by both; one along the free side by neither.
-  const Pose a{{4.0, 1.0, 1.5}, 0}, b{{6.0, 1.0, 1.5}, 0}, c{{4.0, 3.0, 1.5}, 0};
+  const YawPose a{{4.0, 1.0, 1.5}, 0}, b{{6.0, 1.0, 1.5}, 0}, c{{4.0, 3.0, 1.5}, 0};
   EXPECT_FALSE(fcl.segment_free(a, b));
   EXPECT_FALSE(fast.segment_free(a, b));
   EXPECT_TRUE(fcl.segment_free(a, c));
@@ -134,7 +134,7 @@ TEST(WorldSpace, GoalInsideTheWallIsInvalid) {
 TEST(WorldSpace, AnObstacleAddedLaterBlocksANewSnapshotOnly) {
   world::World w = room_with_door(0.25);
   const WorldSpace before(w.checker());
-  const Pose a{{1, 1, 1.5}, 0}, b{{4, 1, 1.5}, 0};
+  const YawPose a{{1, 1, 1.5}, 0}, b{{4, 1, 1.5}, 0};
   ASSERT_TRUE(before.segment_free(a, b));
   ASSERT_TRUE(w.add_obstacle(world::Obstacle::box(Point(2.5, 1, 1.5), {0.6, 1.0, 1.0})));
   const WorldSpace after(w.checker());

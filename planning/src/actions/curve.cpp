@@ -13,7 +13,7 @@ namespace {
 
 class CurveAction final : public FlyAction {
   tl::expected<LegSpec, std::string> make_leg(mission::Context& ctx, Flight& flight) override {
-    const Pose& from = flight.pose();
+    const YawPose& from = flight.pose();
     const double angle = ctx.param_number("ANGLE").value_or(0.0) * std::numbers::pi / 180.0;
     const double radius =
         std::max(ctx.param_number("RADIUS").value_or(1.0), flight.vehicle().min_turn_radius);
@@ -26,7 +26,7 @@ class CurveAction final : public FlyAction {
     for (std::size_t k = 0; k <= n; ++k) {
       const double a = angle * static_cast<double>(k) / static_cast<double>(n);
       const double yaw = from.yaw + a;
-      Pose p;
+      YawPose p;
       p.position = centre - side * radius * Eigen::Vector3d(-std::sin(yaw), std::cos(yaw), 0.0);
       p.position.z() = from.position.z();
       p.yaw = std::remainder(yaw, 2.0 * std::numbers::pi);

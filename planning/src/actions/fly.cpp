@@ -68,7 +68,7 @@ void FlyAction::start(Context& ctx) {
   submit_plan(ctx, *flight, flight->pose());
 }
 
-void FlyAction::submit_plan(Context& ctx, Flight& flight, const Pose& from) {
+void FlyAction::submit_plan(Context& ctx, Flight& flight, const YawPose& from) {
   auto job = std::make_shared<Job>(Job{leg_.request, flight.space(), {}});
   job->request.start = from;
   job->request.seed = flight.next_plan_seed(ctx.seed());
@@ -211,7 +211,7 @@ tl::expected<Eigen::Vector3d, std::string> goal_point(Context& ctx, const Flight
   return p;
 }
 
-PlanRequest request_to(const Flight& flight, const Pose& goal) {
+PlanRequest request_to(const Flight& flight, const YawPose& goal) {
   PlanRequest r;
   r.bounds = flight.space().bounds();
   r.start = flight.pose();

@@ -41,7 +41,7 @@ class FlyAction : public mission::Action {
  private:
   struct Job;
   mission::ActionStatus fail(mission::Context& ctx, Flight* flight, const std::string& why);
-  void submit_plan(mission::Context& ctx, Flight& flight, const Pose& from);
+  void submit_plan(mission::Context& ctx, Flight& flight, const YawPose& from);
   mission::ActionStatus finish_plan(mission::Context& ctx, Flight& flight);
   mission::ActionStatus fly(mission::Context& ctx, Flight& flight);
 
@@ -68,7 +68,7 @@ tl::expected<Eigen::Vector3d, std::string> goal_point(mission::Context& ctx, con
                                                       const Eigen::Vector3d& from);
 
 /// The request skeleton from the current pose to `goal` within the world's bounds.
-PlanRequest request_to(const Flight& flight, const Pose& goal);
+PlanRequest request_to(const Flight& flight, const YawPose& goal);
 
 mission::ActionEntry straight_entry();
 mission::ActionEntry curve_entry();

@@ -12,7 +12,7 @@ class GotoAction final : public FlyAction {
   tl::expected<LegSpec, std::string> make_leg(mission::Context& ctx, Flight& flight) override {
     auto p = goal_point(ctx, flight, flight.pose().position);
     if (!p) return tl::unexpected(p.error());
-    Pose goal{*p, flight.pose().yaw};
+    YawPose goal{*p, flight.pose().yaw};
     if (auto yaw = ctx.param_number("YAW")) goal.yaw = *yaw * std::numbers::pi / 180.0;
     return LegSpec{request_to(flight, goal), std::nullopt};
   }

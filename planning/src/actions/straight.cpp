@@ -10,10 +10,10 @@ namespace {
 
 class StraightAction final : public FlyAction {
   tl::expected<LegSpec, std::string> make_leg(mission::Context& ctx, Flight& flight) override {
-    const Pose& from = flight.pose();
+    const YawPose& from = flight.pose();
     const double length = ctx.param_number("LENGTH").value_or(0.0);
     const double climb = ctx.param_number("CLIMB").value_or(0.0);
-    Pose goal = from;
+    YawPose goal = from;
     goal.position += Eigen::Vector3d(std::cos(from.yaw), std::sin(from.yaw), 0.0) * length;
     goal.position.z() += climb;
     LegSpec leg{request_to(flight, goal), Path{from, goal}};

@@ -13,8 +13,8 @@ namespace {
 class TunnelAction final : public FlyAction {
   std::string default_planner() const override { return std::string(kDefaultOptimizingPlanner); }
   tl::expected<LegSpec, std::string> make_leg(mission::Context& ctx, Flight& flight) override {
-    const Pose& from = flight.pose();
-    Pose goal = from;
+    const YawPose& from = flight.pose();
+    YawPose goal = from;
     if (auto length = ctx.param_number("LENGTH")) {
       goal.position += Eigen::Vector3d(std::cos(from.yaw), std::sin(from.yaw), 0.0) * *length;
     } else {

@@ -92,7 +92,7 @@ class Leg final : public FlyAction {
 
  private:
   tl::expected<LegSpec, std::string> make_leg(mission::Context&, Flight& flight) override {
-    return LegSpec{request_to(flight, Pose{target_, flight.pose().yaw}), std::nullopt};
+    return LegSpec{request_to(flight, YawPose{target_, flight.pose().yaw}), std::nullopt};
   }
   Eigen::Vector3d target_;
 };

@@ -97,7 +97,7 @@ std::optional<Eigen::Vector3d> goal_point(const Spec& spec, const Problem& p, co
   return g;
 }
 
-Eigen::Vector3d ahead(const Pose& from, double length) {
+Eigen::Vector3d ahead(const YawPose& from, double length) {
   return from.position + Eigen::Vector3d(std::cos(from.yaw), std::sin(from.yaw), 0.0) * length;
 }
 
@@ -155,7 +155,7 @@ tl::expected<Prepared, std::vector<SpecError>> prepare(const Spec& spec, const P
   out.space = std::make_unique<WorldSpace>(out.world->checker(), 0.0,
                                            problem.fcl_only ? Checking::FclOnly : Checking::Field);
 
-  Pose start;
+  YawPose start;
   if (const auto it = points->find(problem.start); it != points->end()) {
     start.position = it->second;
   } else if (auto pose = parse_pose(problem.start)) {
@@ -219,7 +219,7 @@ tl::expected<Prepared, std::vector<SpecError>> prepare(const Spec& spec, const P
           : static_cast<std::uint64_t>(std::ceil(spec.time_limit * kIterationsPerSecond));
   r.budget.wall_seconds = spec.time_limit;
 
-  const auto pos = [](const Pose& p) {
+  const auto pos = [](const YawPose& p) {
     return fmt::format("({:g}, {:g}, {:g})", p.position.x(), p.position.y(), p.position.z());
   };
   if (!r.bounds.contains(r.start.position) || !out.space->pose_free(r.start))

@@ -28,8 +28,8 @@ struct Counters {
 /// The space for a request, bounds set, with a position projection registered as default.
 ob::StateSpacePtr make_space(const PlanRequest& request);
 
-void to_state(SpaceKind kind, const Pose& pose, ob::State* state);
-Pose from_state(SpaceKind kind, const ob::State* state);
+void to_state(SpaceKind kind, const YawPose& pose, ob::State* state);
+YawPose from_state(SpaceKind kind, const ob::State* state);
 
 /// Optional corridor around the segment a→b (straight's MAX_DEVIATION).
 struct Corridor {
@@ -46,9 +46,9 @@ class QueryValidityChecker final : public ob::StateValidityChecker {
   bool isValid(const ob::State* state) const override;
   double clearance(const ob::State* state) const override;
   /// Validity without counting (for the start/goal test and the final re-check).
-  bool valid_pose(const Pose& pose) const;
+  bool valid_pose(const YawPose& pose) const;
   /// Inside the corridor, when there is one.
-  bool in_region(const Pose& pose) const;
+  bool in_region(const YawPose& pose) const;
 
  private:
   const SpaceQuery& query_;

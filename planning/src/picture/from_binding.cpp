@@ -42,7 +42,7 @@ PictureInput Binding::picture(std::string title) const {
   in.flown = flown_paths(flown);
   for (const Flight::PlannedLeg& leg : flight_->planned()) {
     PicturePath p{leg.maneuver, {}};
-    for (const Pose& q : leg.path) p.points.push_back(q.position);
+    for (const YawPose& q : leg.path) p.points.push_back(q.position);
     in.planned.push_back(std::move(p));
   }
   for (const auto& [name, at] : flight_->points()) in.points.push_back({at, name});

@@ -57,7 +57,7 @@ tl::expected<std::map<std::string, Eigen::Vector3d>, std::string> parse_points(
 /// Parses one --event text; the error names what is wrong.
 tl::expected<WorldEvent, std::string> parse_event(const std::string& text);
 /// Parses "x,y,z" or "x,y,z,yaw" (degrees).
-tl::expected<Pose, std::string> parse_pose(const std::string& text);
+tl::expected<YawPose, std::string> parse_pose(const std::string& text);
 
 class Binding {
  public:

@@ -37,7 +37,7 @@ struct EnergyModel {
 /// One sample of the flown path, written to the run's CSV/PLY.
 struct FlownSample {
   mission::Micros t = 0;
-  Pose pose;
+  YawPose pose;
   std::string maneuver;
 };
 
@@ -46,7 +46,7 @@ class Flight {
   static constexpr std::string_view kServiceName = "manobra.planning.flight";
 
   /// `world` is not owned and must outlive the flight; events are applied to it in time order.
-  Flight(world::World& world, Pose start, std::map<std::string, Eigen::Vector3d> points = {},
+  Flight(world::World& world, YawPose start, std::map<std::string, Eigen::Vector3d> points = {},
          std::vector<WorldEvent> events = {}, EnergyModel energy = {});
 
   /// Applies the events due at or before `now` (idempotent). Called by every planning action
@@ -60,10 +60,10 @@ class Flight {
   const world::Vehicle& vehicle() const { return vehicle_; }
   MotionLimits limits() const;
 
-  const Pose& pose() const { return pose_; }
-  const Pose& start() const { return start_; }
+  const YawPose& pose() const { return pose_; }
+  const YawPose& start() const { return start_; }
   /// Moves the vehicle; accounts the energy for the distance and the time since the last move.
-  void move_to(const Pose& pose, mission::Micros now, std::string_view maneuver);
+  void move_to(const YawPose& pose, mission::Micros now, std::string_view maneuver);
 
   std::optional<Eigen::Vector3d> point(std::string_view name) const;
   const std::map<std::string, Eigen::Vector3d>& points() const { return points_; }
@@ -104,8 +104,8 @@ class Flight {
  private:
   world::World& world_;
   world::Vehicle vehicle_;
-  Pose start_;
-  Pose pose_;
+  YawPose start_;
+  YawPose pose_;
   std::map<std::string, Eigen::Vector3d> points_;
   std::vector<WorldEvent> events_;
   std::size_t next_event_ = 0;

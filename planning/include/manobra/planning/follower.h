@@ -26,7 +26,7 @@ class PathFollower {
   /// Moves for `seconds` of mission time (≥ 0) along the path; stops at its end.
   void advance(double seconds);
 
-  const Pose& pose() const { return pose_; }
+  const YawPose& pose() const { return pose_; }
   bool arrived() const { return segment_ + 1 >= path_.size(); }
   double travelled() const { return travelled_; }  ///< m along the path
   double length() const { return length_; }
@@ -50,7 +50,7 @@ class PathFollower {
   std::size_t segment_ = 0;  ///< index of the segment start vertex
   double along_ = 0.0;       ///< fraction of the current segment done, [0, 1)
   double travelled_ = 0.0;
-  Pose pose_;
+  YawPose pose_;
 };
 
 }  // namespace manobra::planning

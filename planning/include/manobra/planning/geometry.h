@@ -1,30 +1,26 @@
-// Poses, bounds and paths in manobra's own types (Eigen), as the planners see them.
+// Poses and paths as the planners see them; positions and boxes in the world's types.
 #pragma once
 
 #include <Eigen/Core>
 #include <vector>
 
+#include "manobra/world/types.h"
+
 namespace manobra::planning {
 
-/// A vehicle pose: position in metres (map frame) and heading (yaw, radians, counter-clockwise
-/// from +x). Roll and pitch are not planned.
-struct Pose {
+/// What the planners sample and interpolate: a position in metres (map frame) and a heading
+/// (yaw, radians, counter-clockwise from +x); roll and pitch are not planned. Boxes are
+/// world::Aabb. It becomes a world::Pose in one place only: to_world() (world_space.h).
+struct YawPose {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   double yaw = 0.0;
 };
 
-/// An axis-aligned box in metres; valid when lo < hi on every axis.
-struct Bounds {
-  Eigen::Vector3d lo = Eigen::Vector3d::Zero();
-  Eigen::Vector3d hi = Eigen::Vector3d::Zero();
-  bool valid() const { return (lo.array() < hi.array()).all(); }
-  bool contains(const Eigen::Vector3d& p) const {
-    return (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all();
-  }
-};
+/// Does `box` bound a region to plan in: finite, and min < max on every axis?
+bool plannable(const world::Aabb& box);
 
 /// A path as a polyline of poses; consecutive poses are joined by straight segments.
-using Path = std::vector<Pose>;
+using Path = std::vector<YawPose>;
 
 /// Euclidean length of the polyline (positions only).
 double path_length(const Path& path);
@@ -34,6 +30,6 @@ double angle_diff(double from, double to);
 
 /// The point at fraction `t` in [0, 1] of the segment a→b (position linear, yaw along the shortest
 /// turn).
-Pose interpolate(const Pose& a, const Pose& b, double t);
+YawPose interpolate(const YawPose& a, const YawPose& b, double t);
 
 }  // namespace manobra::planning

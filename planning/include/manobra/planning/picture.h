@@ -54,7 +54,7 @@ struct PictureInput {
   std::vector<PictureObstacle> obstacles;
   std::vector<PictureMark> points;  ///< named points
   std::vector<PictureMark> events;  ///< where the vehicle was when an event happened
-  Pose start;
+  YawPose start;
 };
 
 /// A grey raster projected from the map: value < 0 is empty, else a shade in [0, 1] (1 darkest).

@@ -43,9 +43,10 @@ struct PlanRequest {
   std::string planner{"RRTConnect"};
   SpaceKind space = SpaceKind::PositionYaw;
   double turn_radius = 1.0;  ///< m, DubinsAltitude only
-  Bounds bounds;
-  Pose start;
-  Pose goal;
+  world::Aabb bounds{world::Point::Zero(),
+                     world::Point::Zero()};  ///< where to plan; see plannable()
+  YawPose start;
+  YawPose goal;
   double goal_tolerance = 0.05;  ///< in the space's metric; the exact goal is appended when free
   Objective objective = Objective::Length;
   double clearance_weight = 1.0;  ///< for ClearanceAndLength

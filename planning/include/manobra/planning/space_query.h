@@ -27,13 +27,13 @@ class SpaceQuery {
   virtual MotionChecking motion_checking() const { return MotionChecking::Clearance; }
 
   /// Whether the vehicle at this pose touches no obstacle.
-  virtual bool pose_free(const Pose& pose) const = 0;
+  virtual bool pose_free(const YawPose& pose) const = 0;
 
   /// A lower bound on the distance from the vehicle's bounding sphere at this pose to the nearest
   /// obstacle, in metres; zero or negative when that sphere touches one. May be capped at a
   /// maximum the implementation documents. Because it bounds the bounding sphere, every pose whose
   /// position lies within this distance is free, whatever its yaw.
-  virtual double clearance(const Pose& pose) const = 0;
+  virtual double clearance(const YawPose& pose) const = 0;
 
   /// The shortest piece (m) a motion check subdivides a motion into. Motions are certified free
   /// by clearance balls (see docs/planning.md); a motion passing closer than about this to an
@@ -43,7 +43,7 @@ class SpaceQuery {
   /// Whether the straight motion a→b (position linear, yaw along the shortest turn) keeps the
   /// bounding sphere clear. The default certifies it by clearance balls; implementations may
   /// answer faster but never less safely.
-  virtual bool segment_free(const Pose& a, const Pose& b) const;
+  virtual bool segment_free(const YawPose& a, const YawPose& b) const;
 };
 
 /// Minimum clearance along a polyline, sampled every `step` metres and at every vertex.

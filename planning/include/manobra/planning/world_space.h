@@ -23,12 +23,12 @@ class WorldSpace final : public SpaceQuery {
 
   /// Distance field first, then the exact voxel test and FCL for what is left
   /// (world::CollisionChecker::check); FclOnly: FCL alone (check_exact).
-  bool pose_free(const Pose& pose) const override;
+  bool pose_free(const YawPose& pose) const override;
   /// Field distance minus the collision shape's bounding radius.
-  double clearance(const Pose& pose) const override;
+  double clearance(const YawPose& pose) const override;
   double resolution() const override { return resolution_; }
   /// The world's own segment check (exact in the band); FclOnly: check_segment_exact.
-  bool segment_free(const Pose& a, const Pose& b) const override;
+  bool segment_free(const YawPose& a, const YawPose& b) const override;
   /// Field: clearance balls; FclOnly: FCL at every resolution() along the motion.
   MotionChecking motion_checking() const override {
     return checking_ == Checking::FclOnly ? MotionChecking::Sampled : MotionChecking::Clearance;
@@ -37,7 +37,7 @@ class WorldSpace final : public SpaceQuery {
 
   const world::CollisionChecker& checker() const { return checker_; }
   /// The region planners may use: the field's grid.
-  Bounds bounds() const;
+  world::Aabb bounds() const;
 
  private:
   world::CollisionChecker checker_;
@@ -46,7 +46,8 @@ class WorldSpace final : public SpaceQuery {
   double bounding_radius_;
 };
 
-world::Pose to_world(const Pose& pose);
+/// planning's pose as the world's (rotation about +z by the yaw); the only such conversion.
+world::Pose to_world(const YawPose& pose);
 
 /// Re-checks a path with FCL only (no distance field), every `step` metres and at each vertex:
 /// the ground-truth test of a flown or planned path.
