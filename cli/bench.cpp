@@ -84,10 +84,10 @@ class BenchProgress {
     if (e.outcome != RunOutcome::Completed)
       std::cerr << fmt::format("\r\033[K{} {} run {}: {}\n", e.problem, e.planner, e.run,
                                run_outcome_name(e.outcome));
-    constexpr std::size_t width = 30;
-    const std::size_t filled = e.total ? width * e.done / e.total : width;
+    constexpr std::size_t kWidth = 30;
+    const std::size_t filled = e.total ? kWidth * e.done / e.total : kWidth;
     std::cerr << fmt::format("\r\033[K[{}{}] {}/{} solved {} crashed {} ETA {}  {} {}",
-                             std::string(filled, '#'), std::string(width - filled, '.'), e.done,
+                             std::string(filled, '#'), std::string(kWidth - filled, '.'), e.done,
                              e.total, solved_, crashed_, clock_text(eta), e.problem, e.planner);
     if (e.done == e.total) std::cerr << '\n';
   }

@@ -8,6 +8,8 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   # clang for the sanitizer builds and libFuzzer (runtimes, llvm-symbolizer for readable reports)
   clang libclang-rt-14-dev llvm
+  # naming check (scripts/tidy.sh, docs/style.md)
+  clang-tidy
   # planning: OMPL, plus the Boost libraries Debian's libompl-dev links but does not pull in
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libboost-program-options-dev

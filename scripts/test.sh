@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing, then builds and runs the whole test suite three ways:
-#   1. GCC, warnings as errors (-Wall -Wextra -Wpedantic -Werror), tests and benchmarks built;
+#   1. GCC, warnings as errors (-Wall -Wextra -Wpedantic -Werror), tests and benchmarks built,
+#      then scripts/tidy.sh (naming, docs/style.md) over the changed files;
 #   2. clang with AddressSanitizer + UndefinedBehaviorSanitizer, the whole suite under them;
 #   3. clang with ThreadSanitizer, the engine's and the world's concurrent parts.
 # STAGES picks some of them (default "gcc asan tsan"); BUILD_DIR names the first build's directory.
@@ -22,6 +23,10 @@ for s in $stages; do
     stage "GCC, warnings as errors"
     BUILD_DIR=${BUILD_DIR:-build} bash scripts/build.sh -DMANOBRA_WERROR=ON \
       -DMANOBRA_BUILD_TESTS=ON -DMANOBRA_BUILD_BENCH=ON
+    # Naming (docs/style.md) on the files changed since origin/main, with the build's database.
+    tidy_start=$SECONDS
+    BUILD_DIR=${BUILD_DIR:-build} bash scripts/tidy.sh
+    echo "tidy: $((SECONDS - tidy_start)) s wall"
     ctest --test-dir "${BUILD_DIR:-build}" "${ctest_args[@]}"
     ;;
   asan)

@@ -48,7 +48,8 @@ double peak_rss_mib() {
   return static_cast<double>(usage().ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
 }
 
-void Load(benchmark::State& state) {
+// The benchmark is named after the function (docs/language.md filters on "Load/100000").
+void Load(benchmark::State& state) {  // NOLINT(readability-identifier-naming)
   Registry registry;
   register_builtins(registry);
   MemorySource source;

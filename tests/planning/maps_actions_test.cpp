@@ -96,9 +96,9 @@ TEST_P(EveryAction, ReachesItsGoalWithoutCollision) {
   }
   ASSERT_TRUE(spot) << "no named point with room for a straight and a curve";
   const double deg = spot->yaw * 180 / std::numbers::pi;
-  const double kLength = spot->length, kRadius = spot->radius;
+  const double length = spot->length, radius = spot->radius;
   const Eigen::Vector3d ahead =
-      spot->at + kLength * Eigen::Vector3d(std::cos(spot->yaw), std::sin(spot->yaw), 0);
+      spot->at + length * Eigen::Vector3d(std::cos(spot->yaw), std::sin(spot->yaw), 0);
   const std::string step = R"(<TTRANS="failed" JPM="ABORT">
   <TTRANS="done" JPM="{}">
 </MMAN>
@@ -117,9 +117,9 @@ TEST_P(EveryAction, ReachesItsGoalWithoutCollision) {
       fmt::format(R"(<MAC="goto" X="{}" Y="{}" Z="{}" YAW="{}" SPEED="3" TIME_LIMIT="{}"></MAC>)",
                   spot->at.x(), spot->at.y(), spot->at.z(), deg, c.time_limit),
       "straight");
-  maneuver("straight", fmt::format(R"(<MAC="straight" LENGTH="{}" SPEED="2"></MAC>)", kLength),
+  maneuver("straight", fmt::format(R"(<MAC="straight" LENGTH="{}" SPEED="2"></MAC>)", length),
            "curve");
-  maneuver("curve", fmt::format(R"(<MAC="curve" ANGLE="90" RADIUS="{}" SPEED="1"></MAC>)", kRadius),
+  maneuver("curve", fmt::format(R"(<MAC="curve" ANGLE="90" RADIUS="{}" SPEED="1"></MAC>)", radius),
            "tunnel");
   maneuver("tunnel",
            fmt::format(R"(<MAC="tunnel" TARGET="{}" SPEED="3" TIME_LIMIT="{}"></MAC>)", c.far,
@@ -157,7 +157,7 @@ TEST_P(EveryAction, ReachesItsGoalWithoutCollision) {
   EXPECT_TRUE(flown.back().position.isApprox(home, 1e-6));
   EXPECT_TRUE(path_free_exact((*b)->world().checker(), flown, 0.02));
   ASSERT_GT(curve.size(), 10U);
-  EXPECT_GE(tightest_turn(curve), kRadius * 0.9);
+  EXPECT_GE(tightest_turn(curve), radius * 0.9);
 }
 
 INSTANTIATE_TEST_SUITE_P(

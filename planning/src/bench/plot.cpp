@@ -193,11 +193,11 @@ tl::expected<void, std::string> save_chart(const Chart& chart, const std::filesy
     out << std::regex_replace(text.str(), std::regex("id=\"surface[0-9]+\""), "id=\"surface1\"");
     if (!out) return tl::unexpected("cannot write " + svg);
   }
-  constexpr double scale = 2;
-  s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, static_cast<int>(kChartWidth * scale),
-                                 static_cast<int>(kChartHeight * scale));
+  constexpr double kScale = 2;
+  s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, static_cast<int>(kChartWidth * kScale),
+                                 static_cast<int>(kChartHeight * kScale));
   cr = cairo_create(s);
-  cairo_scale(cr, scale, scale);
+  cairo_scale(cr, kScale, kScale);
   draw_chart(cr, chart);
   cairo_destroy(cr);
   const auto png_status = cairo_surface_write_to_png(s, png.c_str());

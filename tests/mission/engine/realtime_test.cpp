@@ -9,14 +9,14 @@
 namespace manobra::mission::test {
 namespace {
 
-using Clock_ = std::chrono::steady_clock;
+using SteadyClock = std::chrono::steady_clock;
 
 /// A transition recording the wall time of each of its checks (relative to the first call of
 /// `mark`), always false.
 struct WallProbe {
   std::mutex mutex;
   std::vector<Micros> wall;
-  Clock_::time_point origin;
+  SteadyClock::time_point origin;
 };
 
 Registry probe_registry(std::shared_ptr<WallProbe> probe) {
@@ -24,15 +24,15 @@ Registry probe_registry(std::shared_ptr<WallProbe> probe) {
   TransitionEntry e;
   e.name = "probe";
   struct Probe final : Condition {
-    explicit Probe(std::shared_ptr<WallProbe> p) : p_(std::move(p)) {}
+    explicit Probe(std::shared_ptr<WallProbe> p) : wall_probe(std::move(p)) {}
     bool test(Context&) override {
-      std::lock_guard lock(p_->mutex);
-      p_->wall.push_back(
-          std::chrono::duration_cast<std::chrono::microseconds>(Clock_::now() - p_->origin)
-              .count());
+      std::lock_guard lock(wall_probe->mutex);
+      wall_probe->wall.push_back(std::chrono::duration_cast<std::chrono::microseconds>(
+                                     SteadyClock::now() - wall_probe->origin)
+                                     .count());
       return false;
     }
-    std::shared_ptr<WallProbe> p_;
+    std::shared_ptr<WallProbe> wall_probe;
   };
   e.factory = [probe] { return std::make_unique<Probe>(probe); };
   reg.add_transition(e);
@@ -59,7 +59,7 @@ TEST(RealTime, ChecksHappenAtTheirWallTimes) {
   ASSERT_TRUE(model);
   RealTimeClock clock;
   MissionRun run(*model, {.step = 20'000, .clock = &clock});
-  probe->origin = Clock_::now();
+  probe->origin = SteadyClock::now();
   const auto result = run.run();
   EXPECT_EQ(result.outcome, RunOutcome::Completed);
   EXPECT_EQ(result.mission_time, 0.5_s);
@@ -81,7 +81,7 @@ TEST(RealTime, HeavyWorkDoesNotDelayADueCheck) {
   RecordingSink rec;
   MissionRun run(*model, {.step = 20'000, .clock = &clock});
   run.add_sink(rec);
-  probe->origin = Clock_::now();
+  probe->origin = SteadyClock::now();
   const auto result = run.run();
   EXPECT_EQ(result.outcome, RunOutcome::Completed);
   ASSERT_EQ(probe->wall.size(), 3u);
