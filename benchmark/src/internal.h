@@ -16,7 +16,7 @@
 #include "manobra/planning/ompl/ompl_space.h"
 #include "manobra/planning/plan.h"
 #include "manobra/planning/world_space.h"
-#include "manobra/world/collision.h"
+#include "manobra/world/world.h"
 
 namespace manobra::benchmark {
 
@@ -26,7 +26,7 @@ using planning::Checking;
 using planning::Objective;
 using planning::Path;
 using planning::PlanRequest;
-using planning::Pose;
+using planning::YawPose;
 using planning::SpaceKind;
 using planning::WorldSpace;
 

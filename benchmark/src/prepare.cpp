@@ -100,7 +100,7 @@ std::optional<Eigen::Vector3d> goal_point(const Spec& spec, const Problem& p, co
   return g;
 }
 
-Eigen::Vector3d ahead(const Pose& from, double length) {
+Eigen::Vector3d ahead(const YawPose& from, double length) {
   return from.position + Eigen::Vector3d(std::cos(from.yaw), std::sin(from.yaw), 0.0) * length;
 }
 
@@ -140,10 +140,10 @@ tl::expected<Prepared, support::LocatedErrors> prepare(const Spec& spec, const P
   auto map = world::Map::load(problem.map);
   if (!map) return fail(problem.map_where, map.error().text());
   world::Vehicle vehicle;
-  if (auto kind = world::parseVehicleKind(problem.vehicle)) {
+  if (auto kind = world::parse_vehicle_kind(problem.vehicle)) {
     vehicle = world::Vehicle::defaults(*kind);
   } else {
-    auto loaded = world::loadVehicle(problem.vehicle);
+    auto loaded = world::load_vehicle(problem.vehicle);
     if (!loaded) return fail(problem.where, "vehicle: " + loaded.error().text());
     vehicle = *loaded;
   }
@@ -158,7 +158,7 @@ tl::expected<Prepared, support::LocatedErrors> prepare(const Spec& spec, const P
   out.space = std::make_unique<WorldSpace>(out.world->checker(), 0.0,
                                            problem.fcl_only ? Checking::FclOnly : Checking::Field);
 
-  Pose start;
+  YawPose start;
   if (const auto it = points->find(problem.start); it != points->end()) {
     start.position = it->second;
   } else if (auto pose = parse_pose(problem.start)) {
@@ -189,7 +189,8 @@ tl::expected<Prepared, support::LocatedErrors> prepare(const Spec& spec, const P
       return fail(param(problem, "MAX_DEVIATION")->where, "MAX_DEVIATION must be greater than 0");
   } else if (a == "curve") {
     const double angle = number(problem, "ANGLE").value_or(0.0) * std::numbers::pi / 180.0;
-    const double radius = std::max(number(problem, "RADIUS").value_or(1.0), vehicle.minTurnRadius);
+    const double radius =
+        std::max(number(problem, "RADIUS").value_or(1.0), vehicle.min_turn_radius);
     if (!(radius > 0)) return fail(problem.where, "curve needs a RADIUS greater than 0");
     const double side = angle >= 0.0 ? 1.0 : -1.0;
     const Eigen::Vector3d left(-std::sin(start.yaw), std::cos(start.yaw), 0.0);
@@ -221,7 +222,7 @@ tl::expected<Prepared, support::LocatedErrors> prepare(const Spec& spec, const P
           : static_cast<std::uint64_t>(std::ceil(spec.time_limit * kIterationsPerSecond));
   r.budget.wall_seconds = spec.time_limit;
 
-  const auto pos = [](const Pose& p) {
+  const auto pos = [](const YawPose& p) {
     return fmt::format("({:g}, {:g}, {:g})", p.position.x(), p.position.y(), p.position.z());
   };
   if (!r.bounds.contains(r.start.position) || !out.space->pose_free(r.start))

@@ -40,13 +40,13 @@ std::optional<double> variable(const mission::MissionModel& m, std::string_view 
 
 }  // namespace
 
-tl::expected<Pose, std::string> parse_pose(const std::string& text) {
+tl::expected<YawPose, std::string> parse_pose(const std::string& text) {
   auto v = numbers(text);
   if (!v) return tl::unexpected("bad pose \"" + text + "\": " + v.error());
   if (v->size() != 3 && v->size() != 4) {
     return tl::unexpected("bad pose \"" + text + "\": give x,y,z or x,y,z,yaw");
   }
-  Pose p{{(*v)[0], (*v)[1], (*v)[2]}, 0.0};
+  YawPose p{{(*v)[0], (*v)[1], (*v)[2]}, 0.0};
   // Degrees reduced to [-180, 180] first (exactly): 1e308° is a heading, not an infinite angle.
   if (v->size() == 4) p.yaw = std::remainder((*v)[3], 360.0) * std::numbers::pi / 180.0;
   return p;
@@ -116,10 +116,10 @@ tl::expected<std::unique_ptr<Binding>, std::string> Binding::create(
   auto map = world::Map::load(options.map);
   if (!map) return tl::unexpected(map.error().text());
   world::Vehicle vehicle;
-  if (auto kind = world::parseVehicleKind(options.vehicle)) {
+  if (auto kind = world::parse_vehicle_kind(options.vehicle)) {
     vehicle = world::Vehicle::defaults(*kind);
   } else {
-    auto loaded = world::loadVehicle(options.vehicle);
+    auto loaded = world::load_vehicle(options.vehicle);
     if (!loaded) return tl::unexpected(loaded.error().text());
     vehicle = *loaded;
   }
@@ -153,7 +153,7 @@ tl::expected<std::unique_ptr<Binding>, std::string> Binding::create(
     }
     events.insert(events.end(), more->begin(), more->end());
   }
-  Pose start;
+  YawPose start;
   if (options.start) {
     auto p = parse_pose(*options.start);
     if (!p) return tl::unexpected("--start: " + p.error());
