@@ -144,7 +144,8 @@ tl::expected<Prepared, support::LocatedErrors> prepare(const Spec& spec, const P
     vehicle = world::Vehicle::defaults(*kind);
   } else {
     auto loaded = world::load_vehicle(problem.vehicle);
-    if (!loaded) return fail(problem.where, "vehicle: " + loaded.error().text());
+    if (!loaded)
+      return fail(problem.where, "vehicle: " + support::format_error(loaded.error().front()));
     vehicle = *loaded;
   }
   auto points = read_points(problem.map);

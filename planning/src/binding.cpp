@@ -120,7 +120,7 @@ tl::expected<std::unique_ptr<Binding>, std::string> Binding::create(
     vehicle = world::Vehicle::defaults(*kind);
   } else {
     auto loaded = world::load_vehicle(options.vehicle);
-    if (!loaded) return tl::unexpected(loaded.error().text());
+    if (!loaded) return tl::unexpected(support::format_error(loaded.error().front()));
     vehicle = *loaded;
   }
   std::map<std::string, Eigen::Vector3d> points;

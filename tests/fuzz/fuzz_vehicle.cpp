@@ -13,8 +13,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   const auto v = parse_vehicle(text, "fuzz.yaml");
   if (!v) {
-    FUZZ_CHECK(v.error().line >= 0 && v.error().column >= 0 && !v.error().message.empty());
-    FUZZ_CHECK(!v.error().text().empty());
+    FUZZ_CHECK(!v.error().empty());
+    for (const auto& e : v.error()) {
+      FUZZ_CHECK(e.file == "fuzz.yaml" && e.line >= 0 && e.column >= 0 && !e.message.empty());
+      FUZZ_CHECK(!manobra::support::format_error(e).empty());
+    }
     return 0;
   }
   for (const double x : {v->max_speed, v->climb_rate, v->dive_rate, v->min_turn_radius,

@@ -1,6 +1,7 @@
 // Vehicle defaults and the vehicle file, including every error it reports.
 #include <gtest/gtest.h>
 #include <manobra/world/vehicle.h>
+#include <sys/stat.h>
 
 #include "test_maps.h"
 
@@ -44,7 +45,7 @@ safety_margin: 0.25
 unknown: free
 )",
                          "inspector.yaml");
-  ASSERT_TRUE(v) << v.error().text();
+  ASSERT_TRUE(v) << support::format_errors(v.error());
   EXPECT_EQ(v->name, "inspector");
   EXPECT_EQ(v->kind, VehicleKind::Auv);
   EXPECT_EQ(v->shape.type, ShapeType::Cylinder);
@@ -67,7 +68,7 @@ TEST(Vehicle, KeysNotGivenKeepTheKindsDefaults) {
 
 TEST(Vehicle, BoxNeedsThreeSizes) {
   auto v = parse_vehicle("shape:\n  type: box\n  size: [1, 2, 0.5]\n", "b.yaml");
-  ASSERT_TRUE(v) << v.error().text();
+  ASSERT_TRUE(v) << support::format_errors(v.error());
   EXPECT_EQ(v->shape.size, Eigen::Vector3d(1, 2, 0.5));
 }
 
@@ -100,8 +101,8 @@ TEST(Vehicle, ErrorsNameFileLineAndColumn) {
   for (const auto& c : cases) {
     auto v = parse_vehicle(c.text, "v.yaml");
     ASSERT_FALSE(v) << c.text;
-    EXPECT_NE(v.error().text().find(c.error), std::string::npos)
-        << c.text << " -> " << v.error().text();
+    EXPECT_NE(support::format_errors(v.error()).find(c.error), std::string::npos)
+        << c.text << " -> " << support::format_errors(v.error());
   }
 }
 
@@ -110,7 +111,7 @@ TEST(Vehicle, LoadsShippedVehicles) {
   for (const auto& e :
        std::filesystem::directory_iterator(test::source_dir() / "maps" / "vehicles")) {
     auto v = load_vehicle(e.path());
-    EXPECT_TRUE(v) << (v ? "" : v.error().text());
+    EXPECT_TRUE(v) << (v ? "" : support::format_errors(v.error()));
     ++n;
   }
   EXPECT_GE(n, 4);
@@ -119,7 +120,37 @@ TEST(Vehicle, LoadsShippedVehicles) {
 TEST(Vehicle, MissingFile) {
   auto v = load_vehicle("/nonexistent/v.yaml");
   ASSERT_FALSE(v);
-  EXPECT_EQ(v.error().text(), "/nonexistent/v.yaml: cannot open the vehicle file");
+  EXPECT_EQ(support::format_errors(v.error()),
+            "/nonexistent/v.yaml: cannot open the vehicle file: cannot open: No such file or "
+            "directory\n");
+  // A FIFO is refused at once, never waited on.
+  const auto fifo = std::filesystem::temp_directory_path() / "manobra_vehicle_fifo.yaml";
+  std::filesystem::remove(fifo);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  auto f = load_vehicle(fifo);
+  std::filesystem::remove(fifo);
+  ASSERT_FALSE(f);
+  EXPECT_NE(f.error().front().message.find("is not a regular file"), std::string::npos);
+}
+
+TEST(Vehicle, EveryErrorOfAFileInOnePass) {
+  auto v = parse_vehicle(
+      "max_speed: -1\nclimb_rate: x\nshape: {type: box, size: [1, 0, 2]}\nbogus: 1\n"
+      "max_speed: 2\n",
+      "v.yaml");
+  ASSERT_FALSE(v);
+  // The duplicate key is refused by the tree before anything is read.
+  EXPECT_EQ(support::format_errors(v.error()),
+            "v.yaml:5:1: duplicate key \"max_speed\" (first at line 1)\n");
+  v = parse_vehicle("max_speed: -1\nclimb_rate: x\nshape: {type: box, size: [1, 0, 2]}\nbogus: 1\n",
+                    "v.yaml");
+  ASSERT_FALSE(v);
+  EXPECT_EQ(support::format_errors(v.error()),
+            "v.yaml:4:1: unknown key \"bogus\" (expected one of: climb_rate, dive_rate, kind, "
+            "max_speed, min_turn_radius, name, safety_margin, shape, unknown)\n"
+            "v.yaml:3:30: \"size\" must be > 0, not 0\n"
+            "v.yaml:1:12: \"max_speed\" must be > 0, not -1\n"
+            "v.yaml:2:13: \"climb_rate\" must be a number, not \"x\"\n");
 }
 
 }  // namespace

@@ -2,13 +2,13 @@
 #include "manobra/world/vehicle.h"
 
 #include <fmt/format.h>
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <set>
-#include <sstream>
+
+#include "manobra/support/files.h"
+#include "manobra/support/reader.h"
 
 namespace manobra::world {
 
@@ -113,155 +113,182 @@ std::optional<VehicleKind> parse_vehicle_kind(std::string_view t) {
   return std::nullopt;
 }
 
-std::string VehicleError::text() const {
-  if (line > 0) return fmt::format("{}:{}:{}: {}", file, line, column, message);
-  return fmt::format("{}: {}", file, message);
-}
-
 namespace {
 
-struct Failure {
-  YAML::Mark mark;
-  std::string message;
-};
+using support::Node;
+using support::Reader;
 
-[[noreturn]] void fail_at(const YAML::Node& node, std::string message) {
-  throw Failure{node.Mark(), std::move(message)};
-}
-
-double number(const YAML::Node& node, const std::string& key, bool allow_zero) {
-  if (!node.IsScalar()) fail_at(node, fmt::format("\"{}\" must be a number", key));
-  double v = 0.0;
-  if (!YAML::convert<double>::decode(node, v) || !std::isfinite(v))
-    fail_at(node, fmt::format("\"{}\" must be a number, not \"{}\"", key, node.Scalar()));
-  if (v < 0.0 || (!allow_zero && v == 0.0))
-    fail_at(node, fmt::format("\"{}\" must be {}, not {}", key, allow_zero ? ">= 0" : "> 0", v));
+/// A number >= 0 (or > 0 unless `allow_zero`), or an error at the node.
+std::optional<double> number(Reader& r, const Node& node, const std::string& key, bool allow_zero) {
+  if (!node.is_scalar()) {
+    r.error(node, fmt::format("\"{}\" must be a number", key));
+    return std::nullopt;
+  }
+  const auto v = support::decode_number(node.scalar());
+  if (!v || !std::isfinite(*v)) {
+    r.error(node, fmt::format("\"{}\" must be a number, not \"{}\"", key, node.scalar()));
+    return std::nullopt;
+  }
+  if (*v < 0.0 || (!allow_zero && *v == 0.0)) {
+    r.error(node, fmt::format("\"{}\" must be {}, not {}", key, allow_zero ? ">= 0" : "> 0", *v));
+    return std::nullopt;
+  }
   return v;
 }
 
-std::string text(const YAML::Node& node, const std::string& key) {
-  if (!node.IsScalar()) fail_at(node, fmt::format("\"{}\" must be a word", key));
-  return node.Scalar();
+std::optional<std::string> word(Reader& r, const Node& node, const std::string& key) {
+  if (!node.is_scalar()) {
+    r.error(node, fmt::format("\"{}\" must be a word", key));
+    return std::nullopt;
+  }
+  return node.scalar();
 }
 
-void check_keys(const YAML::Node& map, const std::set<std::string>& allowed) {
-  for (const auto& kv : map) {
-    const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "";
+void check_keys(Reader& r, const Node& map, const std::set<std::string>& allowed) {
+  for (const auto& kv : map.entries()) {
+    const std::string key = kv.key.is_scalar() ? kv.key.scalar() : "";
     if (!allowed.contains(key)) {
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      fail_at(kv.first, fmt::format("unknown key \"{}\" (expected one of: {})", key, list));
+      r.error(kv.key, fmt::format("unknown key \"{}\" (expected one of: {})", key, list));
     }
   }
 }
 
-Shape parse_shape(const YAML::Node& node, Shape shape) {
-  if (!node.IsMap()) fail_at(node, "\"shape\" must be a mapping with a \"type\"");
-  check_keys(node, {"type", "radius", "length", "size", "vertical"});
-  if (!node["type"]) fail_at(node, "\"shape\" needs a \"type\" (sphere, box, cylinder or capsule)");
-  const std::string type = text(node["type"], "type");
-  if (type == "sphere")
-    shape.type = ShapeType::Sphere;
-  else if (type == "box")
-    shape.type = ShapeType::Box;
-  else if (type == "cylinder")
-    shape.type = ShapeType::Cylinder;
-  else if (type == "capsule")
-    shape.type = ShapeType::Capsule;
-  else
-    fail_at(node["type"],
-            fmt::format("unknown shape \"{}\" (sphere, box, cylinder, capsule)", type));
+void set_if(std::optional<double> v, double& out) {
+  if (v) out = *v;
+}
+
+std::optional<ShapeType> shape_type(Reader& r, const Node& node) {
+  const auto type = word(r, node, "type");
+  if (!type) return std::nullopt;
+  if (*type == "sphere") return ShapeType::Sphere;
+  if (*type == "box") return ShapeType::Box;
+  if (*type == "cylinder") return ShapeType::Cylinder;
+  if (*type == "capsule") return ShapeType::Capsule;
+  r.error(node, fmt::format("unknown shape \"{}\" (sphere, box, cylinder, capsule)", *type));
+  return std::nullopt;
+}
+
+Shape parse_shape(Reader& r, const Node& node, Shape shape) {
+  if (!node.is_map()) {
+    r.error(node, "\"shape\" must be a mapping with a \"type\"");
+    return shape;
+  }
+  check_keys(r, node, {"type", "radius", "length", "size", "vertical"});
+  if (!node["type"]) {
+    r.error(node, "\"shape\" needs a \"type\" (sphere, box, cylinder or capsule)");
+    return shape;
+  }
+  const auto type = shape_type(r, node["type"]);
+  if (!type) return shape;
+  shape.type = *type;
+  const std::string name(to_string(shape.type));
   const bool round = shape.type != ShapeType::Box;
+  const bool long_shape = shape.type == ShapeType::Cylinder || shape.type == ShapeType::Capsule;
   if (round) {
-    if (!node["radius"]) fail_at(node, fmt::format("a {} needs a \"radius\"", type));
-    shape.radius = number(node["radius"], "radius", false);
+    if (!node["radius"])
+      r.error(node, fmt::format("a {} needs a \"radius\"", name));
+    else
+      set_if(number(r, node["radius"], "radius", false), shape.radius);
   }
-  if (shape.type == ShapeType::Cylinder || shape.type == ShapeType::Capsule) {
-    if (!node["length"]) fail_at(node, fmt::format("a {} needs a \"length\"", type));
-    shape.length = number(node["length"], "length", shape.type == ShapeType::Capsule);
+  if (long_shape) {
+    if (!node["length"])
+      r.error(node, fmt::format("a {} needs a \"length\"", name));
+    else
+      set_if(number(r, node["length"], "length", shape.type == ShapeType::Capsule), shape.length);
   }
-  if (shape.type == ShapeType::Box) {
-    const YAML::Node size = node["size"];
-    if (!size) fail_at(node, "a box needs \"size: [x, y, z]\"");
-    if (!size.IsSequence() || size.size() != 3) fail_at(size, "\"size\" must be [x, y, z]");
-    for (std::size_t i = 0; i < 3; ++i)
-      shape.size[static_cast<Eigen::Index>(i)] = number(size[i], "size", false);
+  if (!round) {
+    const Node& size = node["size"];
+    if (!size) {
+      r.error(node, "a box needs \"size: [x, y, z]\"");
+    } else if (!size.is_sequence() || size.size() != 3) {
+      r.error(size, "\"size\" must be [x, y, z]");
+    } else {
+      for (std::size_t i = 0; i < 3; ++i)
+        set_if(number(r, size[i], "size", false), shape.size[static_cast<Eigen::Index>(i)]);
+    }
   }
-  for (const char* key : {"radius", "length", "size"}) {
-    const bool used = (std::string(key) == "size") ? !round
-                      : (std::string(key) == "radius")
-                          ? round
-                          : (shape.type == ShapeType::Cylinder || shape.type == ShapeType::Capsule);
-    if (node[key] && !used) fail_at(node[key], fmt::format("a {} has no \"{}\"", type, key));
+  for (const auto& [key, used] :
+       {std::pair{"radius", round}, std::pair{"length", long_shape}, std::pair{"size", !round}}) {
+    if (node[key] && !used) r.error(node[key], fmt::format("a {} has no \"{}\"", name, key));
   }
-  if (node["vertical"]) {
-    bool v = false;
-    if (!node["vertical"].IsScalar() || !YAML::convert<bool>::decode(node["vertical"], v))
-      fail_at(node["vertical"], "\"vertical\" must be true or false");
-    shape.vertical = v;
+  if (const Node& vertical = node["vertical"]) {
+    const auto v = vertical.is_scalar() ? support::decode_boolean(vertical.scalar()) : std::nullopt;
+    if (!v)
+      r.error(vertical, "\"vertical\" must be true or false");
+    else
+      shape.vertical = *v;
   }
   return shape;
 }
 
-Vehicle parse(const YAML::Node& root) {
-  if (!root.IsMap())
-    fail_at(root, "a vehicle file is a mapping of keys (kind, shape, max_speed, ...)");
-  check_keys(root, {"name", "kind", "shape", "max_speed", "climb_rate", "dive_rate",
-                    "min_turn_radius", "safety_margin", "unknown"});
+Vehicle parse(Reader& r, const Node& root) {
+  check_keys(r, root,
+             {"name", "kind", "shape", "max_speed", "climb_rate", "dive_rate", "min_turn_radius",
+              "safety_margin", "unknown"});
   VehicleKind kind = VehicleKind::Multirotor;
-  if (root["kind"]) {
-    const std::string k = text(root["kind"], "kind");
-    const auto parsed = parse_vehicle_kind(k);
-    if (!parsed)
-      fail_at(root["kind"],
-              fmt::format("unknown kind \"{}\" (multirotor, auv, fixed-wing, ground)", k));
-    kind = *parsed;
+  if (const Node& k = root["kind"]) {
+    if (const auto text = word(r, k, "kind")) {
+      if (const auto parsed = parse_vehicle_kind(*text))
+        kind = *parsed;
+      else
+        r.error(k, fmt::format("unknown kind \"{}\" (multirotor, auv, fixed-wing, ground)", *text));
+    }
   }
   Vehicle v = Vehicle::defaults(kind);
-  if (root["name"]) v.name = text(root["name"], "name");
-  if (root["shape"]) v.shape = parse_shape(root["shape"], v.shape);
-  if (root["max_speed"]) v.max_speed = number(root["max_speed"], "max_speed", false);
-  if (root["climb_rate"]) v.climb_rate = number(root["climb_rate"], "climb_rate", true);
-  if (root["dive_rate"]) v.dive_rate = number(root["dive_rate"], "dive_rate", true);
-  if (root["min_turn_radius"])
-    v.min_turn_radius = number(root["min_turn_radius"], "min_turn_radius", true);
-  if (root["safety_margin"]) v.safety_margin = number(root["safety_margin"], "safety_margin", true);
-  if (root["unknown"]) {
-    const std::string u = text(root["unknown"], "unknown");
-    if (u == "occupied")
-      v.unknown = UnknownSpace::Occupied;
-    else if (u == "free")
-      v.unknown = UnknownSpace::Free;
-    else
-      fail_at(root["unknown"], fmt::format("\"unknown\" must be occupied or free, not \"{}\"", u));
+  if (root["name"])
+    if (const auto name = word(r, root["name"], "name")) v.name = *name;
+  if (root["shape"]) v.shape = parse_shape(r, root["shape"], v.shape);
+  const std::pair<const char*, double*> positive[] = {{"max_speed", &v.max_speed}};
+  for (const auto& [key, out] : positive)
+    if (root[key]) set_if(number(r, root[key], key, false), *out);
+  const std::pair<const char*, double*> non_negative[] = {{"climb_rate", &v.climb_rate},
+                                                          {"dive_rate", &v.dive_rate},
+                                                          {"min_turn_radius", &v.min_turn_radius},
+                                                          {"safety_margin", &v.safety_margin}};
+  for (const auto& [key, out] : non_negative)
+    if (root[key]) set_if(number(r, root[key], key, true), *out);
+  if (const Node& u = root["unknown"]) {
+    if (const auto text = word(r, u, "unknown")) {
+      if (*text == "occupied")
+        v.unknown = UnknownSpace::Occupied;
+      else if (*text == "free")
+        v.unknown = UnknownSpace::Free;
+      else
+        r.error(u, fmt::format("\"unknown\" must be occupied or free, not \"{}\"", *text));
+    }
   }
   return v;
 }
 
 }  // namespace
 
-tl::expected<Vehicle, VehicleError> parse_vehicle(std::string_view source,
-                                                  const std::string& name) {
-  try {
-    const YAML::Node root = YAML::Load(std::string(source));
-    if (!root || root.IsNull())
-      return tl::unexpected(VehicleError{name, 1, 1, "empty vehicle file"});
-    return parse(root);
-  } catch (const Failure& f) {
-    return tl::unexpected(VehicleError{name, f.mark.line + 1, f.mark.column + 1, f.message});
-  } catch (const YAML::Exception& e) {
-    return tl::unexpected(VehicleError{name, e.mark.line + 1, e.mark.column + 1, e.msg});
+tl::expected<Vehicle, support::LocatedErrors> parse_vehicle(std::string_view source,
+                                                            const std::string& name) {
+  auto tree = support::parse_tree(source, name);
+  if (!tree) return tl::unexpected(tree.error());
+  Reader r(name);
+  if (!tree->defined() || tree->is_null()) {
+    r.error(support::Mark{1, 1}, "empty vehicle file");
+    return tl::unexpected(r.take_errors());
   }
+  if (!tree->is_map()) {
+    r.error(support::Mark{1, 1},
+            "a vehicle file is a mapping of keys (kind, shape, max_speed, ...)");
+    return tl::unexpected(r.take_errors());
+  }
+  Vehicle v = parse(r, *tree);
+  if (!r.ok()) return tl::unexpected(r.take_errors());
+  return v;
 }
 
-tl::expected<Vehicle, VehicleError> load_vehicle(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::error_code ec;
-  if (!in || std::filesystem::is_directory(file, ec))
-    return tl::unexpected(VehicleError{file.string(), 0, 0, "cannot open the vehicle file"});
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_vehicle(text.str(), file.string());
+tl::expected<Vehicle, support::LocatedErrors> load_vehicle(const std::filesystem::path& file) {
+  auto text = support::read_file(file);
+  if (!text)
+    return tl::unexpected(support::LocatedErrors{
+        {file.string(), 0, 0, "cannot open the vehicle file: " + text.error().message}});
+  return parse_vehicle(*text, file.string());
 }
 
 }  // namespace manobra::world

@@ -8,6 +8,7 @@
 #include <string_view>
 #include <tl/expected.hpp>
 
+#include "manobra/support/located.h"
 #include "manobra/world/types.h"
 
 namespace manobra::world {
@@ -67,16 +68,10 @@ std::string_view to_string(ShapeType type);
 std::optional<VehicleKind> parse_vehicle_kind(std::string_view text);
 
 /// A vehicle file problem at file:line:col (1-based; 0 when the position is unknown).
-struct VehicleError {
-  std::string file;
-  int line = 0;
-  int column = 0;
-  std::string message;
-  std::string text() const;
-};
-
 /// Reads a vehicle file (YAML; format in docs/world.md). Keys not given keep the kind's defaults.
-tl::expected<Vehicle, VehicleError> load_vehicle(const std::filesystem::path& file);
-tl::expected<Vehicle, VehicleError> parse_vehicle(std::string_view text, const std::string& name);
+/// Every error of the file, located (support::format_errors prints them).
+tl::expected<Vehicle, support::LocatedErrors> load_vehicle(const std::filesystem::path& file);
+tl::expected<Vehicle, support::LocatedErrors> parse_vehicle(std::string_view text,
+                                                            const std::string& name);
 
 }  // namespace manobra::world
