@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "output.h"
 
 namespace manobra::cli {
 namespace {
@@ -114,13 +115,7 @@ int generate(const MapOptions& o) {
   j["points"] = nlohmann::ordered_json::object();
   for (const auto& p : made->points)
     j["points"][p.name] = {round3(p.point.x()), round3(p.point.y()), round3(p.point.z())};
-  std::ofstream out(points_file, std::ios::trunc);
-  out << j.dump(2) << "\n";
-  out.close();
-  if (!out) {
-    std::cerr << "error: " << points_file.string() << ": cannot write the named points\n";
-    return 1;
-  }
+  if (!write_output(points_file, j.dump(2) + "\n")) return 1;
   const mw::MapStats s = made->map.stats();
   fmt::print(
       "{}: {} map, seed {}, {} m, {:.1f} x {:.1f} x {:.1f} m, {} occupied / {} free leaves; {} "

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "detail/map_impl.h"
+#include "manobra/support/files.h"
 
 namespace manobra::world {
 
@@ -59,11 +60,9 @@ std::string Map::to_bytes(MapFormat format) const {
 tl::expected<void, MapError> Map::save(const std::filesystem::path& file) const {
   const MapFormat format = file.extension() == ".ot" ? MapFormat::Full : MapFormat::Binary;
   const std::string bytes = to_bytes(format);
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  if (!out) return tl::unexpected(MapError{file.string(), "cannot open for writing"});
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  out.close();
-  if (!out) return tl::unexpected(MapError{file.string(), "write error"});
+  // A temporary beside the file, renamed into place: a failed write keeps what was there.
+  if (auto w = support::write_file_atomic(file, bytes); !w)
+    return tl::unexpected(MapError{file.string(), w.error().message});
   return {};
 }
 
