@@ -27,10 +27,10 @@ const fs::path kSource = MANOBRA_SOURCE_DIR;
 
 /// The trace identities of the shipped missions (see trace_id).
 const std::map<std::string, std::string> kPinned = {
-    {"warehouse", "5f1521de05958b5f"},       {"forest_events", "1c7aa9a00281d5f5"},
-    {"forest_scenario", "1c7aa9a00281d5f5"}, {"forest", "dc12ec11ad26105d"},
-    {"urban", "c1af6b820d9e3ca5"},           {"geb079", "e22ce8afda733dcd"},
-    {"tunnel", "274a79d7e12a8c28"},
+    {"warehouse", "c82915f694a77740"},       {"forest_events", "76cb32830c3d7fce"},
+    {"forest_scenario", "76cb32830c3d7fce"}, {"forest", "283f5998b763fcb0"},
+    {"urban", "2f6b8c39222d1284"},           {"geb079", "acb0a3e25d950934"},
+    {"tunnel", "31ade465998f7ec1"},
 };
 
 struct ShippedRun {
@@ -79,9 +79,15 @@ ShippedRun run_shipped(const std::string& mission, const std::string& map,
 
 /// The trace's identity (FNV-1a 64 as hex). The shipped missions' traces are pinned: a change of
 /// layout must leave them byte-identical; a change of behaviour updates the pin on purpose.
+/// The source directory reads as "<source>" (mission_start names the mission file by its path),
+/// so that the identity does not depend on where the repository was cloned.
 std::string trace_id(const ShippedRun& r) {
+  std::string text = r.jsonl;
+  const std::string source = kSource.string();
+  for (auto at = text.find(source); at != std::string::npos; at = text.find(source, at))
+    text.replace(at, source.size(), "<source>");
   std::uint64_t h = 0xcbf29ce484222325ull;
-  for (const unsigned char c : r.jsonl) {
+  for (const unsigned char c : text) {
     h ^= c;
     h *= 0x100000001b3ull;
   }
