@@ -108,8 +108,8 @@ tl::expected<void, FileError> check_output_path(const fs::path& path) {
     return tl::unexpected(os_error(path, "cannot write", errno));
   }
   if (S_ISLNK(st.st_mode)) {
-    // A link to a regular file is written through the rename? No: rename replaces the link.
-    // Refuse it, so that an output never silently replaces a link with a file.
+    // The rename would replace the link itself, not write through it: refused, so that an
+    // output never silently turns a link into a file.
     return tl::unexpected(FileError{path.string(), "is a symbolic link; give the file itself"});
   }
   if (!S_ISREG(st.st_mode))
