@@ -11,7 +11,8 @@ if(TARGET manobra_world)
     maps_actions_test.cpp realtime_test.cpp tunnel_clearance_test.cpp)
   target_sources(manobra_planning_tests PRIVATE faults_test.cpp)
 endif()
-target_link_libraries(manobra_planning_tests PRIVATE manobra_planning manobra_warnings GTest::gtest_main)
+target_link_libraries(manobra_planning_tests PRIVATE manobra_planning manobra_warnings GTest::gtest_main
+  manobra_test_common)
 target_compile_definitions(manobra_planning_tests PRIVATE MANOBRA_SOURCE_DIR="${MANOBRA_SOURCE_DIR}")
 gtest_discover_tests(manobra_planning_tests DISCOVERY_TIMEOUT 60)
 # the curve space's own Dubins words (planning/src/detail): needs OMPL's headers

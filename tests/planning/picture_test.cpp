@@ -5,36 +5,21 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "manobra/planning/binding.h"
 #include "manobra/planning/register.h"
 #include "room_fixture.h"
+#include "temp_dir.h"
 
 namespace manobra::planning {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::slurp;
 
 class PictureTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("manobra_picture_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   /// The room (walls, roof, a wall at x = 5 with a door) and a path through the door.
   PictureInput room_picture() {
     PictureInput in;
@@ -52,7 +37,7 @@ class PictureTest : public ::testing::Test {
   }
 
   world::World world_ = testing::room();
-  fs::path dir_;
+  test::TempDir dir_{"picture"};
 };
 
 TEST_F(PictureTest, TopViewShowsWallsDarkAndTheFloorLightBelowTheRoof) {
@@ -129,7 +114,7 @@ TEST_F(PictureTest, BadExtensionAndUnwritablePathAreErrors) {
 
 TEST_F(PictureTest, BoundRunLeavesPlannedFlownEventsAndPoints) {
   ASSERT_TRUE(testing::room_map().save(dir_ / "room.bt"));
-  std::ofstream(dir_ / "room.points.json") << R"({"points": {"far_corner": [9, 1, 1]}})";
+  dir_.write("room.points.json", R"({"points": {"far_corner": [9, 1, 1]}})");
   mission::Registry registry;
   ASSERT_EQ(mission::register_builtins(registry), mission::RegisterStatus::Ok);
   ASSERT_EQ(register_planning(registry), mission::RegisterStatus::Ok);

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <manobra/world/map.h>
 
+#include "temp_dir.h"
 #include "test_maps.h"
 
 namespace manobra::world {
@@ -58,14 +59,13 @@ TEST(Map, Geb079MatchesItsSource) {
 
 TEST(Map, RoundTripsBothFormats) {
   const Map room = test::room_map();
-  const auto dir = std::filesystem::temp_directory_path();
+  const manobra::test::TempDir dir("map");
   for (const char* ext : {".bt", ".ot"}) {
-    const auto path = dir / (std::string("manobra_room") + ext);
+    const auto path = dir / (std::string("room") + ext);
     ASSERT_TRUE(room.save(path));
     auto back = Map::load(path);
     ASSERT_TRUE(back) << back.error().text();
     EXPECT_EQ(back->to_bytes(MapFormat::Binary), room.to_bytes(MapFormat::Binary)) << ext;
-    std::filesystem::remove(path);
   }
   EXPECT_FALSE(room.save("/nonexistent/dir/x.bt"));
 }

@@ -3,6 +3,7 @@
 #include <manobra/world/vehicle.h>
 #include <sys/stat.h>
 
+#include "temp_dir.h"
 #include "test_maps.h"
 
 namespace manobra::world {
@@ -124,11 +125,10 @@ TEST(Vehicle, MissingFile) {
             "/nonexistent/v.yaml: cannot open the vehicle file: cannot open: No such file or "
             "directory\n");
   // A FIFO is refused at once, never waited on.
-  const auto fifo = std::filesystem::temp_directory_path() / "manobra_vehicle_fifo.yaml";
-  std::filesystem::remove(fifo);
+  const manobra::test::TempDir dir("vehicle");
+  const auto fifo = dir / "fifo.yaml";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   auto f = load_vehicle(fifo);
-  std::filesystem::remove(fifo);
   ASSERT_FALSE(f);
   EXPECT_NE(f.error().front().message.find("is not a regular file"), std::string::npos);
 }

@@ -8,6 +8,8 @@
 #include <sstream>
 #include <string>
 
+#include "temp_dir.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -32,29 +34,15 @@ Output manobra(const std::string& args) {
   return out;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using manobra::test::slurp;
 
 class RunCommand : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("manobra_run_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   std::string write(const std::string& name, const std::string& text) {
-    std::ofstream(dir_ / name, std::ios::binary) << text;
-    return (dir_ / name).string();
+    return dir_.write(name, text).string();
   }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  fs::path dir_;
+  manobra::test::TempDir dir_{"run"};
 };
 
 TEST_F(RunCommand, RunsPrintsTimelineAndSummaryAndWritesTheTrace) {

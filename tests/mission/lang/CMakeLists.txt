@@ -15,7 +15,7 @@ add_executable(manobra_mission_lang_tests
   value_test.cpp
 )
 target_link_libraries(manobra_mission_lang_tests PRIVATE manobra_warnings manobra_mission GTest::gtest_main
-                                                 fmt::fmt)
+                                                 fmt::fmt manobra_test_common)
 target_compile_definitions(manobra_mission_lang_tests PRIVATE
   MANOBRA_SOURCE_DIR="${MANOBRA_SOURCE_DIR}"
   MANOBRA_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "lang_test_util.h"
+#include "temp_dir.h"
 
 namespace manobra::mission::test {
 namespace {
@@ -22,20 +23,10 @@ long max_rss_kib() {
 
 class Faults : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("manobra_faults_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   fs::path write(const std::string& name, std::string_view bytes) {
-    std::ofstream(dir_ / name, std::ios::binary)
-        .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    return dir_ / name;
+    return dir_.write(name, bytes);
   }
-  fs::path dir_;
+  manobra::test::TempDir dir_{"faults"};
 };
 
 TEST_F(Faults, AHundredMegabyteMissionIsACleanCMWithoutReadingIt) {

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "lang_test_util.h"
+#include "temp_dir.h"
 
 namespace manobra::mission::test {
 namespace {
@@ -207,18 +208,9 @@ TEST(LfileLimits, FileSizeAndTotalSize) {
 
 class DiskLfile : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("manobra_lfile_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_ / "root" / "inc");
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  void write(const fs::path& p, std::string_view text) {
-    std::ofstream(dir_ / p, std::ios::binary) << text;
-  }
-  fs::path dir_;
+  void SetUp() override { fs::create_directories(dir_ / "root" / "inc"); }
+  void write(const fs::path& p, std::string_view text) { dir_.write(p, text); }
+  manobra::test::TempDir dir_{"lfile"};
 };
 
 TEST_F(DiskLfile, LoadsFromDiskWithRootRelativeNames) {
