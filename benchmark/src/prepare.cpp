@@ -4,9 +4,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <fstream>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <numbers>
 
 #include "internal.h"
@@ -48,22 +46,6 @@ const ActionParam* param(const Problem& p, std::string_view key) {
 }
 
 using Points = std::map<std::string, Eigen::Vector3d>;
-
-tl::expected<Points, std::string> read_points(const fs::path& map) {
-  Points points;
-  fs::path sidecar = map;
-  sidecar.replace_extension(".points.json");
-  std::ifstream in(sidecar);
-  if (!in) return points;
-  try {
-    const auto j = nlohmann::json::parse(in);
-    for (const auto& [name, xyz] : j.at("points").items())
-      points[name] = {xyz.at(0).get<double>(), xyz.at(1).get<double>(), xyz.at(2).get<double>()};
-  } catch (const std::exception& e) {
-    return tl::unexpected(sidecar.string() + ": " + e.what());
-  }
-  return points;
-}
 
 std::string known_points(const Points& points) {
   std::string out;
@@ -148,7 +130,7 @@ tl::expected<Prepared, support::LocatedErrors> prepare(const Spec& spec, const P
       return fail(problem.where, "vehicle: " + support::format_error(loaded.error().front()));
     vehicle = *loaded;
   }
-  auto points = read_points(problem.map);
+  auto points = planning::read_points(problem.map);
   if (!points) return fail(problem.map_where, points.error());
   auto w = world::World::create(std::make_shared<world::Map>(std::move(*map)), vehicle);
   if (!w) return fail(problem.map_where, problem.map + ": " + w.error());

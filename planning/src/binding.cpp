@@ -2,7 +2,6 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <sstream>
@@ -76,6 +75,20 @@ tl::expected<std::map<std::string, Eigen::Vector3d>, std::string> parse_points(
   return points;
 }
 
+tl::expected<std::map<std::string, Eigen::Vector3d>, std::string> read_points(
+    const std::filesystem::path& map, const std::optional<std::filesystem::path>& points) {
+  std::filesystem::path sidecar = map;
+  sidecar.replace_extension(".points.json");
+  if (points) {
+    sidecar = *points;
+  } else if (std::error_code ec; !std::filesystem::exists(sidecar, ec)) {
+    return std::map<std::string, Eigen::Vector3d>{};
+  }
+  auto text = support::read_file(sidecar);
+  if (!text) return tl::unexpected(support::format_file_error(text.error()));
+  return parse_points(*text, sidecar.string());
+}
+
 tl::expected<WorldEvent, std::string> parse_event(const std::string& text) {
   std::istringstream in(text);
   std::string word;
@@ -123,20 +136,8 @@ tl::expected<std::unique_ptr<Binding>, std::string> Binding::create(
     if (!loaded) return tl::unexpected(support::format_error(loaded.error().front()));
     vehicle = *loaded;
   }
-  std::map<std::string, Eigen::Vector3d> points;
-  std::filesystem::path sidecar = options.map;
-  sidecar.replace_extension(".points.json");
-  if (options.points) {
-    sidecar = *options.points;
-    if (!std::ifstream(sidecar)) return tl::unexpected(sidecar.string() + ": cannot read");
-  }
-  if (std::ifstream in(sidecar, std::ios::binary); in) {
-    std::ostringstream text;
-    text << in.rdbuf();
-    auto read = parse_points(text.str(), sidecar.string());
-    if (!read) return tl::unexpected(read.error());
-    points = std::move(*read);
-  }
+  auto points = read_points(options.map, options.points);
+  if (!points) return tl::unexpected(points.error());
   std::vector<WorldEvent> events;
   for (const auto& text : options.events) {
     auto e = parse_event(text);
@@ -162,9 +163,11 @@ tl::expected<std::unique_ptr<Binding>, std::string> Binding::create(
     start.position = {*x, variable(mission, "start_y").value_or(0.0),
                       variable(mission, "start_z").value_or(0.0)};
     start.yaw = variable(mission, "start_yaw").value_or(0.0) * std::numbers::pi / 180.0;
-  } else if (auto home = points.find("home"); home != points.end()) {
+  } else if (auto home = points->find("home"); home != points->end()) {
     start.position = home->second;
   } else {
+    const auto sidecar = options.points.value_or(
+        std::filesystem::path(options.map).replace_extension(".points.json"));
     return tl::unexpected(
         "no start pose: give --start x,y,z[,yaw], declare start_x/start_y/start_z, or add a "
         "\"home\" point to " +
@@ -182,7 +185,7 @@ tl::expected<std::unique_ptr<Binding>, std::string> Binding::create(
   }
   b->initial_ = b->world_->checker();
   b->events_ = events;
-  b->flight_ = std::make_unique<Flight>(*b->world_, start, std::move(points), std::move(events));
+  b->flight_ = std::make_unique<Flight>(*b->world_, start, std::move(*points), std::move(events));
   return b;
 }
 

@@ -1,13 +1,16 @@
 // Binding a mission to a world: parsing of --start / --event, and every error path.
+#include "manobra/planning/binding.h"
+
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 
 #include "manobra/mission/loader.h"
-#include "manobra/planning/binding.h"
 #include "manobra/planning/register.h"
+#include "temp_dir.h"
 
 namespace manobra::planning {
 namespace {
@@ -53,10 +56,6 @@ TEST(Binding, ParsesPosesAndEvents) {
 class BindingFiles : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("manobra_binding_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
     world::Map map(0.1);
     map.set_box(Aabb{Point(-0.5, -0.5, -0.5), Point(6.5, 4.5, 3.5)}, Occupancy::Occupied);
     map.set_box(Aabb{Point(0, 0, 0), Point(6, 4, 3)}, Occupancy::Free);
@@ -78,13 +77,12 @@ class BindingFiles : public ::testing::Test {
     ASSERT_EQ(plain.status, mission::LoadStatus::Ok);
     plain_ = *plain.mission;
   }
-  void TearDown() override { fs::remove_all(dir_); }
   BindingOptions options() const {
     BindingOptions o;
     o.map = dir_ / "room.bt";
     return o;
   }
-  fs::path dir_;
+  test::TempDir dir_{"binding"};
   mission::MissionModel with_start_;
   mission::MissionModel plain_;
 };
@@ -125,8 +123,7 @@ TEST_F(BindingFiles, StartFromTheMissionVariables) {
 }
 
 TEST_F(BindingFiles, StartFromTheSidecarsHomeThenFromTheCommandLine) {
-  std::ofstream(dir_ / "room.points.json")
-      << R"({"points": {"home": [3, 2, 1], "dock": [5, 1, 1]}})";
+  dir_.write("room.points.json", R"({"points": {"home": [3, 2, 1], "dock": [5, 1, 1]}})");
   auto b = Binding::create(options(), plain_);
   ASSERT_TRUE(b) << b.error();
   EXPECT_TRUE((*b)->flight().pose().position.isApprox(Eigen::Vector3d(3, 2, 1)));
@@ -158,10 +155,31 @@ TEST_F(BindingFiles, Errors) {
   BindingOptions event = options();
   event.events = {"t=1 box=1,1"};
   EXPECT_FALSE(Binding::create(event, with_start_));
-  std::ofstream(dir_ / "room.points.json") << "{ not json";
+  dir_.write("room.points.json", "{ not json");
   auto d = Binding::create(options(), with_start_);
   ASSERT_FALSE(d);
   EXPECT_NE(d.error().find("points.json"), std::string::npos);
+}
+
+TEST_F(BindingFiles, PointsAreReadOnlyFromRegularFiles) {
+  // A FIFO named by --points is refused at once, never waited on; a directory in the sidecar's
+  // place is refused too; a missing --points names the file.
+  const auto fifo = dir_ / "fifo.points.json";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  BindingOptions o = options();
+  o.points = fifo;
+  auto a = Binding::create(o, with_start_);
+  ASSERT_FALSE(a);
+  EXPECT_NE(a.error().find("fifo.points.json: is not a regular file"), std::string::npos)
+      << a.error();
+  o.points = dir_ / "missing.points.json";
+  auto b = Binding::create(o, with_start_);
+  ASSERT_FALSE(b);
+  EXPECT_NE(b.error().find("missing.points.json: cannot open"), std::string::npos) << b.error();
+  fs::create_directories(dir_ / "room.points.json");
+  auto c = Binding::create(options(), with_start_);
+  ASSERT_FALSE(c);
+  EXPECT_NE(c.error().find("room.points.json: is a directory"), std::string::npos) << c.error();
 }
 
 TEST_F(BindingFiles, WritesTheFlownPath) {

@@ -73,7 +73,7 @@ TEST_F(RunPicture, PointsFileErrors) {
   write("hop.mis", kMazeHop);
   auto r = run("run hop.mis -q " + maze() + " --points missing.json");
   EXPECT_EQ(r.exit, 2);
-  EXPECT_EQ(r.err, "manobra: missing.json: cannot read\n");
+  EXPECT_EQ(r.err, "manobra: missing.json: cannot open: No such file or directory\n");
   r = run("run hop.mis -q --points missing.json");
   EXPECT_EQ(r.exit, 2);
   EXPECT_EQ(r.err, "manobra: --points needs --map (they are places on the map)\n");

@@ -54,6 +54,11 @@ tl::expected<std::vector<WorldEvent>, support::LocatedErrors> load_scenario(
 /// numbers; other keys beside "points" are allowed). The error names `name` and what is wrong.
 tl::expected<std::map<std::string, Eigen::Vector3d>, std::string> parse_points(
     std::string_view text, const std::string& name);
+/// The named points for `map`: from `points` when given (it must exist), otherwise from the map's
+/// sidecar FILE.points.json when there is one (none: no points). Read as every text input is
+/// (regular files only, 64 MiB at most); the error names the file.
+tl::expected<std::map<std::string, Eigen::Vector3d>, std::string> read_points(
+    const std::filesystem::path& map, const std::optional<std::filesystem::path>& points = {});
 
 /// Parses one --event text; the error names what is wrong.
 tl::expected<WorldEvent, std::string> parse_event(const std::string& text);
