@@ -1,12 +1,13 @@
 // Every kind of bad map file gives an error naming the file; none crashes or hangs.
 #include <gtest/gtest.h>
 #include <manobra/world/map.h>
+#include <sys/stat.h>
 
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <random>
 
+#include "temp_dir.h"
 #include "test_maps.h"
 
 namespace manobra::world {
@@ -30,7 +31,30 @@ std::string error(const std::string& bytes, const std::string& name = "bad.bt") 
 TEST(BadFile, MissingFile) {
   auto map = Map::load("/nonexistent/dir/none.bt");
   ASSERT_FALSE(map);
-  EXPECT_EQ(map.error().text(), "/nonexistent/dir/none.bt: cannot open the file");
+  EXPECT_EQ(map.error().text(), "/nonexistent/dir/none.bt: cannot open: No such file or directory");
+}
+
+TEST(BadFile, FifoAndDeviceAreRefusedAtOnce) {
+  // Neither is waited on nor read without end.
+  const manobra::test::TempDir dir("bad_file");
+  const auto fifo = dir / "fifo.bt";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  auto a = Map::load(fifo);
+  ASSERT_FALSE(a);
+  EXPECT_EQ(a.error().message, "is not a regular file");
+  auto b = Map::load("/dev/zero");
+  ASSERT_FALSE(b);
+  EXPECT_EQ(b.error().message, "is not a regular file");
+}
+
+TEST(BadFile, AFileOverTheBoundIsRefusedBeforeItIsRead) {
+  // A sparse file one byte over the bound: refused by its size, nothing allocated for it.
+  const manobra::test::TempDir dir("bad_file");
+  const auto big = dir.write("big.bt", "# Octomap OcTree binary file\n");
+  std::filesystem::resize_file(big, Map::kMaxFileBytes + 1);
+  auto map = Map::load(big);
+  ASSERT_FALSE(map);
+  EXPECT_EQ(map.error().message, "is 1073741825 bytes, more than the 1073741824 bytes allowed");
 }
 
 TEST(BadFile, Directory) {
@@ -174,16 +198,13 @@ TEST(BadFile, FullFormatNonFiniteValue) {
 }
 
 TEST(BadFile, LoadNamesTheFileOnDisk) {
-  const auto path = std::filesystem::temp_directory_path() / "manobra_bad_map.bt";
-  {
-    std::ofstream out(path, std::ios::binary);
-    out << "# Octomap OcTree binary file\nid OcTree\nsize 5\nres 0.1\ndata\n\x03";
-  }
+  const manobra::test::TempDir dir("bad_file");
+  const auto path = dir.write(
+      "bad_map.bt", "# Octomap OcTree binary file\nid OcTree\nsize 5\nres 0.1\ndata\n\x03");
   auto map = Map::load(path);
   ASSERT_FALSE(map);
   EXPECT_EQ(map.error().file, path.string());
   EXPECT_NE(map.error().message.find("truncated"), std::string::npos);
-  std::filesystem::remove(path);
 }
 
 }  // namespace

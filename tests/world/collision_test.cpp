@@ -203,5 +203,32 @@ TEST(Collision, EmptyMapIsAnError) {
   EXPECT_FALSE(World::create(nullptr, sphere(0.3)));
 }
 
+TEST(Collision, AFieldTooLargeForItsMemoryBoundIsRefusedBeforeItIsBuilt) {
+  // Two voxels 1 600 cells apart on the diagonal: a dense field over their bounds would take
+  // some 9 GB. Refused at once, with the figure and what to do.
+  Map two(0.1);
+  two.set_box(Aabb{Point(0.01, 0.01, 0.01), Point(0.09, 0.09, 0.09)}, Occupancy::Occupied);
+  two.set_box(Aabb{Point(160.01, 160.01, 160.01), Point(160.09, 160.09, 160.09)},
+              Occupancy::Occupied);
+  auto w = World::create(std::make_shared<Map>(std::move(two)), sphere(0.3));
+  ASSERT_FALSE(w);
+  EXPECT_NE(w.error().find("1603x1603x1603 cells at 0.1 m) would need 8662 MiB, more than the "
+                           "1024 MiB allowed: cut the map"),
+            std::string::npos)
+      << w.error();
+
+  // On both sides of the bound: the room's own figure is allowed, one byte less is not.
+  const World room = make(test::room_map(), sphere(0.3));
+  const auto& s = room.checker().field_stats();
+  const auto cells = static_cast<std::uint64_t>(s.cells.x()) * s.cells.y() * s.cells.z();
+  WorldOptions options;
+  options.max_field_bytes = field_build_bytes(cells, s.blocks);
+  EXPECT_TRUE(World::create(std::make_shared<Map>(test::room_map()), sphere(0.3), options));
+  options.max_field_bytes -= 1;
+  auto refused = World::create(std::make_shared<Map>(test::room_map()), sphere(0.3), options);
+  ASSERT_FALSE(refused);
+  EXPECT_NE(refused.error().find("would need"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace manobra::world

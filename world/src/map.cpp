@@ -33,12 +33,9 @@ tl::expected<Map, MapError> Map::load(const std::filesystem::path& file) {
   std::error_code ec;
   if (std::filesystem::is_directory(file, ec))
     return tl::unexpected(MapError{name, "is a directory, not a map file"});
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return tl::unexpected(MapError{name, "cannot open the file"});
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  if (in.bad()) return tl::unexpected(MapError{name, "read error"});
-  return from_bytes(bytes.str(), name);
+  auto bytes = support::read_file(file, kMaxFileBytes);
+  if (!bytes) return tl::unexpected(MapError{name, bytes.error().message});
+  return from_bytes(*bytes, name);
 }
 
 std::string Map::to_bytes(MapFormat format) const {

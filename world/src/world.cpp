@@ -95,6 +95,15 @@ World::~World() = default;
 World::World(World&&) noexcept = default;
 World& World::operator=(World&&) noexcept = default;
 
+std::uint64_t field_build_bytes(std::uint64_t cells, std::uint64_t blocks) {
+  // The dense squared-distance grid, then per block: its pointers, its low-resolution summary and
+  // its surface masks (uniform blocks are shared, so the blocks' own bytes are not counted).
+  constexpr std::uint64_t per_block =
+      sizeof(std::shared_ptr<const detail::Block>) + sizeof(const std::uint8_t*) + 8 +
+      detail::kBlockSide * sizeof(std::uint64_t) + sizeof(const detail::Block*);
+  return cells * sizeof(detail::Squared) + blocks * per_block;
+}
+
 tl::expected<World, std::string> World::create(std::shared_ptr<const Map> map,
                                                const Vehicle& vehicle, WorldOptions options) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -117,6 +126,19 @@ tl::expected<World, std::string> World::create(std::shared_ptr<const Map> map,
     return tl::unexpected(
         fmt::format("the map's grid of {}x{}x{} cells is too large", g.n.x(), g.n.y(), g.n.z()));
   g.nb = (g.n.array() + detail::kBlockSide - 1) / detail::kBlockSide;
+  const auto blocks = static_cast<std::uint64_t>(g.nb.x()) * static_cast<std::uint64_t>(g.nb.y()) *
+                      static_cast<std::uint64_t>(g.nb.z());
+  if (const auto need = field_build_bytes(static_cast<std::uint64_t>(cells), blocks);
+      need > options.max_field_bytes) {
+    const Eigen::Vector3d extent = g.n.cast<double>() * g.res;
+    return tl::unexpected(fmt::format(
+        "the distance field over the map's bounds ({:.1f} x {:.1f} x {:.1f} m, {}x{}x{} cells at "
+        "{} m) would need {:.0f} MiB, more than the {:.0f} MiB allowed: cut the map to the "
+        "region the mission uses (for example with edit_octree -bbx from octomap-tools)",
+        extent.x(), extent.y(), extent.z(), g.n.x(), g.n.y(), g.n.z(), g.res,
+        static_cast<double>(need) / (1 << 20),
+        static_cast<double>(options.max_field_bytes) / (1 << 20)));
+  }
   g.origin = Eigen::Vector3d(g.key0[0] - 32768, g.key0[1] - 32768, g.key0[2] - 32768) * g.res;
   g.inner = Aabb{g.origin.array() + g.res, (g.origin + g.n.cast<double>() * g.res).array() - g.res};
 

@@ -58,8 +58,13 @@ class Map {
   Map(Map&&) noexcept;
   Map& operator=(Map&&) noexcept;
 
-  /// Reads a .bt or .ot file (chosen by its first line). The stream is validated before OctoMap
-  /// sees it: a truncated, foreign, too deep or oversized file is an error naming the file.
+  /// The largest map file read: 1 GiB, already some 10^8 nodes and tens of GiB as a tree.
+  static constexpr std::uint64_t kMaxFileBytes = std::uint64_t{1} << 30;
+
+  /// Reads a .bt or .ot file (chosen by its first line). Only a regular file of at most
+  /// kMaxFileBytes is read (a FIFO or a device is refused before it is opened). The stream is
+  /// validated before OctoMap sees it: a truncated, foreign, too deep or oversized file is an
+  /// error naming the file.
   static tl::expected<Map, MapError> load(const std::filesystem::path& file);
   /// The same from bytes in memory; `name` is used in the errors.
   static tl::expected<Map, MapError> from_bytes(std::string_view bytes, const std::string& name);

@@ -2,6 +2,7 @@
 // CollisionChecker reads (collision.h).
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <tl/expected.hpp>
@@ -14,7 +15,14 @@ namespace manobra::world {
 
 struct WorldOptions {
   double max_distance = 0.0;  ///< field truncation in m; 0 chooses max(2 m, 3 x bounding radius)
+  /// The most memory the distance field's build may take (its dense grid over the map's bounds
+  /// plus the block tables). A map whose bounds need more is refused before anything is
+  /// allocated, with the figure and how to cut the map: 1 GiB by default.
+  std::uint64_t max_field_bytes = std::uint64_t{1} << 30;
 };
+
+/// The memory the distance field's build takes for a grid of `cells` cells in `blocks` blocks.
+std::uint64_t field_build_bytes(std::uint64_t cells, std::uint64_t blocks);
 
 /// The owner of a map's collision state for one vehicle and its dynamic obstacles.
 /// Consistency: each update builds a new immutable snapshot that shares every unchanged part
