@@ -13,4 +13,4 @@ add_library(manobra::batch ALIAS manobra_batch)
 target_include_directories(manobra_batch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(manobra_batch
   PUBLIC manobra_support tl::expected
-  PRIVATE manobra_warnings fmt::fmt nlohmann_json::nlohmann_json)
+  PRIVATE manobra_warnings fmt::fmt nlohmann_json::nlohmann_json manobra_support_json)

@@ -19,7 +19,7 @@ target_include_directories(manobra_benchmark PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
 target_include_directories(manobra_benchmark PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(manobra_benchmark
   PUBLIC manobra_planning manobra_support tl::expected
-  PRIVATE manobra_warnings manobra_planning_ompl fmt::fmt nlohmann_json::nlohmann_json
+  PRIVATE manobra_warnings manobra_planning_ompl fmt::fmt nlohmann_json::nlohmann_json manobra_support_json
           SQLite::SQLite3 PkgConfig::CAIRO ${CMAKE_DL_LIBS})
 # Bind every symbol when the program starts (the parent), not on a child's first call: each
 # run's child would otherwise resolve OMPL's planner functions lazily inside the timed solve.

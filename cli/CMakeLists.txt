@@ -17,7 +17,7 @@ target_link_libraries(manobra PRIVATE manobra_warnings manobra_mission manobra_w
                                       nlohmann_json::nlohmann_json)
 target_link_libraries(manobra PRIVATE manobra_batch)
 target_link_libraries(manobra PRIVATE manobra_planning)
-target_link_libraries(manobra PRIVATE manobra_benchmark manobra_support)
+target_link_libraries(manobra PRIVATE manobra_benchmark manobra_support manobra_support_json)
 install(TARGETS manobra RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # CLI11, fmt, nlohmann/json and Eigen are most of each subcommand's compile time: parsed once.
 target_precompile_headers(manobra PRIVATE <CLI/CLI.hpp> <fmt/format.h> <nlohmann/json.hpp>

@@ -13,6 +13,7 @@
 
 #include "commands.h"
 #include "manobra/mission/loader.h"
+#include "manobra/support/json.h"
 #include "output.h"
 #include "plugins.h"
 
@@ -83,9 +84,8 @@ int run_check(const CheckArgs& a) {
     report.push_back(std::move(entry));
   }
   if (!a.log.empty() && !write_output(a.log, shared_log)) errors = true;
-  // Bytes that are not UTF-8 (in a file name, an LFILE path) are written as U+FFFD.
-  if (a.json)
-    std::cout << report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
+  // Bytes that are not UTF-8 (in a file name, an LFILE path) are written as \xHH.
+  if (a.json) std::cout << support::dump_json(report, 2) << '\n';
   return errors ? 1 : 0;
 }
 

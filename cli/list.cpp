@@ -8,6 +8,7 @@
 
 #include "commands.h"
 #include "manobra/mission/registry.h"
+#include "manobra/support/json.h"
 #include "plugins.h"
 
 namespace manobra::cli {
@@ -67,7 +68,7 @@ int list_actions(const ListArgs& a) {
       for (const auto& p : e.params) j["params"].push_back(param_json(p));
       out.push_back(std::move(j));
     }
-    std::cout << out.dump(2) << '\n';
+    std::cout << support::dump_json(out, 2) << '\n';
     return 0;
   }
   for (const auto& e : registry.actions()) {
@@ -93,7 +94,7 @@ int list_transitions(const ListArgs& a) {
       for (const auto& p : e.params) j["params"].push_back(param_json(p));
       out.push_back(std::move(j));
     }
-    std::cout << out.dump(2) << '\n';
+    std::cout << support::dump_json(out, 2) << '\n';
     return 0;
   }
   for (const auto& e : registry.transitions()) {

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "manobra/support/json.h"
 #include "output.h"
 
 namespace manobra::cli {
@@ -54,7 +55,7 @@ int info(const MapOptions& o) {
     j["nodes"] = s.nodes;
     j["depth"] = s.depth;
     j["memory_bytes"] = s.memory_bytes;
-    std::cout << j.dump(2) << "\n";
+    std::cout << support::dump_json(j, 2) << "\n";
     return 0;
   }
   fmt::print("file        {}\n", o.file);
@@ -115,7 +116,7 @@ int generate(const MapOptions& o) {
   j["points"] = nlohmann::ordered_json::object();
   for (const auto& p : made->points)
     j["points"][p.name] = {round3(p.point.x()), round3(p.point.y()), round3(p.point.z())};
-  if (!write_output(points_file, j.dump(2) + "\n")) return 1;
+  if (!write_output(points_file, support::dump_json(j, 2) + "\n")) return 1;
   const mw::MapStats s = made->map.stats();
   fmt::print(
       "{}: {} map, seed {}, {} m, {:.1f} x {:.1f} x {:.1f} m, {} occupied / {} free leaves; {} "

@@ -9,7 +9,8 @@ target_include_directories(manobra_mission PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(manobra_mission
   PUBLIC Threads::Threads
-  PRIVATE $<BUILD_INTERFACE:manobra_warnings> fmt::fmt nlohmann_json::nlohmann_json tl::expected)
+  PRIVATE $<BUILD_INTERFACE:manobra_warnings> manobra_support fmt::fmt nlohmann_json::nlohmann_json
+          tl::expected)
 
 add_subdirectory(src/builtins)
 add_subdirectory(src/lang)
@@ -17,10 +18,12 @@ add_subdirectory(src/engine)
 
 # Installation: find_package(manobra) provides manobra::mission (see cmake/manobraConfig.cmake.in).
 include(CMakePackageConfigHelpers)
-install(TARGETS manobra_mission EXPORT manobraTargets
+install(TARGETS manobra_mission manobra_support EXPORT manobraTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT mission
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT mission)
 install(DIRECTORY include/manobra DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT mission)
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/../support/include/manobra
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT mission)
 install(EXPORT manobraTargets NAMESPACE manobra::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/manobra COMPONENT mission)
 configure_package_config_file(${CMAKE_CURRENT_SOURCE_DIR}/../cmake/manobraConfig.cmake.in

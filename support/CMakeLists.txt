@@ -18,3 +18,12 @@ target_include_directories(manobra_support PUBLIC
 target_link_libraries(manobra_support
   PUBLIC tl::expected
   PRIVATE $<BUILD_INTERFACE:manobra_warnings> fmt::fmt yaml-cpp)
+
+# manobra::support_json — support's nlohmann seam (dump_json: JSON text under the one policy for
+# bytes that are not UTF-8), for the modules that write JSON. Not installed, never in a public
+# header.
+add_library(manobra_support_json INTERFACE)
+add_library(manobra::support_json ALIAS manobra_support_json)
+target_include_directories(manobra_support_json INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/json/include>)
+target_link_libraries(manobra_support_json INTERFACE manobra_support nlohmann_json::nlohmann_json)

@@ -8,6 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "manobra/support/json.h"
+
 namespace manobra::batch {
 
 using nlohmann::json;
@@ -186,7 +188,7 @@ std::string summary_table(const Results& r) {
 
 std::string to_json(const Results& r) {
   // One policy for bytes that are not UTF-8: U+FFFD, so that the file stays valid JSON.
-  return results_json(r).dump(2, ' ', false, json::error_handler_t::replace) + "\n";
+  return support::dump_json(results_json(r), 2) + "\n";
 }
 
 tl::expected<Results, std::string> results_from_json(std::string_view text) {

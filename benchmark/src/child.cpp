@@ -17,6 +17,7 @@
 
 #include "internal.h"
 #include "manobra/planning/ompl/ompl_space.h"
+#include "manobra/support/json.h"
 
 namespace manobra::benchmark::detail {
 
@@ -217,7 +218,7 @@ void run_child(const Spec& spec, const Prepared& p, const PlannerSource& src,
     out = nlohmann::json{{"error", e.what()}};
     code = 3;
   }
-  write_all(fd, out.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
+  write_all(fd, support::dump_json(out, -1));
   ::close(fd);
   ::_exit(code);
 }

@@ -9,6 +9,7 @@
 
 #include "internal.h"
 #include "manobra/support/files.h"
+#include "manobra/support/text.h"
 
 namespace manobra::benchmark {
 
@@ -71,8 +72,9 @@ class Db {
     if (sqlite3_prepare_v2(db_, sql.c_str(), -1, &st, nullptr) != SQLITE_OK) fail(sql);
     for (std::size_t i = 0; i < args.size(); ++i) {
       const int k = static_cast<int>(i) + 1;
-      if (args[i].text)
-        sqlite3_bind_text(st, k, args[i].text->c_str(), -1, SQLITE_TRANSIENT);
+      if (args[i].text)  // TEXT columns hold UTF-8: other bytes as \xHH
+        sqlite3_bind_text(st, k, support::escape_non_utf8(*args[i].text).c_str(), -1,
+                          SQLITE_TRANSIENT);
       else
         sqlite3_bind_null(st, k);
     }

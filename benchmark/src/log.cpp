@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "internal.h"
+#include "manobra/support/text.h"
 
 namespace manobra::benchmark {
 
@@ -97,7 +98,7 @@ std::string ompl_log(const Experiment& e) {
   const std::string empty = "OMPL version \n";
   if (text.rfind(empty, 0) == 0)
     text.replace(0, empty.size(), "OMPL version " + version_number() + "\n");
-  return text;
+  return support::escape_non_utf8(text);
 }
 
 }  // namespace manobra::benchmark

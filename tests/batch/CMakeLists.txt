@@ -25,4 +25,4 @@ add_test(NAME batch.slurm
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh $<TARGET_FILE:manobra>
           ${MANOBRA_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slurm_work)
 set_tests_properties(batch.slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 RUN_SERIAL TRUE)
-target_link_libraries(manobra_batch_tests PRIVATE manobra_test_common)
+target_link_libraries(manobra_batch_tests PRIVATE manobra_test_common manobra_support)

@@ -5,12 +5,16 @@
 
 #include <regex>
 
+#include "manobra/support/text.h"
+
 namespace manobra::batch::test {
 namespace {
 
 /// A strict little XML well-formedness check: balanced tags, quoted attributes, known
-/// entities, no raw '<' or '&' in text. Returns the error or "".
+/// entities, no raw '<' or '&' in text, UTF-8 throughout (support's check, itself tested against
+/// nlohmann's). Returns the error or "".
 std::string xml_error(const std::string& x) {
+  if (!support::is_utf8(x)) return "not UTF-8";
   std::vector<std::string> open;
   std::size_t i = 0;
   if (x.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n", 0) != 0) return "no declaration";
@@ -124,16 +128,25 @@ TEST(Json, ErrorsNameTheField) {
   EXPECT_EQ(results_from_json("{\"jobs\": [").error().rfind("not JSON (", 0), 0u);
 }
 
-TEST(Json, BytesThatAreNotUtf8BecomeReplacementCharacters) {
+TEST(Json, BytesThatAreNotUtf8AreEscaped) {
   // A child's trace cut inside "túnel" by a kill: the results file stays valid JSON.
   Results r = sample();
   r.jobs[0].trace_tail = {std::string("{\"action\":\"t\xc3")};
   r.jobs[0].failures = {std::string("bad \xff byte")};
   const std::string text = to_json(r);
   const auto j = nlohmann::json::parse(text);
-  EXPECT_EQ(j["jobs"][0]["trace_tail"][0], "{\"action\":\"t\xef\xbf\xbd");
-  EXPECT_EQ(j["jobs"][0]["failures"][0], "bad \xef\xbf\xbd byte");
+  EXPECT_EQ(j["jobs"][0]["trace_tail"][0], "{\"action\":\"t\\xC3");
+  EXPECT_EQ(j["jobs"][0]["failures"][0], "bad \\xFF byte");
   EXPECT_TRUE(results_from_json(text));
+}
+
+TEST(Junit, BytesThatAreNotUtf8AreEscapedAndTheXmlStaysWellFormed) {
+  Results r = sample();
+  for (auto& j : r.jobs)
+    if (!j.failures.empty()) j.failures = {std::string("bad \xff byte in t\xc3")};
+  const std::string x = to_junit(r);
+  EXPECT_EQ(xml_error(x), "") << x;
+  EXPECT_NE(x.find("bad \\xFF byte in t\\xC3"), std::string::npos) << x;
 }
 
 TEST(Junit, IsWellFormedEscapedAndCounted) {

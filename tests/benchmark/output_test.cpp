@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "bench_test_util.h"
+#include "manobra/support/text.h"
 
 namespace manobra::benchmark::test {
 namespace {
@@ -84,6 +85,19 @@ TEST_F(OutputTest, DatabaseHasTheSchemaOfOmplBenchmarkStatistics) {
   // the reference keeps Debian's empty OMPL_VERSION only where the log does: ours is complete
   EXPECT_EQ(query(reference, "SELECT version FROM experiments"),
             std::vector<std::string>{"OMPL 1.5.2"});
+}
+
+TEST_F(OutputTest, BytesThatAreNotUtf8AreEscapedInTheLogAndTheDatabase) {
+  // An experiment named from a Latin-1 file name: both outputs hold \xE9, both stay UTF-8.
+  auto r = bench();
+  ASSERT_EQ(r.experiments.size(), 1u);
+  r.experiments[0].name = "maze caf\xe9";
+  const std::string log = ompl_log(r.experiments[0]);
+  EXPECT_TRUE(support::is_utf8(log));
+  EXPECT_THAT(log, HasSubstr("maze caf\\xE9"));
+  const fs::path db = dir_ / "latin.db";
+  ASSERT_TRUE(write_database(r.experiments, db));
+  EXPECT_EQ(query(db, "SELECT name FROM experiments"), std::vector<std::string>{"maze caf\\xE9"});
 }
 
 TEST_F(OutputTest, ReportHasEveryPlotAndThePage) {

@@ -82,6 +82,36 @@ TEST_F(CheckCli, JsonReport) {
   EXPECT_EQ(slurp(dir_ / "bad.log"), kBrokenLog);  // the .log is written with --json too
 }
 
+TEST_F(CheckCli, ANameThatIsNotUtf8IsEscapedInEveryOutput) {
+  // A Latin-1 file name: the .log, stderr and --json show the byte as \xE9; the JSON parses.
+  write("caf\xe9.mis", kBroken);
+  const auto r = run("check 'caf\xe9.mis' --json");
+  EXPECT_EQ(r.exit, 1);
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j[0]["file"], "caf\\xE9.mis");
+  EXPECT_EQ(j[0]["diagnostics"][1]["file"], "caf\\xE9.mis");
+  const std::string log = slurp(dir_ / "caf\xe9.log");
+  EXPECT_EQ(log.substr(0, log.find('\n')),
+            "<R> caf\\xE9.mis:2:7: unknown action \"wiat\" (did you mean \"wait\"?)");
+  const auto plain = run("check 'caf\xe9.mis'");
+  EXPECT_EQ(plain.err, log);
+
+  // The run's trace stays JSON Lines.
+  write("caf\xe9ok.mis", kClean);
+  const auto ran = run("run 'caf\xe9ok.mis' -q --trace t.jsonl");
+  EXPECT_EQ(ran.exit, 0) << ran.err;
+  std::istringstream lines(slurp(dir_ / "t.jsonl"));
+  std::string line;
+  int n = 0;
+  while (std::getline(lines, line)) {
+    const auto e = nlohmann::json::parse(line);  // throws (and fails the test) when not JSON
+    if (n++ == 0) {
+      EXPECT_NE(e["message"].get<std::string>().find("caf\\xE9ok.mis"), std::string::npos);
+    }
+  }
+  EXPECT_GT(n, 2);
+}
+
 TEST_F(CheckCli, JsonHasNoOkLine) {
   write("ok.mis", kClean);
   const auto r = run("check ok.mis --json");

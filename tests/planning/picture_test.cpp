@@ -83,6 +83,17 @@ TEST_F(PictureTest, PngAndSvgAreWrittenDeterministically) {
   EXPECT_NE(svg.find("width=\"1400"), std::string::npos);
 }
 
+TEST_F(PictureTest, ATitleThatIsNotUtf8IsDrawnEscapedAndTheRestStillDrawn) {
+  // cairo stops drawing at text that is not UTF-8: the byte is drawn as \xE9 instead, so the
+  // picture is the one of the escaped title.
+  PictureInput in = room_picture();
+  in.title = "caf\xe9 run";
+  ASSERT_TRUE(write_picture(in, dir_ / "latin.png"));
+  in.title = "caf\\xE9 run";
+  ASSERT_TRUE(write_picture(in, dir_ / "escaped.png"));
+  EXPECT_EQ(slurp(dir_ / "latin.png"), slurp(dir_ / "escaped.png"));
+}
+
 TEST_F(PictureTest, AMapLessPictureStillDrawsThePaths) {
   PictureInput in = room_picture();
   in.map.reset();

@@ -8,5 +8,6 @@ add_executable(manobra_support_tests
   process_test.cpp
 )
 target_link_libraries(manobra_support_tests PRIVATE manobra_warnings manobra_support
-                                                    manobra_test_common GTest::gtest_main)
+                                                    manobra_test_common manobra_support_json
+                                                    GTest::gtest_main)
 gtest_discover_tests(manobra_support_tests TEST_PREFIX "support." DISCOVERY_TIMEOUT 60)

@@ -2,6 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+#include <random>
+#include <string>
+
+#include "manobra/support/json.h"
+
 namespace manobra::support {
 namespace {
 
@@ -27,6 +33,49 @@ TEST(Text, XmlEscapeEscapesMarkupAndDropsForbiddenControls) {
                        "b\tc\nd\re"),
             "ab\tc\nd\re");
   EXPECT_EQ(xml_escape("túnel"), "túnel");
+}
+
+TEST(Text, NonUtf8BytesAreEscapedOneByOne) {
+  EXPECT_EQ(escape_non_utf8("túnel ✓ 𝄞"), "túnel ✓ 𝄞");  // 2-, 3- and 4-byte forms kept
+  EXPECT_EQ(escape_non_utf8("a\xff"
+                            "b"), "a\\xFFb");
+  EXPECT_EQ(escape_non_utf8("t\xc3"), "t\\xC3");                           // cut inside a character
+  EXPECT_EQ(escape_non_utf8("\xc0\x80"), "\\xC0\\x80");                    // overlong NUL
+  EXPECT_EQ(escape_non_utf8("\xed\xa0\x80"), "\\xED\\xA0\\x80");           // a surrogate
+  EXPECT_EQ(escape_non_utf8("\xf4\x90\x80\x80"), "\\xF4\\x90\\x80\\x80");  // above U+10FFFF
+  EXPECT_EQ(escape_non_utf8("\xe2\x9c"), "\\xE2\\x9C");
+  EXPECT_TRUE(is_utf8(""));
+  EXPECT_FALSE(is_utf8("\x80"));
+  EXPECT_EQ(xml_escape("<\xff>"), "&lt;\\xFF&gt;");
+}
+
+TEST(Text, Utf8ValidationAgreesWithNlohmannOnRandomBytes) {
+  // nlohmann's strict writer validates UTF-8 by RFC 3629 on its own: the two must agree, and the
+  // escaped text must always be accepted.
+  std::mt19937 rng(7);
+  const std::string pieces[] = {"a",    "é",    "✓",    "𝄞",    "\x80", "\xbf", "\xc0", "\xc3",
+                                "\xe0", "\xed", "\xf0", "\xf4", "\xf5", "\xff", "\xa0", "\x90"};
+  for (int n = 0; n < 20000; ++n) {
+    std::string s;
+    const int len = static_cast<int>(rng() % 6);
+    for (int i = 0; i < len; ++i) s += pieces[rng() % std::size(pieces)];
+    bool accepted = true;
+    try {
+      (void)nlohmann::json(s).dump();
+    } catch (const nlohmann::json::type_error&) {
+      accepted = false;
+    }
+    ASSERT_EQ(is_utf8(s), accepted)
+        << nlohmann::json(s).dump(-1, ' ', true, nlohmann::json::error_handler_t::replace);
+    EXPECT_NO_THROW((void)nlohmann::json(escape_non_utf8(s)).dump());
+  }
+}
+
+TEST(Text, DumpJsonEscapesStringsAndKeys) {
+  const nlohmann::json j = {{"file\xff", "a\xfe"}, {"list", {"ok", "\xc3"}}};
+  const std::string text = dump_json(j, -1);
+  EXPECT_EQ(text, R"({"file\\xFF":"a\\xFE","list":["ok","\\xC3"]})");
+  EXPECT_EQ(nlohmann::json::parse(text)["list"][1], "\\xC3");
 }
 
 }  // namespace

@@ -5,11 +5,17 @@
 
 #include <cmath>
 
+#include "manobra/support/text.h"
+
 namespace manobra::mission {
 
 namespace {
 
-void append_json_string(std::string& out, std::string_view s) {
+void append_json_string(std::string& out, std::string_view raw) {
+  // Bytes that are not UTF-8 (a file name, a plugin's message) as \xHH: the line stays JSON.
+  std::string escaped;
+  if (!support::is_utf8(raw)) escaped = support::escape_non_utf8(raw);
+  const std::string_view s = escaped.empty() ? raw : std::string_view(escaped);
   out.push_back('"');
   for (const char c : s) {
     const auto u = static_cast<unsigned char>(c);
@@ -131,7 +137,7 @@ void TimelineSink::on_event(const Event& e) {
     flush_repeats();
     last_exec_ = what;
     line = fmt::format("{}  {}", t, what);
-    out_ << line << '\n';
+    out_ << support::escape_non_utf8(line) << '\n';
     return;
   } else if (k == "exec") {
     line = fmt::format("{}  {}{} exec {} (test {})", t, seq, e.maneuver, e.transition, e.status);
@@ -157,15 +163,15 @@ void TimelineSink::on_event(const Event& e) {
   }
   flush_repeats();
   last_exec_.clear();
-  out_ << line << '\n';
+  out_ << support::escape_non_utf8(line) << '\n';
   if (k == "mission_end") out_.flush();
 }
 
 void TimelineSink::flush_repeats() {
   if (repeats_ == 0) return;
-  out_ << fmt::format("{:>10}  {}, {} more time{} since {}\n", format_seconds(last_repeat_t_),
-                      last_exec_, repeats_, repeats_ == 1 ? "" : "s",
-                      format_seconds(first_repeat_t_));
+  out_ << support::escape_non_utf8(
+      fmt::format("{:>10}  {}, {} more time{} since {}\n", format_seconds(last_repeat_t_),
+                  last_exec_, repeats_, repeats_ == 1 ? "" : "s", format_seconds(first_repeat_t_)));
   repeats_ = 0;
 }
 

@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include "manobra/support/text.h"
+
 namespace manobra::mission {
 
 std::string_view code_tag(Code code) {
@@ -30,7 +32,7 @@ std::string format_diagnostic(const Diagnostic& d) {
         fmt::format("{}{}:{}:{}", i == 0 ? " (included from " : ", ", at.file, at.line, at.column);
   }
   if (!d.included_from.empty()) line += ')';
-  return line;
+  return support::escape_non_utf8(line);
 }
 
 }  // namespace manobra::mission

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "manobra/support/text.h"
+
 namespace manobra::planning::picture {
 
 Rgb maneuver_colour(std::size_t n) {
@@ -19,8 +21,11 @@ void set_colour(cairo_t* cr, Rgb c, double alpha) {
   cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha);
 }
 
-void text(cairo_t* cr, double x, double y, const std::string& s, double size, double align,
+void text(cairo_t* cr, double x, double y, const std::string& raw, double size, double align,
           bool bold) {
+  // cairo takes UTF-8 only (anything else puts the surface in an error state and ends the
+  // drawing): other bytes as \xHH, as in every text output.
+  const std::string s = support::escape_non_utf8(raw);
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL,
                          bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_font_size(cr, size);

@@ -65,5 +65,24 @@ TEST(Timeline, VerboseShowsEveryExec) {
             "       1.5  [main] traverse exec low_light (test true)\n");
 }
 
+TEST(Trace, BytesThatAreNotUtf8AreEscapedInTheTraceAndTheTimeline) {
+  // A mission path in Latin-1 and a message cut inside "túnel": the trace line stays JSON (the
+  // byte as the text \xHH), the timeline shows the same.
+  Event e;
+  e.t = 0;
+  e.event = "mission_start";
+  e.message = "/m/caf\xe9.mis";
+  EXPECT_EQ(to_json_line(e), R"({"t":0,"event":"mission_start","message":"/m/caf\\xE9.mis"})");
+  e.event = "error";
+  e.maneuver = "t\xc3";
+  e.message = "in t\xc3";
+  std::ostringstream out;
+  TimelineSink sink(out);
+  sink.on_event(e);
+  EXPECT_EQ(out.str(), "         0  error in t\\xC3: in t\\xC3\n");
+  const std::string line = to_json_line(e);
+  EXPECT_NE(line.find(R"("maneuver":"t\\xC3")"), std::string::npos) << line;
+}
+
 }  // namespace
 }  // namespace manobra::mission::test

@@ -185,6 +185,11 @@ TEST(Build, DiagnosticLineFormat) {
   EXPECT_EQ(format_diagnostic(d),
             "<TJPM> a.mis:3:7: JPM \"x\": no such maneuver (included from b.mis:2:1, "
             "top.mis:9:3)");
+  // A file name that is not UTF-8: the byte as \xHH, the line stays text.
+  d.where.file = "b\xe9.mis";
+  d.included_from = {{"top\xff.mis", 9, 3}};
+  EXPECT_EQ(format_diagnostic(d),
+            "<TJPM> b\\xE9.mis:3:7: JPM \"x\": no such maneuver (included from top\\xFF.mis:9:3)");
   EXPECT_EQ(code_tag(Code::LF), "<LF>");
   EXPECT_EQ(code_tag(Code::CM), "<CM>");
   EXPECT_EQ(code_tag(Code::R), "<R>");

@@ -31,7 +31,7 @@ struct Results {
 };
 
 /// The results file's text: JSON, two-space indented, ending in a newline. Bytes that are not
-/// UTF-8 (a child's output cut mid-character) are written as U+FFFD.
+/// UTF-8 (a child's output cut mid-character) are written as \xHH (support/text.h).
 std::string to_json(const Results& r);
 /// Error: not JSON (with the place), or what is missing or mistyped, with the JSON path
 /// (`jobs[3].seed`).

@@ -18,8 +18,20 @@ std::string hex64(std::uint64_t v);
 /// The parts with `separator` between them.
 std::string join(const std::vector<std::string>& parts, std::string_view separator);
 
+/// Whether `text` is well-formed UTF-8 (RFC 3629: no overlong forms, no surrogates, nothing
+/// above U+10FFFF).
+bool is_utf8(std::string_view text);
+
+/// The one policy for bytes that are not UTF-8, in every text output (logs, diagnostics, the
+/// terminal, traces, JSON, XML, CSV, the bench log and database): each byte that does not begin
+/// a well-formed sequence is written as the four characters \xHH (uppercase hex); everything
+/// else is kept as it is. In JSON the backslash is escaped as JSON escapes it, so a reader sees
+/// the same four characters. `text` comes back unchanged when it is UTF-8.
+std::string escape_non_utf8(std::string_view text);
+
 /// Text safe inside XML/SVG/HTML element content and attribute values: & < > " ' escaped,
-/// control characters XML 1.0 does not allow (all below 0x20 but tab, newline, return) dropped.
+/// control characters XML 1.0 does not allow (all below 0x20 but tab, newline, return) dropped,
+/// bytes that are not UTF-8 escaped as escape_non_utf8 does.
 std::string xml_escape(std::string_view text);
 
 }  // namespace manobra::support
