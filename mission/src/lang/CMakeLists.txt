@@ -1,5 +1,6 @@
 # The mission language: lexer, parser, builder, loader, diagnostics, values, registry.
 target_sources(manobra_mission PRIVATE
+  analysis.cpp
   builder.cpp
   diagnostic_sink.cpp
   diagnostics.cpp

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 
+#include "manobra/mission/analysis.h"
+
 namespace manobra::mission {
 namespace {
 
@@ -45,7 +47,8 @@ std::vector<std::string> node_lines(const Maneuver& man, const MissionModel& m) 
 
 class Writer {
  public:
-  Writer(const MissionModel& m, GraphFormat f) : m_(m), dot_(f == GraphFormat::Dot) {}
+  Writer(const MissionModel& m, GraphFormat f)
+      : m_(m), dot_(f == GraphFormat::Dot), reachable_(analyse(m).reachable) {}
 
   std::string run() {
     if (dot_)
@@ -69,6 +72,8 @@ class Writer {
         out_ += "  abort{{\"ABORT\"}}\n";
     }
     out_ += edges_;
+    if (!dot_ && std::find(reachable_.begin(), reachable_.end(), false) != reachable_.end())
+      out_ += "  classDef never stroke-dasharray: 5 5, color: #666\n";
     if (dot_) out_ += "}\n";
     return out_;
   }
@@ -147,8 +152,16 @@ class Writer {
       if (nested) open_cluster(fmt::format("c{}", mi), std::string(man.name), depth, "solid");
       const int d = nested ? depth + 1 : depth;
       indent(d);
-      out_ += dot_ ? fmt::format("m{} [label=\"{}\"];\n", mi, label(node_lines(man, m_)))
-                   : fmt::format("m{}[\"{}\"]\n", mi, label(node_lines(man, m_)));
+      // A maneuver that can never be entered is drawn dashed and grey, and says so.
+      std::vector<std::string> lines = node_lines(man, m_);
+      const bool never = mi < reachable_.size() && !reachable_[mi];
+      if (never) lines.push_back("(never entered)");
+      if (dot_)
+        out_ +=
+            fmt::format("m{} [label=\"{}\"{}];\n", mi, label(lines),
+                        never ? ", style=\"rounded,dashed\", color=gray50, fontcolor=gray40" : "");
+      else
+        out_ += fmt::format("m{}[\"{}\"]{}\n", mi, label(lines), never ? ":::never" : "");
       for (const Index a : m_.actions_of(man)) {
         const ActionNode& act = m_.actions[a];
         if (act.sub_maneuvers.empty()) continue;
@@ -185,6 +198,7 @@ class Writer {
   const MissionModel& m_;
   bool dot_;
   bool abort_used_ = false;
+  std::vector<bool> reachable_;
   std::string out_;
   std::string edges_;
 };

@@ -1,5 +1,6 @@
 # tests of the mission language
 add_executable(manobra_mission_lang_tests
+  analysis_test.cpp
   builder_test.cpp
   errors_test.cpp
   faults_test.cpp

@@ -84,6 +84,25 @@ TEST(Graph, EscapesQuotesAndIsDeterministic) {
             std::string::npos);
 }
 
+TEST(Graph, AManeuverThatIsNeverEnteredIsDrawnDashedAndSaysSo) {
+  const auto m =
+      ok("<MMAN=\"a\"><TTRANS=\"always\" JPM=\"END\"></MMAN>\n"
+         "<MMAN=\"b\"><TTRANS=\"always\" JPM=\"END\"></MMAN>\n");
+  const auto dot = mission_graph(m, GraphFormat::Dot);
+  EXPECT_NE(dot.find(R"(m0 [label="a"];)"), std::string::npos) << dot;
+  EXPECT_NE(dot.find(R"x(m1 [label="b\n(never entered)", style="rounded,dashed", color=gray50, )x"
+                     R"(fontcolor=gray40];)"),
+            std::string::npos)
+      << dot;
+  const auto mermaid = mission_graph(m, GraphFormat::Mermaid);
+  EXPECT_NE(mermaid.find(R"x(m1["b<br/>(never entered)"]:::never)x"), std::string::npos) << mermaid;
+  EXPECT_NE(mermaid.find("classDef never"), std::string::npos);
+  EXPECT_EQ(mission_graph(ok("<MMAN=\"a\"><TTRANS=\"always\" JPM=\"END\"></MMAN>"),
+                          GraphFormat::Mermaid)
+                .find("classDef"),
+            std::string::npos);
+}
+
 TEST(Graph, ParametersShowAsKeyQuotedValue) {
   const auto m =
       ok("<VAR>{N=\"x\" TYPE=\"int\" VAL=\"0\"}</VAR><MMAN=\"a\">"
