@@ -4,6 +4,7 @@
 #include <dlfcn.h>
 
 #include <exception>
+#include <filesystem>
 #include <utility>
 
 namespace manobra::mission {
@@ -94,7 +95,11 @@ struct PluginLoader {
 
 PluginLoad load_plugin(const std::string& path, Registry& registry) {
   std::string why;
-  LibPtr lib = PluginLoader::open(path, why);
+  // dlopen searches the library path for a name without a slash: the file named is opened
+  // instead, so "libx.so" is ./libx.so and "libc.so.6" never the system's C library.
+  std::error_code ec;
+  const std::filesystem::path file = std::filesystem::absolute(path, ec);
+  LibPtr lib = PluginLoader::open(ec ? path : file.string(), why);
   if (!lib) return failure(PluginStatus::CannotOpen, "plugin " + path + ": cannot open: " + why);
   using AbiFn = int (*)();
   using RegisterFn = void (*)(Registry&);

@@ -13,7 +13,8 @@ add_executable(manobra_mission_engine_tests
   timeline_test.cpp
   workers_test.cpp
 )
-target_link_libraries(manobra_mission_engine_tests PRIVATE manobra_warnings manobra_mission GTest::gtest_main)
+target_link_libraries(manobra_mission_engine_tests PRIVATE manobra_warnings manobra_mission GTest::gtest_main
+  manobra_test_common)
 
 # The example plugin (examples/plugin, its own CMake project) and plugins that fail on purpose.
 add_subdirectory(${MANOBRA_SOURCE_DIR}/examples/plugin ${CMAKE_CURRENT_BINARY_DIR}/example_plugin)

@@ -3,7 +3,11 @@
 
 #include <dlfcn.h>
 
+#include <filesystem>
+
+#include "command.h"
 #include "engine_util.h"
+#include "temp_dir.h"
 
 namespace manobra::mission::test {
 namespace {
@@ -36,6 +40,24 @@ TEST(Plugin, ExamplePluginAddsAnActionAndATransition) {
                          "\"action\":\"countdown\",\"left\":2}"),
             std::string::npos)
       << r.jsonl;
+}
+
+// dlopen looks a name without a slash up on the library path; --plugin names a file.
+TEST(Plugin, ANameWithoutASlashIsTheFileInTheWorkingDirectory) {
+  const manobra::test::TempDir dir("plugin");
+  std::filesystem::copy_file(EXAMPLE_PLUGIN, dir / "libx.so");
+  dir.write("libc.so.6", "not a library\n");
+  const std::string manobra = "'" MANOBRA_EXE "'";
+  auto r = manobra::test::run_command(manobra + " list-actions --plugin libx.so", dir.path(),
+                                      dir.path());
+  EXPECT_EQ(r.exit, 0) << r.err;
+  EXPECT_NE(r.out.find("countdown"), std::string::npos) << r.out;
+  // The file here, not the system's C library (which has no MANOBRA_PLUGIN entry point).
+  r = manobra::test::run_command(manobra + " list-actions --plugin libc.so.6", dir.path(),
+                                 dir.path());
+  EXPECT_EQ(r.exit, 1);
+  EXPECT_NE(r.err.find("manobra: plugin libc.so.6: cannot open: "), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("entry point"), std::string::npos) << r.err;
 }
 
 TEST(Plugin, TheLibraryOutlivesEverythingCreatedFromIt) {

@@ -67,6 +67,8 @@ struct PluginLoad {
 };
 
 /// Opens `path` and registers its actions and transitions into `registry` (all or nothing).
+/// `path` is a file, relative to the working directory when not absolute: it is never looked
+/// for on the library search path (a name without a slash is the file in the directory).
 PluginLoad load_plugin(const std::string& path, Registry& registry);
 
 }  // namespace manobra::mission
