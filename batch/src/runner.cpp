@@ -190,7 +190,11 @@ JobResult judge(const Case& c, const Job& job, int status, bool killed_for_time,
   bool oom_in_trace = false;
   if (facts)
     for (const auto& e : facts->errors) oom_in_trace = oom_in_trace || mentions_oom(e);
-  const bool oom = c.memory_limit_mib > 0 && (mentions_oom(output) || oom_in_trace);
+  // Under an address-space limit too small to load the program the kernel kills the child
+  // (SIGSEGV) before its main: nothing written, no trace.
+  const bool starved =
+      c.memory_limit_mib > 0 && WIFSIGNALED(status) && trace.empty() && output.empty();
+  const bool oom = c.memory_limit_mib > 0 && (mentions_oom(output) || oom_in_trace || starved);
   if (WIFSIGNALED(status)) r.signal = support::signal_name(WTERMSIG(status));
   if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
 
@@ -203,8 +207,10 @@ JobResult judge(const Case& c, const Job& job, int status, bool killed_for_time,
   }
   if (oom && (WIFSIGNALED(status) || r.exit_code != 0)) {
     r.verdict = Verdict::OutOfMemory;
-    r.failures.push_back(fmt::format("out of memory (limit {} MiB){}", c.memory_limit_mib,
-                                     r.signal.empty() ? "" : "; killed by " + r.signal));
+    r.failures.push_back(
+        fmt::format("out of memory (limit {} MiB){}{}", c.memory_limit_mib,
+                    r.signal.empty() ? "" : "; killed by " + r.signal,
+                    starved ? " before it started: the limit is too small to load manobra" : ""));
     return r;
   }
   if (WIFSIGNALED(status)) {

@@ -132,6 +132,21 @@ TEST_F(Command, CrashHangAndOutOfMemoryAreResultsAndTheBatchGoesOn) {
   EXPECT_EQ(processes_mentioning((dir_ / "hog.mis").string()), 0);
 }
 
+TEST_F(Command, ALimitTooSmallToStartTheChildIsOutOfMemoryNotACrash) {
+  if (kAddressSanitizer) GTEST_SKIP() << "there the limit is AddressSanitizer's RSS limit";
+  // 1 MiB of address space: the kernel cannot even load manobra and kills it with SIGSEGV.
+  write("ok.mis", one_action("wait", " DURATION=\"1\""));
+  write("s.yaml", "cases:\n  - {mission: ok.mis, memory_limit: 1}\n");
+  const auto r = manobra("batch s.yaml --json r.json");
+  EXPECT_EQ(r.exit, 1) << r.out << r.err;
+  const auto j = json_file("r.json")["jobs"][0];
+  EXPECT_EQ(j["verdict"], "out_of_memory") << j.dump();
+  EXPECT_EQ(j["failures"][0],
+            "out of memory (limit 1 MiB); killed by SIGSEGV before it started: the limit is too "
+            "small to load manobra")
+      << j.dump();
+}
+
 TEST_F(Command, WithACallLimitAHangingStepFailsItsActionAndTheRunEndsByItself) {
   // The engine abandons the step after 0.3 s of wall time: the action fails, `done` ends the
   // mission, and manobra run exits without waiting for the step (no signal needed).
