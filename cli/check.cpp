@@ -2,6 +2,7 @@
 // Loads and validates each mission; writes its .log (the seed's error lines) beside it, prints
 // the same lines to stderr, or the diagnostics as JSON on stdout. A clean file gets one line on
 // stdout: `FILE: ok (N maneuvers, M sequences)` (N counts sub-maneuvers too).
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -49,7 +50,23 @@ fs::path log_beside(const std::string& file) {
   return fs::path(file).replace_extension(".log");
 }
 
+/// The missions are the inputs, their .log files (or --log) the outputs: never one file. A
+/// mission named twice writes its one .log twice.
+bool logs_apart(const CheckArgs& a) {
+  std::vector<NamedPath> inputs, outputs;
+  for (const auto& file : a.files) {
+    const bool again = std::any_of(inputs.begin(), inputs.end(),
+                                   [&](const NamedPath& in) { return same_file(in.path, file); });
+    if (again) continue;
+    inputs.push_back({"the mission", file});
+    if (a.log.empty()) outputs.push_back({"the .log of " + file, log_beside(file)});
+  }
+  if (!a.log.empty()) outputs.push_back({"--log", a.log});
+  return outputs_apart(inputs, outputs);
+}
+
 int run_check(const CheckArgs& a) {
+  if (!logs_apart(a)) return 2;
   Registry registry;
   if (!make_registry(a.plugins, registry, std::cerr)) return 1;
   const std::optional<fs::path> root =
@@ -64,7 +81,7 @@ int run_check(const CheckArgs& a) {
     const fs::path log_path = a.log.empty() ? log_beside(file) : fs::path(a.log);
     if (!a.log.empty())
       shared_log += lines;
-    else if (!write_output(log_path, lines))
+    else if (!write_mission_log(log_path, lines, r.status != LoadStatus::Ok))
       errors = true;
     if (!a.json) std::cerr << lines;
     if (!a.json && r.status == LoadStatus::Ok) {
@@ -82,7 +99,7 @@ int run_check(const CheckArgs& a) {
     for (const auto& d : r.diagnostics) entry["diagnostics"].push_back(diagnostic_json(d));
     report.push_back(std::move(entry));
   }
-  if (!a.log.empty() && !write_output(a.log, shared_log)) errors = true;
+  if (!a.log.empty() && !write_mission_log(a.log, shared_log, errors)) errors = true;
   // Bytes that are not UTF-8 (in a file name, an LFILE path) are written as U+FFFD.
   if (a.json)
     std::cout << report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';

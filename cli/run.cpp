@@ -59,11 +59,52 @@ int exit_code(RunOutcome r) {
   return 1;
 }
 
-/// Writes the mission's .log (its load diagnostics, empty when clean); false when it cannot.
+/// Writes the mission's .log (its load diagnostics, empty when clean); false when it cannot and
+/// the mission has errors (without errors a .log that cannot be written is only a warning).
 bool write_load_log(const fs::path& log_path, const LoadResult& loaded) {
   std::string log;
   for (const auto& d : loaded.diagnostics) log += format_diagnostic(d) + '\n';
-  return write_output(log_path, log);
+  return write_mission_log(log_path, log, loaded.status != LoadStatus::Ok || !loaded.mission);
+}
+
+fs::path log_path_of(const RunArgs& a) {
+  return a.log.empty() ? fs::path(a.mission).replace_extension(".log") : fs::path(a.log);
+}
+
+/// Where the flown path (CSV, PLY) goes: beside the trace, else beside the mission.
+std::pair<fs::path, fs::path> flown_paths(const RunArgs& a) {
+  const fs::path base = a.trace.empty() ? fs::path(a.mission) : fs::path(a.trace);
+  return {fs::path(base).replace_extension(".flown.csv"),
+          fs::path(base).replace_extension(".flown.ply")};
+}
+
+/// The run's picture: --picture, else beside the trace; empty when neither (or without --map).
+fs::path picture_path(const RunArgs& a) {
+  if (a.world.map.empty()) return {};
+  if (!a.picture.empty()) return a.picture;
+  if (!a.trace.empty()) return fs::path(a.trace).replace_extension(".png");
+  return {};
+}
+
+/// No output of the run is one of its inputs, nor shares its file with another output.
+bool outputs_apart(const RunArgs& a) {
+  std::vector<NamedPath> inputs = {{"the mission", a.mission}};
+  if (!a.world.map.empty()) inputs.push_back({"the map", a.world.map});
+  if (std::error_code ec; fs::is_regular_file(a.world.vehicle, ec))
+    inputs.push_back({"the vehicle file", a.world.vehicle});
+  if (!a.scenario.empty()) inputs.push_back({"the scenario", a.scenario});
+  if (!a.points.empty()) inputs.push_back({"the points file", a.points});
+  for (const auto& p : a.plugins) inputs.push_back({"the plugin", p});
+  std::vector<NamedPath> outputs = {{"the .log", log_path_of(a)}};
+  if (!a.trace.empty()) outputs.push_back({"the trace", a.trace});
+  if (!a.world.map.empty()) {
+    const auto [csv, ply] = flown_paths(a);
+    outputs.push_back({"the flown path (CSV)", csv});
+    outputs.push_back({"the flown path (PLY)", ply});
+  }
+  if (const fs::path picture = picture_path(a); !picture.empty())
+    outputs.push_back({"the picture", picture});
+  return cli::outputs_apart(inputs, outputs);
 }
 
 /// The options that need --map, and the picture's kind: 0 when they fit, else the exit code.
@@ -129,16 +170,13 @@ void print_summary(const RunArgs& a, const RunResult& result) {
 /// The flown path beside the trace (or the mission) and the picture; false when one failed.
 bool write_world_outputs(const RunArgs& a, const planning::Binding& binding,
                          const RunResult& result) {
-  const fs::path base = a.trace.empty() ? fs::path(a.mission) : fs::path(a.trace);
-  const fs::path csv = fs::path(base).replace_extension(".flown.csv");
-  const fs::path ply = fs::path(base).replace_extension(".flown.ply");
+  const auto [csv, ply] = flown_paths(a);
   if (auto w = binding.write_flown(csv, ply); !w) {
     std::cerr << "manobra: " << w.error() << '\n';
     return false;
   }
   std::cout << "flown path: " << csv.string() << ", " << ply.string() << '\n';
-  fs::path picture = a.picture;
-  if (picture.empty() && !a.trace.empty()) picture = fs::path(a.trace).replace_extension(".png");
+  const fs::path picture = picture_path(a);
   if (picture.empty()) return true;
   const std::string title =
       fmt::format("{} over {}  ({}, {} s)", fs::path(a.mission).filename().string(),
@@ -169,14 +207,14 @@ void leave_if_calls_stuck(const MissionRun& run, const RunResult& result, std::o
 }
 
 int run_mission(const RunArgs& a) {
+  if (!outputs_apart(a)) return 2;
   Registry registry;
   if (!make_registry(a.plugins, registry, std::cerr)) return 1;
   const fs::path file = a.mission;
   std::optional<fs::path> root;
   if (!a.root.empty()) root = fs::path(a.root);
   const auto loaded = load_mission_file(file, registry, root);
-  const fs::path log_path =
-      a.log.empty() ? fs::path(file).replace_extension(".log") : fs::path(a.log);
+  const fs::path log_path = log_path_of(a);
   if (!write_load_log(log_path, loaded)) return 1;
   if (loaded.status != LoadStatus::Ok || !loaded.mission) {
     for (const auto& d : loaded.diagnostics) std::cerr << format_diagnostic(d) << '\n';

@@ -97,11 +97,50 @@ TEST_F(CheckCli, MissingFileIsAnError) {
   EXPECT_EQ(r.err, "<LF> nope.mis:1:1: cannot read nope.mis: no such file\n");
 }
 
-TEST_F(CheckCli, UnwritableLog) {
+TEST_F(CheckCli, UnwritableLogIsAWarningWithoutErrorsAndAnErrorWithThem) {
+  // A clean mission loses nothing when its empty .log cannot be written: "ok", exit 0.
   write("ok.mis", kClean);
-  const auto r = run("check ok.mis --log no/such/dir/x.log");
+  auto r = run("check ok.mis --log no/such/dir/x.log");
+  EXPECT_EQ(r.exit, 0) << r.err;
+  EXPECT_EQ(r.out, "ok.mis: ok (2 maneuvers, 1 sequence)\n");
+  EXPECT_NE(r.err.find("manobra: warning: no/such/dir/x.log: cannot write"), std::string::npos)
+      << r.err;
+  write("bad.mis", kBroken);
+  r = run("check bad.mis --log no/such/dir/x.log");
   EXPECT_EQ(r.exit, 1);
-  EXPECT_NE(r.err.find("no/such/dir/x.log: cannot write"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("manobra: no/such/dir/x.log: cannot write"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
+}
+
+TEST_F(CheckCli, AnOutputThatIsAnInputIsRefusedAndTheInputKept) {
+  write("x.log", kClean);  // its .log beside it would be itself
+  auto r = run("check x.log");
+  EXPECT_EQ(r.exit, 2);
+  EXPECT_EQ(r.err,
+            "manobra: the .log of x.log (x.log) would overwrite the mission (x.log); "
+            "refusing\n");
+  EXPECT_EQ(slurp(dir_ / "x.log"), kClean);
+  write("m.mis", kClean);
+  r = run("check m.mis --log m.mis");
+  EXPECT_EQ(r.exit, 2);
+  EXPECT_EQ(r.err, "manobra: --log (m.mis) would overwrite the mission (m.mis); refusing\n");
+  EXPECT_EQ(slurp(dir_ / "m.mis"), kClean);
+  fs::create_symlink("m.mis", dir_ / "link.log");  // the same file by another name
+  r = run("check m.mis --log link.log");
+  EXPECT_EQ(r.exit, 2);
+  EXPECT_NE(r.err.find("would overwrite the mission (m.mis)"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(dir_ / "m.mis"), kClean);
+}
+
+TEST_F(CheckCli, TwoMissionsSharingOneLogAreRefused) {
+  write("a.mis", kClean);
+  write("a.txt", kBroken);
+  const auto r = run("check a.mis a.txt");
+  EXPECT_EQ(r.exit, 2);
+  EXPECT_EQ(r.err,
+            "manobra: the .log of a.mis and the .log of a.txt would both be written to "
+            "a.log; give them different paths\n");
+  EXPECT_FALSE(fs::exists(dir_ / "a.log"));
 }
 
 TEST_F(CheckCli, UsageErrorsExitTwo) {

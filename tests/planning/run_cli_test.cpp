@@ -1,5 +1,6 @@
 // `manobra run` over a shipped map: the picture beside the trace or where --picture says (PNG
-// and SVG), --scenario, and their error paths. Runs the built binary.
+// and SVG), --scenario, and their error paths; outputs that would overwrite each other. Runs the
+// built binary.
 #include "../cli/cli_test_util.h"
 
 namespace manobra::cli::test {
@@ -93,6 +94,17 @@ TEST_F(RunPicture, ScenarioObstacleOnTheWayFailsTheStraight) {
   EXPECT_EQ(slurp(dir_ / "t.png").substr(0, 4), "\x89PNG");  // nothing flown, still drawn
   r = run("run hop.mis -q " + maze());
   EXPECT_EQ(r.exit, 0) << r.out << r.err;
+}
+
+TEST_F(RunPicture, TraceAndPictureSharingAFileAreRefused) {
+  // --trace t.png: the picture beside the trace would have replaced it.
+  write("hop.mis", kMazeHop);
+  const auto r = run("run hop.mis -q " + maze() + " --trace t.png");
+  EXPECT_EQ(r.exit, 2);
+  EXPECT_EQ(r.err,
+            "manobra: the trace and the picture would both be written to t.png; give them "
+            "different paths\n");
+  EXPECT_FALSE(fs::exists(dir_ / "t.png"));
 }
 
 }  // namespace

@@ -122,14 +122,44 @@ TEST_F(RunCommand, UsageErrors) {
   EXPECT_EQ(manobra("run " + m + " --plugin " + path("missing.so")).code, 2);
 }
 
-TEST_F(RunCommand, UnwritableOutputsAreErrors) {
+TEST_F(RunCommand, UnwritableOutputsAreErrorsButAnEmptyLogOnlyAWarning) {
   const auto m = write("w.mis", R"(<MMAN="a"> <TTRANS="always" JPM="END"> </MMAN>)");
   const auto t = manobra("run " + m + " --trace " + path("no/such/dir/t.jsonl"));
   EXPECT_EQ(t.code, 1);
   EXPECT_NE(t.text.find("cannot write"), std::string::npos) << t.text;
+  // A clean mission has nothing to record in its .log: the run goes on.
   const auto l = manobra("run " + m + " --log " + path("no/such/dir/w.log"));
-  EXPECT_EQ(l.code, 1);
-  EXPECT_NE(l.text.find("cannot write"), std::string::npos) << l.text;
+  EXPECT_EQ(l.code, 0) << l.text;
+  EXPECT_NE(l.text.find("manobra: warning: " + path("no/such/dir/w.log") + ": cannot write"),
+            std::string::npos)
+      << l.text;
+  EXPECT_NE(l.text.find("result: completed"), std::string::npos) << l.text;
+  const auto bad = write("b.mis", R"(<MMAN="a"> <MAC="wiat"></MAC> </MMAN>)");
+  const auto e = manobra("run " + bad + " --log " + path("no/such/dir/b.log"));
+  EXPECT_EQ(e.code, 1) << e.text;
+  EXPECT_EQ(e.text.find("warning"), std::string::npos) << e.text;
+}
+
+TEST_F(RunCommand, AnOutputThatIsAnInputOrAnotherOutputIsRefused) {
+  const std::string text = R"(<MMAN="a"> <TTRANS="always" JPM="END"> </MMAN>)";
+  const auto m = write("m.mis", text);
+  auto r = manobra("run " + m + " --log " + m);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.text.find("manobra: the .log (" + m + ") would overwrite the mission (" + m +
+                        "); refusing"),
+            std::string::npos)
+      << r.text;
+  r = manobra("run " + m + " --trace " + m);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.text.find("the trace (" + m + ") would overwrite the mission"), std::string::npos)
+      << r.text;
+  r = manobra("run " + m + " --trace " + path("m.log"));  // the .log's own place
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.text.find("manobra: the .log and the trace would both be written to " +
+                        path("m.log") + "; give them different paths"),
+            std::string::npos)
+      << r.text;
+  EXPECT_EQ(slurp(m), text);
 }
 
 TEST_F(RunCommand, PluginsAddActions) {
