@@ -38,6 +38,8 @@ StopOnSignal::StopOnSignal(std::function<void()> on_stop) {
   sigemptyset(&set_);
   sigaddset(&set_, SIGINT);
   sigaddset(&set_, SIGTERM);
+  sigaddset(&set_, SIGHUP);
+  sigaddset(&set_, SIGPIPE);
   pthread_sigmask(SIG_BLOCK, &set_, &old_);
   thread_ = std::thread([this, on_stop = std::move(on_stop)] {
     const timespec tick{0, 100'000'000};

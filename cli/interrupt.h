@@ -2,8 +2,9 @@
 //
 // StopFlag: for loops that poll (batch, bench): the handler only sets an atomic flag
 // (async-signal-safe); the previous handlers come back when it is destroyed. One at a time.
-// StopOnSignal: for a run that must be told (run: MissionRun::request_stop): the signals are
-// blocked in every thread and taken by a watcher thread, so nothing unsafe runs in a handler.
+// StopOnSignal: for a run that must be told (run: MissionRun::request_stop): SIGINT, SIGTERM,
+// SIGHUP (the terminal went away) and a SIGPIPE sent to the process are blocked in every thread
+// and taken by a watcher thread, so nothing unsafe runs in a handler.
 #pragma once
 
 #include <signal.h>
@@ -32,7 +33,7 @@ class StopFlag {
 
 class StopOnSignal {
  public:
-  /// `on_stop` runs on the watcher thread for each SIGINT/SIGTERM.
+  /// `on_stop` runs on the watcher thread for each SIGINT, SIGTERM, SIGHUP or SIGPIPE.
   explicit StopOnSignal(std::function<void()> on_stop);
   ~StopOnSignal();
   StopOnSignal(const StopOnSignal&) = delete;

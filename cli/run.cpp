@@ -1,20 +1,21 @@
 // manobra run MISSION: load, refuse on load errors (after writing the .log), run, summarise.
 #include <fmt/format.h>
 
-#include <atomic>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <iostream>
 #include <memory>
-#include <thread>
+#include <stop_token>
 
 #include "commands.h"
 #include "interrupt.h"
 #include "manobra/mission/engine.h"
 #include "manobra/mission/loader.h"
+#include "manobra/mission/trace_file.h"
 #include "manobra/planning/binding.h"
+#include "manobra/support/files.h"
 #include "output.h"
 #include "plugins.h"
 
@@ -148,9 +149,10 @@ std::optional<RunOptions> run_options(const RunArgs& a) {
 
 /// Binds the mission to its world when --map is given (nullptr without one); the error says why.
 tl::expected<std::unique_ptr<planning::Binding>, std::string> bind_world(
-    const RunArgs& a, const MissionModel& mission) {
+    const RunArgs& a, const MissionModel& mission, std::stop_token stop) {
   if (a.world.map.empty()) return std::unique_ptr<planning::Binding>();
   planning::BindingOptions world = a.world;
+  world.stop = std::move(stop);
   if (!a.start.empty()) world.start = a.start;
   if (!a.scenario.empty()) world.scenario = fs::path(a.scenario);
   if (!a.points.empty()) world.points = fs::path(a.points);
@@ -192,21 +194,86 @@ bool write_world_outputs(const RunArgs& a, const planning::Binding& binding,
 
 /// A call that never returns would keep the process alive, and destroying what it may still be
 /// using could crash it: leave at once, every output written and flushed.
-void leave_if_calls_stuck(const MissionRun& run, const RunResult& result, std::ofstream& trace) {
+void leave_if_calls_stuck(const MissionRun& run, int code) {
   const auto stuck = run.calls_still_running();
   if (stuck == 0) return;
   std::cout.flush();
-  if (trace.is_open()) trace.flush();
   std::cerr << fmt::format(
       "manobra: {} call(s) into actions or transitions never returned (see the trace's "
       "call_overrun events); exiting without waiting for them\n",
       stuck);
   std::cerr.flush();
   std::fflush(nullptr);
-  std::_Exit(exit_code(result.outcome));
+  std::_Exit(code);
+}
+
+/// The live timeline on standard output; once that cannot be written (its reader went away, as
+/// `manobra run … | head` does), the run ends as aborted, its trace closed by mission_end.
+class WatchedTimeline final : public EventSink {
+ public:
+  WatchedTimeline(std::ostream& out, bool verbose, MissionRun& run)
+      : out_(out), timeline_(out, verbose), run_(run) {}
+  void on_event(const Event& e) override {
+    if (closed_) return;
+    timeline_.on_event(e);
+    if (out_) return;
+    closed_ = true;
+    run_.request_end(RunOutcome::Aborted, "standard output closed");
+  }
+
+ private:
+  std::ostream& out_;
+  TimelineSink timeline_;
+  MissionRun& run_;
+  bool closed_ = false;
+};
+
+/// Runs the loaded mission over its world (nullptr: none), writes its outputs; the exit code.
+int fly(const RunArgs& a, const MissionModel& mission, planning::Binding* binding,
+        RunOptions options) {
+  Services services;
+  if (binding) {
+    binding->provide(services);
+    options.services = &services;
+  }
+  std::unique_ptr<TraceFile> trace;
+  if (!a.trace.empty()) {
+    // Appended as the run goes, not renamed into place; still never through a link or a FIFO.
+    if (const auto ok = support::check_output_path(a.trace); !ok) {
+      std::cerr << "manobra: " << support::format_file_error(ok.error()) << '\n';
+      return 1;
+    }
+    trace = std::make_unique<TraceFile>(a.trace);
+    if (!trace->is_open()) {
+      std::cerr << "manobra: " << trace->error() << '\n';
+      return 1;
+    }
+  }
+  MissionRun run(mission, options);
+  if (trace) {
+    trace->on_failure([&run](const std::string& why) { run.request_end(RunOutcome::Failed, why); });
+    run.add_sink(*trace);
+  }
+  WatchedTimeline timeline(std::cout, a.verbose, run);
+  if (!a.quiet) run.add_sink(timeline);
+  RunResult result = run.run();
+  if (trace && trace->failed()) {  // even when the failed write was the last event's
+    std::cerr << "manobra: " << trace->error() << '\n';
+    result.outcome = RunOutcome::Failed;
+  }
+  print_summary(a, result);
+  if (binding && !write_world_outputs(a, *binding, result)) return 1;
+  leave_if_calls_stuck(run, exit_code(result.outcome));
+  return exit_code(result.outcome);
 }
 
 int run_mission(const RunArgs& a) {
+  // From here on a stop request (SIGINT, SIGTERM, SIGHUP) is taken by a watcher thread: one
+  // that comes while the mission or its world loads still ends the run with mission_end. A
+  // closed standard output is an error on the write, not a signal that kills the run.
+  std::signal(SIGPIPE, SIG_IGN);
+  std::stop_source stop;
+  StopOnSignal on_signal([&stop] { stop.request_stop(); });
   if (!outputs_apart(a)) return 2;
   Registry registry;
   if (!make_registry(a.plugins, registry, std::cerr)) return 1;
@@ -224,43 +291,18 @@ int run_mission(const RunArgs& a) {
   }
   auto options = run_options(a);
   if (!options) return 2;
+  options->stop = stop.get_token();
   RealTimeClock realtime;
   if (a.realtime) options->clock = &realtime;
   if (const int bad = check_world_options(a); bad != 0) return bad;
-  auto binding = bind_world(a, *loaded.mission);
-  if (!binding) {
+  auto binding = bind_world(a, *loaded.mission, stop.get_token());
+  if (!binding && !stop.stop_requested()) {
     std::cerr << "manobra: " << binding.error() << '\n';
     return 2;
   }
-  Services services;
-  if (*binding) {
-    (*binding)->provide(services);
-    options->services = &services;
-  }
-
-  std::ofstream trace_file;
-  std::unique_ptr<JsonlSink> trace;
-  if (!a.trace.empty()) {
-    trace_file.open(a.trace, std::ios::binary | std::ios::trunc);
-    if (!trace_file) {
-      std::cerr << "manobra: cannot write " << a.trace << '\n';
-      return 1;
-    }
-    trace = std::make_unique<JsonlSink>(trace_file);
-  }
-  TimelineSink timeline(std::cout, a.verbose);
-  MissionRun run(*loaded.mission, *options);
-  if (trace) run.add_sink(*trace);
-  if (!a.quiet) run.add_sink(timeline);
-  RunResult result;
-  {
-    StopOnSignal stop([&run] { run.request_stop(); });
-    result = run.run();
-  }
-  print_summary(a, result);
-  if (*binding && !write_world_outputs(a, **binding, result)) return 1;
-  leave_if_calls_stuck(run, result, trace_file);
-  return exit_code(result.outcome);
+  // Stopped while the world was loading: the run starts and ends at once, as aborted.
+  planning::Binding* world = binding ? binding->get() : nullptr;
+  return fly(a, *loaded.mission, world, *options);
 }
 
 }  // namespace

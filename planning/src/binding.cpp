@@ -115,6 +115,7 @@ tl::expected<std::unique_ptr<Binding>, std::string> Binding::create(
     const BindingOptions& options, const mission::MissionModel& mission) {
   auto map = world::Map::load(options.map);
   if (!map) return tl::unexpected(map.error().text());
+  if (options.stop.stop_requested()) return tl::unexpected(std::string(world::kStopped));
   world::Vehicle vehicle;
   if (auto kind = world::parse_vehicle_kind(options.vehicle)) {
     vehicle = world::Vehicle::defaults(*kind);
@@ -170,7 +171,10 @@ tl::expected<std::unique_ptr<Binding>, std::string> Binding::create(
         "\"home\" point to " +
         sidecar.string());
   }
-  auto w = world::World::create(std::make_shared<world::Map>(std::move(*map)), vehicle);
+  world::WorldOptions world_options;
+  world_options.stop = options.stop;
+  auto w =
+      world::World::create(std::make_shared<world::Map>(std::move(*map)), vehicle, world_options);
   if (!w) return tl::unexpected(options.map.string() + ": " + w.error());
   std::unique_ptr<Binding> b(new Binding());
   b->world_ = std::make_unique<world::World>(std::move(*w));
@@ -183,6 +187,7 @@ tl::expected<std::unique_ptr<Binding>, std::string> Binding::create(
   b->initial_ = b->world_->checker();
   b->events_ = events;
   b->flight_ = std::make_unique<Flight>(*b->world_, start, std::move(points), std::move(events));
+  b->flight_->set_stop(options.stop);
   return b;
 }
 

@@ -22,6 +22,7 @@ Flight::Flight(world::World& world, YawPose start, std::map<std::string, Eigen::
 
 void Flight::sync(mission::Micros now) {
   while (next_event_ < events_.size() && events_[next_event_].t <= now) {
+    if (stop_.stop_requested()) return;  // the run is ending: the rest would be lost work
     const WorldEvent& e = events_[next_event_];
     const std::string when = mission::format_seconds(e.t);
     if (!e.remove) {

@@ -25,7 +25,8 @@ gtest_discover_tests(manobra_planning_dubins_tests DISCOVERY_TIMEOUT 60)
 # `manobra run` with --picture and --scenario: runs the built binary
 if(TARGET manobra_world AND TARGET manobra)
   add_executable(manobra_planning_cli_tests run_cli_test.cpp)
-  target_link_libraries(manobra_planning_cli_tests PRIVATE manobra_warnings GTest::gtest_main)
+  target_link_libraries(manobra_planning_cli_tests PRIVATE manobra_warnings manobra_world
+    GTest::gtest_main)
   target_compile_definitions(manobra_planning_cli_tests PRIVATE MANOBRA_BIN="$<TARGET_FILE:manobra>"
     MANOBRA_SOURCE_DIR="${MANOBRA_SOURCE_DIR}")
   add_dependencies(manobra_planning_cli_tests manobra)

@@ -1,7 +1,11 @@
 // `manobra run` over a shipped map: the picture beside the trace or where --picture says (PNG
-// and SVG), --scenario, and their error paths; outputs that would overwrite each other. Runs the
-// built binary.
+// and SVG), --scenario, and their error paths; outputs that would overwrite each other; a stop
+// request during a long plan and while the map loads. Runs the built binary.
+#include <manobra/world/map.h>
+#include <signal.h>
+
 #include "../cli/cli_test_util.h"
+#include "child.h"
 
 namespace manobra::cli::test {
 namespace {
@@ -105,6 +109,61 @@ TEST_F(RunPicture, TraceAndPictureSharingAFileAreRefused) {
             "manobra: the trace and the picture would both be written to t.png; give them "
             "different paths\n");
   EXPECT_FALSE(fs::exists(dir_ / "t.png"));
+}
+
+/// `manobra run MISSION -q --trace t.jsonl ARGS` in the scratch directory, as a child.
+std::unique_ptr<manobra::test::Child> start_run(const fs::path& dir, const std::string& mission,
+                                                std::vector<std::string> args) {
+  std::vector<std::string> argv = {MANOBRA_BIN, "run", mission, "-q", "--trace", "t.jsonl"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  return std::make_unique<manobra::test::Child>(
+      argv, manobra::test::ChildOptions{dir / "out.txt", dir, -1, -1});
+}
+
+void expect_stopped(const std::string& trace) {
+  EXPECT_TRUE(manobra::test::ends_with_mission_end(trace, "aborted", "stop requested"))
+      << manobra::test::last_event(trace);
+}
+
+TEST_F(RunPicture, StopDuringALongOptimisingPlanIsHonouredAtOnce) {
+  // RRT* over a budget of 600 s: before, the stop waited for the whole budget.
+  write("far.mis",
+        "<MMAN=\"go\">\n<MAC=\"goto\" TARGET=\"maze_centre\" PLANNER=\"RRTstar\" "
+        "TIME_LIMIT=\"600\"></MAC>\n<TTRANS=\"done\" JPM=\"END\">\n</MMAN>\n");
+  auto child = start_run(dir_, "far.mis", {"--map", kSource + "/maps/maze.bt"});
+  ASSERT_TRUE(manobra::test::wait_until(
+      [&] { return slurp(dir_ / "t.jsonl").find("\"action_start\"") != std::string::npos; },
+      30 * manobra::test::kSlowdown));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // planning by now
+  const auto e = child->finish(SIGTERM, 20 * manobra::test::kSlowdown);
+  ASSERT_TRUE(e.in_time) << "still running " << e.seconds << " s after SIGTERM";
+  EXPECT_EQ(e.code, 3) << slurp(dir_ / "out.txt");
+  expect_stopped(slurp(dir_ / "t.jsonl"));
+}
+
+TEST_F(RunPicture, StopWhileTheMapLoadsEndsTheRunWithMissionEnd) {
+  // Two voxels 40 m apart on the diagonal at 0.1 m: a field of 400^3 cells takes a while.
+  world::Map map(0.1);
+  map.set_voxel({0.05, 0.05, 0.05}, world::Occupancy::Occupied);
+  map.set_voxel({40.05, 40.05, 40.05}, world::Occupancy::Occupied);
+  map.set_box({{1, 1, 1}, {3, 3, 3}}, world::Occupancy::Free);
+  map.prune();
+  ASSERT_TRUE(map.save(dir_ / "far.bt"));
+  write("w.mis",
+        "<MMAN=\"a\"><MAC=\"wait\" DURATION=\"600\"></MAC>"
+        "<TTRANS=\"done\" JPM=\"END\"></MMAN>\n");
+  auto child = start_run(dir_, "w.mis", {"--realtime", "--map", "far.bt", "--start", "2,2,2"});
+  // The .log is written once the mission is loaded, just before the map.
+  ASSERT_TRUE(manobra::test::wait_until([&] { return fs::exists(dir_ / "w.log"); },
+                                        30 * manobra::test::kSlowdown));
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  const auto e = child->finish(SIGTERM, 20 * manobra::test::kSlowdown);
+  ASSERT_TRUE(e.in_time) << "still running " << e.seconds << " s after SIGTERM";
+  EXPECT_EQ(e.signal, 0);
+  EXPECT_EQ(e.code, 3) << slurp(dir_ / "out.txt");
+  const std::string t = slurp(dir_ / "t.jsonl");
+  EXPECT_NE(t.find("\"event\":\"mission_start\""), std::string::npos) << t;
+  expect_stopped(t);
 }
 
 }  // namespace

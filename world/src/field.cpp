@@ -61,7 +61,8 @@ void envelope(const std::int64_t* f, std::int64_t* out, int n, std::int64_t inf,
 
 }  // namespace
 
-void distance_transform(std::vector<Squared>& d, const Eigen::Vector3i& n, Squared inf) {
+void distance_transform(std::vector<Squared>& d, const Eigen::Vector3i& n, Squared inf,
+                        const std::stop_token& stop) {
   const int longest = n.maxCoeff();
   std::vector<std::int64_t> f(static_cast<std::size_t>(longest)), out(f.size());
   std::vector<int> v(f.size());
@@ -70,7 +71,8 @@ void distance_transform(std::vector<Squared>& d, const Eigen::Vector3i& n, Squar
   for (int axis = 0; axis < 3; ++axis) {
     const int len = n[axis];
     const int a = (axis + 1) % 3, b = (axis + 2) % 3;
-    for (int j = 0; j < n[b]; ++j)
+    for (int j = 0; j < n[b]; ++j) {
+      if (stop.stop_requested()) return;
       for (int i = 0; i < n[a]; ++i) {
         const std::int64_t start =
             i * stride[static_cast<std::size_t>(a)] + j * stride[static_cast<std::size_t>(b)];
@@ -82,6 +84,7 @@ void distance_transform(std::vector<Squared>& d, const Eigen::Vector3i& n, Squar
           d[static_cast<std::size_t>(start + q * step)] =
               static_cast<Squared>(out[static_cast<std::size_t>(q)]);
       }
+    }
   }
 }
 
@@ -97,15 +100,18 @@ std::uint8_t quantize(Squared sq, int clamp_units) {
 }
 
 std::shared_ptr<const Field> build_field(const Grid& g, std::vector<Squared>& d, int clamp_units,
-                                         const std::vector<std::shared_ptr<const Block>>& uniform) {
-  distance_transform(d, g.n, squared_cap(clamp_units));
+                                         const std::vector<std::shared_ptr<const Block>>& uniform,
+                                         const std::stop_token& stop) {
+  distance_transform(d, g.n, squared_cap(clamp_units), stop);
+  if (stop.stop_requested()) return nullptr;
   auto field = std::make_shared<Field>();
   const auto blocks = static_cast<std::size_t>(g.nb.x()) * g.nb.y() * g.nb.z();
   field->blocks.resize(blocks);
   field->data.resize(blocks);
   field->low.resize(blocks * 8);
   Block block;
-  for (int bz = 0; bz < g.nb.z(); ++bz)
+  for (int bz = 0; bz < g.nb.z(); ++bz) {
+    if (stop.stop_requested()) return nullptr;
     for (int by = 0; by < g.nb.y(); ++by)
       for (int bx = 0; bx < g.nb.x(); ++bx) {
         // Cells past the grid's end (partial blocks) repeat the last cell's value.
@@ -130,6 +136,7 @@ std::shared_ptr<const Field> build_field(const Grid& g, std::vector<Squared>& d,
         field->data[bi] = field->blocks[bi]->data();
         field->set_low(bi, block);
       }
+  }
   return field;
 }
 

@@ -130,6 +130,7 @@ tl::expected<World, std::string> World::create(std::shared_ptr<const Map> map,
   if (top.kind != 0) detail::emit_tmp(*tree, tree->make_root(), top);
   tree->finish();
 
+  if (options.stop.stop_requested()) return tl::unexpected(std::string(kStopped));
   // Occupancy grid of the field from the same effective tree.
   const double bounding = vehicle.collision_shape().bounding_radius();
   double max_distance =
@@ -172,8 +173,9 @@ tl::expected<World, std::string> World::create(std::shared_ptr<const Map> map,
     b->fill(static_cast<std::uint8_t>(v));
     base->uniform[static_cast<std::size_t>(v)] = std::move(b);
   }
-  base->field = detail::build_field(g, occupied, base->clamp_units, base->uniform);
+  base->field = detail::build_field(g, occupied, base->clamp_units, base->uniform, options.stop);
   occupied = {};
+  if (!base->field) return tl::unexpected(std::string(kStopped));
   base->surface = detail::surface_masks(g, *base->field);
 
   base->tree = tree;

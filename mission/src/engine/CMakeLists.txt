@@ -8,6 +8,7 @@ target_sources(manobra_mission PRIVATE
   plugin.cpp
   run.cpp
   trace.cpp
+  trace_file.cpp
   workers.cpp
 )
 target_link_libraries(manobra_mission PUBLIC ${CMAKE_DL_LIBS})

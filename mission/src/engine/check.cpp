@@ -151,6 +151,10 @@ void MissionRun::request_stop() {
   impl_->request_stop();
 }
 
+void MissionRun::request_end(RunOutcome outcome, std::string message) {
+  impl_->request_end(outcome, std::move(message));
+}
+
 std::uint64_t MissionRun::calls_still_running() const {
   return impl_->guard() ? impl_->guard()->running() : 0;
 }

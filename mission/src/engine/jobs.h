@@ -4,6 +4,7 @@
 #include <condition_variable>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <stop_token>
 #include <string>
 
@@ -25,6 +26,8 @@ class JobImpl final : public Job {
   void request_stop() override { stop_.request_stop(); }
 
   std::stop_token token() const { return stop_.get_token(); }
+  /// Stops this job as soon as `run` is stopped (at once if it already is). Call once.
+  void follow(std::stop_token run) { follow_.emplace(std::move(run), Stopper{&stop_}); }
   Micros visible_at() const { return visible_at_; }
 
   /// Worker thread: the work has ended (`error` empty on success).
@@ -52,7 +55,12 @@ class JobImpl final : public Job {
   }
 
  private:
+  struct Stopper {
+    std::stop_source* source;
+    void operator()() const { source->request_stop(); }
+  };
   std::stop_source stop_;
+  std::optional<std::stop_callback<Stopper>> follow_;  ///< after stop_: destroyed before it
   Micros visible_at_ = 0;
   // worker side
   std::mutex mutex_;

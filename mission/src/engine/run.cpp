@@ -77,6 +77,7 @@ detail::Engine::Engine(const MissionModel& model, RunOptions options)
     guard_ = std::make_unique<CallGuard>(ctx_, *limit, std::min(*limit, kStopGrace));
     exec_abandoned_.assign(model.transitions.size(), 0);
   }
+  if (opt_.stop.stop_possible()) outside_stop_.emplace(opt_.stop, OutsideStop{this});
 }
 
 detail::Engine::~Engine() {
@@ -167,6 +168,7 @@ std::shared_ptr<Job> detail::Engine::submit(std::function<void(std::stop_token)>
   const Micros ready_at = now_ + std::max<Micros>(cost_hint, 1);
   const Micros visible_at = (ready_at + step - 1) / step * step;
   auto job = std::make_shared<detail::JobImpl>(visible_at);
+  job->follow(jobs_stop_.get_token());
   WorkerPool* pool = opt_.workers;
   if (!pool) {
     if (!own_pool_) own_pool_ = std::make_unique<WorkerPool>(std::max(1u, opt_.worker_threads));
@@ -203,9 +205,31 @@ void detail::Engine::stop_jobs(ActState& a) {
 }
 
 void detail::Engine::request_stop() {
-  stop_requested_.store(true);
+  request_end(RunOutcome::Aborted, "stop requested");
+}
+
+void detail::Engine::request_end(RunOutcome outcome, std::string message) {
+  {
+    std::lock_guard lock(end_mutex_);
+    if (stop_requested_.load()) return;
+    end_outcome_ = outcome;
+    end_message_ = std::move(message);
+    stop_requested_.store(true);
+  }
+  jobs_stop_.request_stop();
   if (opt_.clock) opt_.clock->interrupt();
   if (guard_) guard_->interrupt();
+}
+
+void detail::Engine::finish_requested() {
+  RunOutcome outcome;
+  std::string message;
+  {
+    std::lock_guard lock(end_mutex_);
+    outcome = end_outcome_;
+    message = end_message_;
+  }
+  finish(outcome, std::move(message));
 }
 
 void detail::Engine::start() {
@@ -221,6 +245,10 @@ void detail::Engine::start() {
     e.fields.push_back({"seed", static_cast<std::int64_t>(opt_.seed)});
     e.fields.push_back({"sequences", static_cast<std::int64_t>(m_.sequences.size())});
     emit(std::move(e));
+  }
+  if (stop_requested_.load()) {  // stopped before it started (while its world was loading)
+    finish_requested();
+    return;
   }
   for (Index s = 0; s < m_.sequences.size(); ++s) {
     const Index init = m_.sequences[s].init;
@@ -424,12 +452,19 @@ StepStatus detail::Engine::step_once() {
     }
   }
   if (!clock_->wait_until(next) || stop_requested_.load()) {
-    finish(RunOutcome::Aborted, "stop requested");
+    if (stop_requested_.load())
+      finish_requested();
+    else
+      finish(RunOutcome::Aborted, "stop requested");
     return StepStatus::Finished;
   }
   now_ = next;
   ++result_.instants;
   publish_jobs();
+  if (stop_requested_.load()) [[unlikely]] {  // it came while a job was waited for
+    finish_requested();
+    return StepStatus::Finished;
+  }
   const bool is_step = now_ % opt_.step == 0;
   if (guard_) [[unlikely]] {
     process_guarded_instant(is_step);

@@ -4,7 +4,9 @@
 
 #include <atomic>
 #include <memory>
+#include <mutex>
 #include <optional>
+#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -121,6 +123,8 @@ class Engine {
   void add_sink(EventSink& sink) { sinks_.push_back(&sink); }
   /// Ends the run as aborted at its next instant; any thread.
   void request_stop();
+  /// Ends the run as `outcome` at its next instant; any thread; the first request wins.
+  void request_end(RunOutcome outcome, std::string message);
   bool finished() const { return finished_; }
   const RunResult& result() const { return result_; }
   CallGuard* guard() const { return guard_.get(); }
@@ -149,6 +153,8 @@ class Engine {
   void publish_jobs();
   void stop_jobs(ActState& a);
   Micros next_instant() const;
+  /// Finishes the run as the first request_end asked.
+  void finish_requested();
 
   // Guarded calls (calls.cpp): the same effects as the direct calls, through guard_.
   void create_condition(Index maneuver, Index transition);
@@ -165,6 +171,10 @@ class Engine {
   // First, where they stood when MissionRun reached them directly.
   std::vector<EventSink*> sinks_;
   std::atomic<bool> stop_requested_{false};
+  std::mutex end_mutex_;  ///< guards end_outcome_ and end_message_
+  RunOutcome end_outcome_ = RunOutcome::Aborted;
+  std::string end_message_;
+  std::stop_source jobs_stop_;  ///< every job follows it (request_end stops them at once)
   RunResult result_;
   bool started_ = false;
   bool finished_ = false;
@@ -191,6 +201,12 @@ class Engine {
   // Last, away from the state the instants use, and destroyed first (before ctx_).
   std::unique_ptr<CallGuard> guard_;  ///< set when calls have a limit
   std::vector<char> exec_abandoned_;  ///< with guard_: per transition, its execute overran
+  /// Links RunOptions::stop to request_stop(); destroyed before anything it reaches.
+  struct OutsideStop {
+    Engine* engine;
+    void operator()() const { engine->request_stop(); }
+  };
+  std::optional<std::stop_callback<OutsideStop>> outside_stop_;
 };
 
 }  // namespace detail

@@ -1,116 +1,73 @@
-// `manobra run` as a child process: SIGINT and SIGTERM end a real-time run cleanly (actions
-// halted, mission_end in the trace, exit code 3), stuck steps included; a stuck step does not
-// keep the process from exiting.
+// `manobra run` as a child process: SIGINT, SIGTERM and SIGHUP end a real-time run cleanly
+// (actions halted, mission_end in the trace, exit code 3), stuck steps included; a stuck step
+// does not keep the process from exiting; a closed standard output (`manobra run … | head`) ends
+// the run as aborted with mission_end; a trace that cannot be written (a file-size limit) ends
+// the run as failed, the trace cut back to its last whole event.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
-#include <fstream>
+#include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "child.h"
+#include "temp_dir.h"
+
 namespace {
 
 namespace fs = std::filesystem;
-using SteadyClock = std::chrono::steady_clock;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-struct Exit {
-  int code = -1;   ///< exit status, or -1 when killed by a signal
-  double seconds;  ///< from the signal (or the start) to the exit
-  bool in_time;    ///< it exited within the bound (otherwise it was killed)
-};
+using manobra::test::Child;
+using manobra::test::ChildExit;
+using manobra::test::slurp;
+using Exit = ChildExit;
 
 class SignalRun : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("manobra_signal_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    scratch_.emplace("signal");
+    dir_ = scratch_->path();
   }
-  void TearDown() override { fs::remove_all(dir_); }
+  void TearDown() override {
+    child_.reset();
+    scratch_.reset();
+  }
   std::string write(const std::string& name, const std::string& text) {
-    std::ofstream(dir_ / name, std::ios::binary) << text;
-    return (dir_ / name).string();
+    return scratch_->write(name, text).string();
   }
   std::string trace() const { return slurp(dir_ / "t.jsonl"); }
   std::string output() const { return slurp(dir_ / "out.txt"); }
 
   /// Starts `manobra run MISSION --trace t.jsonl ARGS…`, stdout and stderr to out.txt.
-  void start(const std::string& mission, const std::vector<std::string>& args) {
+  void start(const std::string& mission, const std::vector<std::string>& args,
+             manobra::test::ChildOptions options = {}) {
     std::vector<std::string> argv = {MANOBRA_EXE, "run", mission, "--trace",
                                      (dir_ / "t.jsonl").string()};
     argv.insert(argv.end(), args.begin(), args.end());
-    const std::string out = (dir_ / "out.txt").string();
-    std::vector<char*> raw;  // made before fork: the child only calls async-signal-safe functions
-    for (auto& a : argv) raw.push_back(a.data());
-    raw.push_back(nullptr);
-    pid_ = ::fork();
-    ASSERT_GE(pid_, 0);
-    if (pid_ == 0) {
-      const int fd = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      ::dup2(fd, 1);
-      ::dup2(fd, 2);
-      ::execv(raw[0], raw.data());
-      ::_exit(127);
-    }
-    started_ = SteadyClock::now();
+    options.output = dir_ / "out.txt";
+    child_ = std::make_unique<Child>(argv, options);
+    ASSERT_TRUE(child_->started());
   }
   /// Waits until the trace holds `text` (at most 10 s).
   bool wait_for_trace(const std::string& text) {
-    for (int i = 0; i < 1000; ++i) {
-      if (trace().find(text) != std::string::npos) return true;
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    return false;
+    return manobra::test::wait_until([&] { return trace().find(text) != std::string::npos; },
+                                     10 * manobra::test::kSlowdown);
   }
   /// Sends `sig` (0: none) and waits for the exit, at most `bound` seconds; then SIGKILL.
-  Exit finish(int sig, double bound) {
-    Exit e{};
-    const auto from = SteadyClock::now();
-    if (sig != 0) ::kill(pid_, sig);
-    int status = 0;
-    for (;;) {
-      const pid_t r = ::waitpid(pid_, &status, WNOHANG);
-      const double waited = std::chrono::duration<double>(SteadyClock::now() - from).count();
-      if (r == pid_) {
-        e.in_time = true;
-        e.seconds = waited;
-        break;
-      }
-      if (waited > bound) {
-        ::kill(pid_, SIGKILL);
-        ::waitpid(pid_, &status, 0);
-        e.in_time = false;
-        e.seconds = waited;
-        break;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    e.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return e;
-  }
+  Exit finish(int sig, double bound) { return child_->finish(sig, bound); }
 
   /// Runs kLong in real time, sends `sig` once it runs, and checks the clean end.
   void stop_cleanly(int sig);
 
+  std::optional<manobra::test::TempDir> scratch_;
   fs::path dir_;
-  pid_t pid_ = -1;
-  SteadyClock::time_point started_;
+  std::unique_ptr<Child> child_;
 };
 
 // 60 s of real time that a signal cuts short.
@@ -125,13 +82,7 @@ void expect_clean_stop(const std::string& trace, const std::string& halted) {
                        halted + "\""),
             std::string::npos)
       << trace;
-  const auto last = trace.rfind("{\"t\":");
-  ASSERT_NE(last, std::string::npos) << trace;
-  EXPECT_NE(trace.find("\"event\":\"mission_end\",\"result\":\"aborted\",\"message\":\"stop "
-                       "requested\"}",
-                       last),
-            std::string::npos)
-      << trace;
+  EXPECT_TRUE(manobra::test::ends_with_mission_end(trace, "aborted", "stop requested")) << trace;
 }
 
 void SignalRun::stop_cleanly(int sig) {
@@ -150,6 +101,69 @@ TEST_F(SignalRun, SigintHaltsTheActionsWritesMissionEndAndExitsThree) {
 
 TEST_F(SignalRun, SigtermDoesTheSame) {
   stop_cleanly(SIGTERM);
+}
+
+TEST_F(SignalRun, SighupDoesTheSame) {  // the terminal went away
+  stop_cleanly(SIGHUP);
+}
+
+TEST_F(SignalRun, SigpipeSentToTheProcessDoesTheSame) {
+  stop_cleanly(SIGPIPE);
+}
+
+// Jumps back and forth every 0.01 s of simulated time: a timeline line and trace events each time.
+constexpr const char* kPingPong =
+    R"(<MMAN="a"> <TTRANS="always" JPM="b" TIME="0.01"> </MMAN>
+<MMAN="b"> <TTRANS="always" JPM="a" TIME="0.01"> </MMAN>
+)";
+
+TEST_F(SignalRun, ClosedStandardOutputEndsTheRunAsAbortedWithMissionEnd) {
+  // `manobra run … | head -c 1`: the reader goes away after one byte; the timeline would go on
+  // for 10^4 jumps. Without SIGPIPE handled the process died of it, its trace cut short.
+  int fds[2];
+  ASSERT_EQ(::pipe2(fds, O_CLOEXEC), 0);  // the child keeps only its standard output
+  manobra::test::ChildOptions options;
+  options.stdout_fd = fds[1];
+  start(write("m.mis", kPingPong), {"--until", "100"}, options);
+  ::close(fds[1]);
+  char byte = 0;
+  ASSERT_EQ(::read(fds[0], &byte, 1), 1);
+  ::close(fds[0]);
+  const Exit e = finish(0, 60 * manobra::test::kSlowdown);
+  ASSERT_TRUE(e.in_time) << "still running " << e.seconds << " s after its reader went away";
+  EXPECT_EQ(e.signal, 0) << output();
+  EXPECT_EQ(e.code, 3) << output();
+  const std::string t = trace();
+  EXPECT_TRUE(manobra::test::ends_with_mission_end(t, "aborted", "standard output closed"))
+      << manobra::test::last_event(t);
+}
+
+TEST_F(SignalRun, TraceWriteErrorEndsTheRunAsFailedAndNeverCutsALine) {
+  // A file-size limit of 4 KiB (SIGXFSZ ignored, so write() fails with EFBIG): the trace of 10^4
+  // jumps does not fit. Before, the run went on to its time limit, the trace cut mid-line.
+  manobra::test::ChildOptions options;
+  options.file_size_limit = 4096;
+  start(write("m.mis", kPingPong), {"--until", "100", "-q"}, options);
+  const Exit e = finish(0, 60 * manobra::test::kSlowdown);
+  ASSERT_TRUE(e.in_time);
+  const std::string out = output();
+  EXPECT_EQ(e.code, 1) << out;
+  EXPECT_NE(out.find("result: failed\n"), std::string::npos) << out;
+  EXPECT_NE(out.find("manobra: cannot write the trace " + (dir_ / "t.jsonl").string() +
+                     ": File too large; it ends after its last whole event, before "),
+            std::string::npos)
+      << out;
+  const std::string t = trace();
+  ASSERT_FALSE(t.empty());
+  EXPECT_LE(t.size(), 4096u);
+  EXPECT_EQ(t.back(), '\n');
+  std::istringstream lines(t);
+  int count = 0;
+  for (std::string line; std::getline(lines, line); ++count) {
+    EXPECT_EQ(line.rfind("{\"t\":", 0), 0u) << line;
+    EXPECT_EQ(line.back(), '}') << line;
+  }
+  EXPECT_GT(count, 10);
 }
 
 // A stuck step in one sequence, a 60 s wait in the other; a call limit of 60 s, so only the

@@ -11,6 +11,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <stop_token>
 #include <vector>
 
 #include "manobra/world/world.h"
@@ -114,9 +115,10 @@ using Squared = std::uint16_t;
 Squared squared_cap(int clamp_units);
 
 /// Builds the field of the whole grid from `d`: 0 for occupied cells, squared_cap() for the
-/// others, x fastest. `d` is used as scratch space.
+/// others, x fastest. `d` is used as scratch space. nullptr once `stop` is requested.
 std::shared_ptr<const Field> build_field(const Grid& g, std::vector<Squared>& d, int clamp_units,
-                                         const std::vector<std::shared_ptr<const Block>>& uniform);
+                                         const std::vector<std::shared_ptr<const Block>>& uniform,
+                                         const std::stop_token& stop = {});
 
 /// Recomputes `field` over the cell box [lo, hi] (inclusive) with `occupied(x, y, z)` as the
 /// occupancy; the returned field shares every block the box does not touch.
@@ -126,8 +128,10 @@ std::shared_ptr<const Field> update_field(const Grid& g, const Field& field, Eig
 
 /// Truncated squared box-distance transform (half cells^2) of a box of cells, in place: input 0
 /// for occupied and `inf` (the cap) for free, x fastest; output min(distance^2, inf), the
-/// distance being from each cell's centre to the nearest occupied cell's box.
-void distance_transform(std::vector<Squared>& d, const Eigen::Vector3i& n, Squared inf);
+/// distance being from each cell's centre to the nearest occupied cell's box. Once `stop` is
+/// requested it returns (after at most one row), leaving `d` unfinished.
+void distance_transform(std::vector<Squared>& d, const Eigen::Vector3i& n, Squared inf,
+                        const std::stop_token& stop = {});
 
 /// The surface masks (Base::surface) of a field.
 std::vector<std::uint64_t> surface_masks(const Grid& g, const Field& field);

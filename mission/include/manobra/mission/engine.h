@@ -29,6 +29,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -66,6 +67,9 @@ struct RunOptions {
   /// nullopt: the mission's CALL_LIMIT variable (seconds) if it has one, else
   /// kDefaultCallLimit with a real-time clock and no limit in simulated time. 0: no limit.
   std::optional<Micros> call_limit = std::nullopt;
+  /// A stop from outside (a signal handler's watcher): when it is requested, as request_stop().
+  /// The run's jobs (plans) see it at once through their stop tokens.
+  std::stop_token stop = {};
 };
 
 /// The call limit of real-time runs that set none.
@@ -109,8 +113,13 @@ class MissionRun {
   bool finished() const;
   /// Mission time of the last instant processed.
   Micros now() const;
-  /// Ends the run as aborted at its next instant ("stop requested"). Any thread.
+  /// Ends the run as aborted at its next instant ("stop requested"). Any thread. Every job the
+  /// run's actions submitted is told to stop at once (a plan ends within its next iteration).
   void request_stop();
+  /// Ends the run at its next instant as `outcome` with `message` (an output that cannot be
+  /// written, standard output closed). Any thread; the first request wins. A request made before
+  /// start() ends the run right after mission_start, entering no maneuver.
+  void request_end(RunOutcome outcome, std::string message);
   /// Abandoned calls (see call_limit) still running now. Any thread.
   std::uint64_t calls_still_running() const;
   /// The result so far (final once finished()).

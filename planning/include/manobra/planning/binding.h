@@ -15,6 +15,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <stop_token>
 #include <string>
 #include <string_view>
 #include <tl/expected.hpp>
@@ -35,6 +36,9 @@ struct BindingOptions {
   std::vector<std::string> events;     ///< "t=12 box=x,y,z,sx,sy,sz" or "t=20 remove box=…"
   std::optional<std::filesystem::path> scenario;  ///< a scenario file, added to `events`
   std::optional<std::filesystem::path> points;    ///< named points instead of the map's sidecar
+  /// A stop request (a signal): create() gives up between its stages and within the distance
+  /// field's build, and the flight applies no more world events once it is requested.
+  std::stop_token stop = {};
 };
 
 /// A scenario file (YAML) lists obstacles appearing, and optionally vanishing, at mission times:

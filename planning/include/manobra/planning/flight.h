@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <stop_token>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -50,8 +51,10 @@ class Flight {
          std::vector<WorldEvent> events = {}, EnergyModel energy = {});
 
   /// Applies the events due at or before `now` (idempotent). Called by every planning action
-  /// and transition before it looks at the world.
+  /// and transition before it looks at the world. None once `stop` (set_stop) is requested.
   void sync(mission::Micros now);
+  /// A stop request (a signal) that ends sync() between two events.
+  void set_stop(std::stop_token stop) { stop_ = std::move(stop); }
   /// The events applied so far, with their error text when the world refused one.
   const std::vector<std::string>& event_log() const { return event_log_; }
 
@@ -109,6 +112,7 @@ class Flight {
   std::map<std::string, Eigen::Vector3d> points_;
   std::vector<WorldEvent> events_;
   std::size_t next_event_ = 0;
+  std::stop_token stop_;
   std::map<std::size_t, world::ObstacleId> added_;  ///< event index → obstacle
   std::vector<std::string> event_log_;
   EnergyModel energy_;

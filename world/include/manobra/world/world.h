@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <stop_token>
 #include <string>
 #include <tl/expected.hpp>
 
@@ -14,7 +15,12 @@ namespace manobra::world {
 
 struct WorldOptions {
   double max_distance = 0.0;  ///< field truncation in m; 0 chooses max(2 m, 3 x bounding radius)
+  /// Once requested, create() gives up (within a row of the field) with kStopped.
+  std::stop_token stop = {};
 };
+
+/// create()'s error when WorldOptions::stop was requested.
+constexpr const char* kStopped = "stopped while the map's distance field was being built";
 
 /// The owner of a map's collision state for one vehicle and its dynamic obstacles.
 /// Consistency: each update builds a new immutable snapshot that shares every unchanged part
