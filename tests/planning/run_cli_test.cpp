@@ -1,6 +1,6 @@
 // `manobra run` over a shipped map: the picture beside the trace or where --picture says (PNG
 // and SVG), --scenario, and their error paths; outputs that would overwrite each other; a stop
-// request during a long plan and while the map loads. Runs the built binary.
+// request during a long plan, scenario obstacle insertion and map loading. Runs the binary.
 #include <manobra/world/map.h>
 #include <signal.h>
 
@@ -135,6 +135,29 @@ TEST_F(RunPicture, StopDuringALongOptimisingPlanIsHonouredAtOnce) {
       [&] { return slurp(dir_ / "t.jsonl").find("\"action_start\"") != std::string::npos; },
       30 * manobra::test::kSlowdown));
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // planning by now
+  const auto e = child->finish(SIGTERM, 20 * manobra::test::kSlowdown);
+  ASSERT_TRUE(e.in_time) << "still running " << e.seconds << " s after SIGTERM";
+  EXPECT_EQ(e.code, 3) << slurp(dir_ / "out.txt");
+  expect_stopped(slurp(dir_ / "t.jsonl"));
+}
+
+TEST_F(RunPicture, StopDuringScenarioObstacleInsertionIsHonouredAtOnce) {
+  // 1 000 boxes appearing at 0, inserted one by one when the hover starts: before, the stop
+  // waited for every one of them (over a minute).
+  std::string yaml = "obstacles:\n";
+  for (int i = 0; i < 1000; ++i)
+    yaml += "  - box: [" + std::to_string(5 + i % 30) + ".25, " +
+            std::to_string(5 + (i / 30) % 30) + ".75, 2, 0.5, 0.5, 0.5]\n    appear: 0\n";
+  write("many.yaml", yaml);
+  write("h.mis",
+        "<MMAN=\"a\"><MAC=\"hover\" DURATION=\"600\"></MAC>"
+        "<TTRANS=\"done\" JPM=\"END\"></MMAN>\n");
+  auto child =
+      start_run(dir_, "h.mis", {"--map", kSource + "/maps/maze.bt", "--scenario", "many.yaml"});
+  ASSERT_TRUE(manobra::test::wait_until(
+      [&] { return slurp(dir_ / "t.jsonl").find("\"action_start\"") != std::string::npos; },
+      30 * manobra::test::kSlowdown));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // inserting by now
   const auto e = child->finish(SIGTERM, 20 * manobra::test::kSlowdown);
   ASSERT_TRUE(e.in_time) << "still running " << e.seconds << " s after SIGTERM";
   EXPECT_EQ(e.code, 3) << slurp(dir_ / "out.txt");
