@@ -125,20 +125,25 @@ void expect_stopped(const std::string& trace) {
       << manobra::test::last_event(trace);
 }
 
+/// Once the run's action has started and worked 0.3 s, SIGTERM ends the run at once, aborted.
+void expect_prompt_stop(manobra::test::Child& child, const fs::path& dir) {
+  ASSERT_TRUE(manobra::test::wait_until(
+      [&] { return slurp(dir / "t.jsonl").find("\"action_start\"") != std::string::npos; },
+      30 * manobra::test::kSlowdown));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const auto e = child.finish(SIGTERM, 20 * manobra::test::kSlowdown);
+  ASSERT_TRUE(e.in_time) << "still running " << e.seconds << " s after SIGTERM";
+  EXPECT_EQ(e.code, 3) << slurp(dir / "out.txt");
+  expect_stopped(slurp(dir / "t.jsonl"));
+}
+
 TEST_F(RunPicture, StopDuringALongOptimisingPlanIsHonouredAtOnce) {
   // RRT* over a budget of 600 s: before, the stop waited for the whole budget.
   write("far.mis",
         "<MMAN=\"go\">\n<MAC=\"goto\" TARGET=\"maze_centre\" PLANNER=\"RRTstar\" "
         "TIME_LIMIT=\"600\"></MAC>\n<TTRANS=\"done\" JPM=\"END\">\n</MMAN>\n");
   auto child = start_run(dir_, "far.mis", {"--map", kSource + "/maps/maze.bt"});
-  ASSERT_TRUE(manobra::test::wait_until(
-      [&] { return slurp(dir_ / "t.jsonl").find("\"action_start\"") != std::string::npos; },
-      30 * manobra::test::kSlowdown));
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // planning by now
-  const auto e = child->finish(SIGTERM, 20 * manobra::test::kSlowdown);
-  ASSERT_TRUE(e.in_time) << "still running " << e.seconds << " s after SIGTERM";
-  EXPECT_EQ(e.code, 3) << slurp(dir_ / "out.txt");
-  expect_stopped(slurp(dir_ / "t.jsonl"));
+  expect_prompt_stop(*child, dir_);
 }
 
 TEST_F(RunPicture, StopDuringScenarioObstacleInsertionIsHonouredAtOnce) {
@@ -154,14 +159,7 @@ TEST_F(RunPicture, StopDuringScenarioObstacleInsertionIsHonouredAtOnce) {
         "<TTRANS=\"done\" JPM=\"END\"></MMAN>\n");
   auto child =
       start_run(dir_, "h.mis", {"--map", kSource + "/maps/maze.bt", "--scenario", "many.yaml"});
-  ASSERT_TRUE(manobra::test::wait_until(
-      [&] { return slurp(dir_ / "t.jsonl").find("\"action_start\"") != std::string::npos; },
-      30 * manobra::test::kSlowdown));
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // inserting by now
-  const auto e = child->finish(SIGTERM, 20 * manobra::test::kSlowdown);
-  ASSERT_TRUE(e.in_time) << "still running " << e.seconds << " s after SIGTERM";
-  EXPECT_EQ(e.code, 3) << slurp(dir_ / "out.txt");
-  expect_stopped(slurp(dir_ / "t.jsonl"));
+  expect_prompt_stop(*child, dir_);
 }
 
 TEST_F(RunPicture, StopWhileTheMapLoadsEndsTheRunWithMissionEnd) {
