@@ -83,11 +83,22 @@ class ProgressView {
   ProgressLine line_{"passed", "failed"};
 };
 
+/// --json and --junit are neither an input nor one file.
+bool results_apart(const BatchArgs& a, const std::vector<NamedPath>& inputs) {
+  std::vector<NamedPath> outputs;
+  if (!a.json.empty()) outputs.push_back({"--json", a.json});
+  if (!a.junit.empty()) outputs.push_back({"--junit", a.junit});
+  return outputs_apart(inputs, outputs, "manobra batch");
+}
+
 int run_batch(const BatchArgs& a) {
   if (a.spec.empty()) {
     std::cerr << "manobra batch: a SPEC file is required (or `batch merge RESULTS…`)\n";
     return 2;
   }
+  std::vector<NamedPath> inputs;
+  inputs.push_back({"the spec", a.spec});
+  if (!results_apart(a, inputs)) return 2;
   const auto spec = load_spec(a.spec);
   if (!spec) {
     for (const auto& e : spec.error()) std::cerr << format_error(e) << '\n';
@@ -152,6 +163,9 @@ int run_batch(const BatchArgs& a) {
 }
 
 int run_merge(const BatchArgs& a) {
+  std::vector<NamedPath> inputs;
+  for (const auto& path : a.merge_inputs) inputs.push_back({"the results", path});
+  if (!results_apart(a, inputs)) return 2;
   std::vector<Results> shards;
   for (const auto& path : a.merge_inputs) {
     const auto text = support::read_file(path);

@@ -116,6 +116,11 @@ std::string summary(const BenchResults& r) {
 }
 
 int run_bench_command(const BenchArgs& a) {
+  std::vector<NamedPath> inputs, outputs;
+  inputs.push_back({"the spec", a.spec});
+  if (!a.log.empty()) outputs.push_back({"--log", a.log});
+  if (!a.db.empty()) outputs.push_back({"--db", a.db});
+  if (!outputs_apart(inputs, outputs, "manobra bench")) return 2;
   auto spec = load_bench_spec(a.spec);
   if (!spec) {
     for (const auto& e : spec.error()) std::cerr << support::format_error(e) << '\n';

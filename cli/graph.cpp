@@ -84,6 +84,12 @@ int render_svg(const std::string& dot_text, const std::string& out) {
 }
 
 int run_graph(const GraphArgs& a) {
+  if (!a.out.empty()) {
+    std::vector<NamedPath> inputs, outputs;
+    inputs.push_back({"the mission", a.file});
+    outputs.push_back({"-o", a.out});
+    if (!outputs_apart(inputs, outputs)) return 2;
+  }
   Registry registry;
   if (!make_registry(a.plugins, registry, std::cerr)) return 1;
   const std::optional<std::filesystem::path> root =

@@ -132,6 +132,24 @@ TEST_F(Command, CrashHangAndOutOfMemoryAreResultsAndTheBatchGoesOn) {
   EXPECT_EQ(processes_mentioning((dir_ / "hog.mis").string()), 0);
 }
 
+TEST_F(Command, ResultsOverTheSpecOrOneAnotherAreRefused) {
+  const std::string text = "cases:\n  - mission: ok.mis\n";
+  write("s.yaml", text);
+  auto r = manobra("batch s.yaml --json s.yaml");
+  EXPECT_EQ(r.exit, 2);
+  EXPECT_EQ(r.err, "manobra batch: --json (s.yaml) would overwrite the spec (s.yaml); refusing\n");
+  r = manobra("batch s.yaml --json r.out --junit r.out");
+  EXPECT_EQ(r.exit, 2);
+  EXPECT_EQ(r.err,
+            "manobra batch: --json and --junit would both be written to r.out; give them "
+            "different paths\n");
+  r = manobra("batch merge s.yaml --json s.yaml");
+  EXPECT_EQ(r.exit, 2);
+  EXPECT_EQ(r.err,
+            "manobra batch: --json (s.yaml) would overwrite the results (s.yaml); refusing\n");
+  EXPECT_EQ(slurp(dir_ / "s.yaml"), text);
+}
+
 TEST_F(Command, ALimitTooSmallToStartTheChildIsOutOfMemoryNotACrash) {
   if (kAddressSanitizer) GTEST_SKIP() << "there the limit is AddressSanitizer's RSS limit";
   // 1 MiB of address space: the kernel cannot even load manobra and kills it with SIGSEGV.

@@ -163,6 +163,20 @@ TEST_F(OutputTest, CommandRunsTheShippedSmallSpec) {
   EXPECT_THAT(e.out, HasSubstr(bad.string() + ":1:7: runs must be between 1 and 100000"));
 }
 
+TEST_F(OutputTest, OutputsOverTheSpecOrOneAnotherAreRefused) {
+  const fs::path spec = write("s.yaml", "runs: 1\n");
+  auto o = shell(std::string(MANOBRA_EXE) + " bench " + spec.string() + " --db " + spec.string());
+  EXPECT_EQ(o.exit, 2);
+  EXPECT_THAT(o.out, HasSubstr("manobra bench: --db (" + spec.string() +
+                               ") would overwrite the spec (" + spec.string() + "); refusing"));
+  const std::string same = (dir_ / "x").string();
+  o = shell(std::string(MANOBRA_EXE) + " bench " + spec.string() + " --log " + same + " --db " +
+            same);
+  EXPECT_EQ(o.exit, 2);
+  EXPECT_THAT(o.out, HasSubstr("manobra bench: --log and --db would both be written to " + same));
+  EXPECT_EQ(slurp(spec), "runs: 1\n");
+}
+
 TEST_F(OutputTest, EveryShippedSpecParses) {
   for (const char* name : {"small", "shipped", "shared"}) {
     const auto r =

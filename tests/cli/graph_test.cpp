@@ -61,6 +61,14 @@ TEST_F(GraphCli, OutputsAreAtomicAndNeverReplaceWhatIsNotAFile) {
   for (const auto& n : names) EXPECT_EQ(n.find(".tmp-"), std::string::npos) << n;  // no leftovers
 }
 
+TEST_F(GraphCli, AGraphWrittenOverItsMissionIsRefused) {
+  write("ok.mis", kClean);
+  const auto r = run("graph ok.mis -o ok.mis");
+  EXPECT_EQ(r.exit, 2);
+  EXPECT_EQ(r.err, "manobra: -o (ok.mis) would overwrite the mission (ok.mis); refusing\n");
+  EXPECT_EQ(slurp(dir_ / "ok.mis"), kClean);
+}
+
 TEST_F(GraphCli, ShippedMissionWithSequencesAndSubManeuvers) {
   const fs::path missions = fs::path(MANOBRA_SOURCE_DIR) / "missions";
   const auto r = run("graph industrial_robot.mis", missions);
