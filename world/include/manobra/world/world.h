@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <stop_token>
 #include <string>
 #include <tl/expected.hpp>
 
@@ -19,10 +20,15 @@ struct WorldOptions {
   /// plus the block tables). A map whose bounds need more is refused before anything is
   /// allocated, with the figure and how to cut the map: 1 GiB by default.
   std::uint64_t max_field_bytes = std::uint64_t{1} << 30;
+  /// Once requested, create() gives up (within a row of the field) with kStopped.
+  std::stop_token stop = {};
 };
 
 /// The memory the distance field's build takes for a grid of `cells` cells in `blocks` blocks.
 std::uint64_t field_build_bytes(std::uint64_t cells, std::uint64_t blocks);
+
+/// create()'s error when WorldOptions::stop was requested.
+constexpr const char* kStopped = "stopped while the map's distance field was being built";
 
 /// The owner of a map's collision state for one vehicle and its dynamic obstacles.
 /// Consistency: each update builds a new immutable snapshot that shares every unchanged part
