@@ -3,6 +3,7 @@ add_executable(manobra
   batch.cpp
   bench.cpp
   check.cpp
+  mission_log.cpp
   graph.cpp
   list.cpp
   interrupt.cpp

@@ -1,7 +1,8 @@
-// `manobra check FILE… [--log PATH] [--root DIR] [--json] [--plugin LIB…]`
-// Loads and validates each mission; writes its .log (the seed's error lines) beside it, prints
-// the same lines to stderr, or the diagnostics as JSON on stdout. A clean file gets one line on
-// stdout: `FILE: ok (N maneuvers, M sequences)` (N counts sub-maneuvers too).
+// `manobra check FILE… [--log PATH] [--root DIR] [--json] [--werror] [--plugin LIB…]`
+// Loads and validates each mission; writes its .log (the seed's error lines, then the mission
+// graph's `warning:` lines) beside it, prints the same lines to stderr, or the diagnostics and
+// warnings as JSON on stdout. A clean file gets one line on stdout:
+// `FILE: ok (N maneuvers, M sequences[, K warnings])` (N counts sub-maneuvers too).
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +16,7 @@
 #include "commands.h"
 #include "manobra/mission/loader.h"
 #include "manobra/support/json.h"
+#include "mission_log.h"
 #include "output.h"
 #include "plugins.h"
 
@@ -29,6 +31,7 @@ struct CheckArgs {
   std::string log;
   std::string root;
   bool json = false;
+  bool werror = false;  ///< warnings count as errors for the exit code
   std::vector<std::string> plugins;
 };
 
@@ -44,6 +47,13 @@ nlohmann::json diagnostic_json(const Diagnostic& d) {
   j["included_from"] = nlohmann::json::array();
   for (const auto& l : d.included_from) j["included_from"].push_back(location_json(l));
   j["line_text"] = format_diagnostic(d);
+  return j;
+}
+
+nlohmann::json warning_json(const Warning& w) {
+  nlohmann::json j = location_json(w.where);
+  j["message"] = w.message;
+  j["line_text"] = format_warning(w);
   return j;
 }
 
@@ -77,8 +87,8 @@ int run_check(const CheckArgs& a) {
   nlohmann::json report = nlohmann::json::array();
   for (const auto& file : a.files) {
     const LoadResult r = load_mission_file(file, registry, root);
-    std::string lines;
-    for (const auto& d : r.diagnostics) lines += format_diagnostic(d) + '\n';
+    const MissionLog log = mission_log(r);
+    const std::string& lines = log.lines;
     const fs::path log_path = a.log.empty() ? log_beside(file) : fs::path(a.log);
     if (!a.log.empty())
       shared_log += lines;
@@ -90,14 +100,18 @@ int run_check(const CheckArgs& a) {
         return std::to_string(n) + " " + std::string(what) + (n == 1 ? "" : "s");
       };
       std::cout << file << ": ok (" << count(r.mission->maneuvers.size(), "maneuver") << ", "
-                << count(r.mission->sequences.size(), "sequence") << ")\n";
+                << count(r.mission->sequences.size(), "sequence")
+                << (log.warnings.empty() ? "" : ", " + count(log.warnings.size(), "warning"))
+                << ")\n";
     }
-    errors |= r.status != LoadStatus::Ok;
+    errors |= r.status != LoadStatus::Ok || (a.werror && !log.warnings.empty());
     nlohmann::json entry = {{"file", file},
                             {"status", r.status == LoadStatus::Ok ? "ok" : "errors"},
                             {"log", log_path.string()},
                             {"diagnostics", nlohmann::json::array()}};
     for (const auto& d : r.diagnostics) entry["diagnostics"].push_back(diagnostic_json(d));
+    entry["warnings"] = nlohmann::json::array();
+    for (const auto& w : log.warnings) entry["warnings"].push_back(warning_json(w));
     report.push_back(std::move(entry));
   }
   if (!a.log.empty() && !write_mission_log(a.log, shared_log, errors)) errors = true;
@@ -117,7 +131,8 @@ Runner setup_check(CLI::App& sub) {
                  "mission root that LFILE paths stay inside (default: each file's directory)")
       ->type_name("DIR")
       ->check(CLI::ExistingDirectory);
-  sub.add_flag("--json", args->json, "print the diagnostics as JSON on stdout");
+  sub.add_flag("--json", args->json, "print the diagnostics and warnings as JSON on stdout");
+  sub.add_flag("--werror", args->werror, "exit 1 when a mission has warnings too");
   add_plugin_option(&sub, args->plugins);
   return [args] { return run_check(*args); };
 }

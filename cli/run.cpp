@@ -16,6 +16,7 @@
 #include "manobra/mission/trace_file.h"
 #include "manobra/planning/binding.h"
 #include "manobra/support/files.h"
+#include "mission_log.h"
 #include "output.h"
 #include "plugins.h"
 
@@ -60,12 +61,12 @@ int exit_code(RunOutcome r) {
   return 1;
 }
 
-/// Writes the mission's .log (its load diagnostics, empty when clean); false when it cannot and
-/// the mission has errors (without errors a .log that cannot be written is only a warning).
+/// Writes the mission's .log (its load diagnostics and the graph's warnings, empty when clean);
+/// false when it cannot and the mission has errors (without errors a .log that cannot be written
+/// is only a warning).
 bool write_load_log(const fs::path& log_path, const LoadResult& loaded) {
-  std::string log;
-  for (const auto& d : loaded.diagnostics) log += format_diagnostic(d) + '\n';
-  return write_mission_log(log_path, log, loaded.status != LoadStatus::Ok || !loaded.mission);
+  return write_mission_log(log_path, mission_log(loaded).lines,
+                           loaded.status != LoadStatus::Ok || !loaded.mission);
 }
 
 fs::path log_path_of(const RunArgs& a) {

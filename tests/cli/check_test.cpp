@@ -112,6 +112,34 @@ TEST_F(CheckCli, ANameThatIsNotUtf8IsEscapedInEveryOutput) {
   EXPECT_GT(n, 2);
 }
 
+TEST_F(CheckCli, WarningsGoToTheLogAndStderrAndChangeTheExitCodeOnlyWithWerror) {
+  // b is never entered: a warning, not an error.
+  write("w.mis",
+        "<MMAN=\"a\"><TTRANS=\"always\" JPM=\"END\"></MMAN>\n"
+        "<MMAN=\"b\"><TTRANS=\"always\" JPM=\"END\"></MMAN>\n");
+  const std::string line =
+      "warning: w.mis:2:1: maneuver \"b\" is never entered: it is not its list's INIT and no "
+      "transition of a maneuver that can be entered jumps to it\n";
+  const auto r = run("check w.mis");
+  EXPECT_EQ(r.exit, 0) << r.err;
+  EXPECT_EQ(r.err, line);
+  EXPECT_EQ(r.out, "w.mis: ok (2 maneuvers, 1 sequence, 1 warning)\n");
+  EXPECT_EQ(slurp(dir_ / "w.log"), line);
+  EXPECT_EQ(run("check w.mis --werror").exit, 1);
+  EXPECT_EQ(run("check ok.mis --werror", {}).exit, 1);  // a missing file is still an error
+  write("ok.mis", kClean);
+  EXPECT_EQ(run("check ok.mis --werror").exit, 0);
+  const auto j = nlohmann::json::parse(run("check w.mis --json").out);
+  ASSERT_EQ(j[0]["warnings"].size(), 1u);
+  EXPECT_EQ(j[0]["warnings"][0]["line"], 2);
+  EXPECT_EQ(j[0]["warnings"][0]["line_text"], line.substr(0, line.size() - 1));
+  EXPECT_EQ(j[0]["status"], "ok");
+  // run writes them to its .log too, and runs.
+  const auto ran = run("run w.mis -q");
+  EXPECT_EQ(ran.exit, 0) << ran.err;
+  EXPECT_EQ(slurp(dir_ / "w.log"), line);
+}
+
 TEST_F(CheckCli, JsonHasNoOkLine) {
   write("ok.mis", kClean);
   const auto r = run("check ok.mis --json");
