@@ -15,7 +15,7 @@ target_link_libraries(manobra_planning_tests PRIVATE manobra_planning manobra_wa
 target_compile_definitions(manobra_planning_tests PRIVATE MANOBRA_SOURCE_DIR="${MANOBRA_SOURCE_DIR}")
 gtest_discover_tests(manobra_planning_tests DISCOVERY_TIMEOUT 60)
 # the curve space's own Dubins words (planning/src/detail): needs OMPL's headers
-add_executable(manobra_planning_dubins_tests dubins_test.cpp)
+add_executable(manobra_planning_dubins_tests dubins_test.cpp dubins_lengths_test.cpp)
 target_include_directories(manobra_planning_dubins_tests PRIVATE ${MANOBRA_SOURCE_DIR}/planning/src)
 target_link_libraries(manobra_planning_dubins_tests PRIVATE manobra_planning_ompl)
 target_include_directories(manobra_planning_dubins_tests SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
