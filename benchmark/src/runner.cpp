@@ -256,7 +256,7 @@ tl::expected<BenchResults, support::LocatedErrors> run_bench(const Spec& spec,
           results.interrupted = true;
           break;
         }
-        const std::uint32_t seed = run_seed(spec.seed, p.problem->name, c.name, run);
+        const std::uint32_t seed = run_seed(spec.seed, seed_name(*p.problem), c.name, run);
         const ChildResult cr = run_in_child(spec, p, *src, c, seed, options.grace);
         if (cr.outcome == RunOutcome::Completed && e.setup_info.empty()) {
           try {

@@ -195,6 +195,13 @@ std::vector<std::pair<std::string, std::vector<std::string>>> bench_actions() {
           {"tunnel", {"LENGTH", "X", "Y", "Z", "TARGET", "CLEARANCE_WEIGHT"}}};
 }
 
+std::string seed_name(const Problem& problem) {
+  const std::string suffix = problem.fcl_only ? "_fcl" : "_field";
+  const std::string& n = problem.name;
+  const bool named = n.size() > suffix.size() && n.ends_with(suffix);
+  return named ? n.substr(0, n.size() - suffix.size()) : n;
+}
+
 std::uint32_t run_seed(std::uint32_t seed, std::string_view problem, std::string_view planner,
                        unsigned run) {
   const std::string key = fmt::format("{}\n{}\n{}\n{}", seed, problem, planner, run);

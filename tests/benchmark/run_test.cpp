@@ -89,6 +89,23 @@ TEST_F(RunTest, SameSpecAndSeedGiveTheSameResults) {
             a.experiments[0].planners[0].runs[1].at("seed INTEGER"));
 }
 
+TEST_F(RunTest, TwinsUnderTheTwoCheckersGetTheSameSeeds) {
+  std::string spec = small_spec("  - RRTConnect\n");
+  spec.replace(spec.find("maze_hop"), 8, "maze_hop_field");
+  const std::string twin = spec.substr(spec.find("  - name: maze_hop_field"),
+                                       spec.find("planners:") - spec.find("  - name:"));
+  std::string fcl = twin;
+  fcl.replace(fcl.find("_field"), 6, "_fcl");
+  spec.replace(spec.find("planners:"), 0, fcl + "    checker: fcl\n");
+  const auto r = run(spec);
+  ASSERT_EQ(r.experiments.size(), 2u);
+  EXPECT_EQ(r.experiments[1].problem, "maze_hop_fcl");
+  for (std::size_t k = 0; k < 2; ++k)
+    EXPECT_EQ(r.experiments[0].planners[0].runs[k].at("seed INTEGER"),
+              r.experiments[1].planners[0].runs[k].at("seed INTEGER"))
+        << "run " << k;
+}
+
 TEST_F(RunTest, ProblemErrorsAreLocatedBeforeAnyRun) {
   const std::string m = maps_dir() + "/maze.bt";
   const auto spec = [&](const std::string& start, const std::string& params,

@@ -103,6 +103,24 @@ TEST_F(SpecTest, RunSeedsDependOnTheRunOnly) {
   EXPECT_NE(run_seed(1, "p", "RRT", 0), run_seed(1, "p", "EST", 0));
 }
 
+TEST_F(SpecTest, TwinsUnderTheTwoCheckersShareTheirSeedName) {
+  const auto r = parse(
+      "problems:\n"
+      "  - {name: hop_field, map: m.bt, start: [1, 2, 3], checker: field}\n"
+      "  - {name: hop_fcl, map: m.bt, start: [1, 2, 3], checker: fcl}\n"
+      "  - {name: hop2_field, map: m.bt, start: [1, 2, 3]}\n"
+      "  - {name: hop2_fcl, map: m.bt, start: [1, 2, 3]}\n"
+      "  - {name: _fcl, map: m.bt, start: [1, 2, 3], checker: fcl}\n"
+      "planners: [RRTConnect]\n");
+  ASSERT_TRUE(r) << support::format_error(r.error().front());
+  const auto& p = r->problems;
+  EXPECT_EQ(seed_name(p[0]), "hop");
+  EXPECT_EQ(seed_name(p[1]), "hop");
+  EXPECT_EQ(seed_name(p[2]), "hop2");      // the default checker is the field
+  EXPECT_EQ(seed_name(p[3]), "hop2_fcl");  // names a checker it does not use
+  EXPECT_EQ(seed_name(p[4]), "_fcl");      // a name is never emptied
+}
+
 TEST_F(SpecTest, FileLevelErrors) {
   EXPECT_THAT(errors_of("problems: [\n"), HasSubstr("s.yaml:2:1: "));
   EXPECT_EQ(errors_of("- 1\n"),

@@ -78,8 +78,13 @@ SpecResult load_bench_spec(const std::filesystem::path& file);
 /// The actions a problem may name and the parameters each takes.
 std::vector<std::pair<std::string, std::vector<std::string>>> bench_actions();
 
-/// The seed of one run: a hash of the spec's seed, the problem, the planner and the run index
-/// (never 0), so that a run's result does not depend on which other runs the spec lists.
+/// The name a problem's runs are seeded from: its name without a trailing `_field` or `_fcl`
+/// that names its own checker, so that twins differing only in checker get the same seeds.
+std::string seed_name(const Problem& problem);
+
+/// The seed of one run: a hash of the spec's seed, the problem's seed_name(), the planner and
+/// the run index (never 0), so that a run's result does not depend on which other runs the spec
+/// lists.
 std::uint32_t run_seed(std::uint32_t seed, std::string_view problem, std::string_view planner,
                        unsigned run);
 
