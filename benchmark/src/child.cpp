@@ -2,6 +2,7 @@
 // SimpleSetup on the problem's world, manobra's columns added by the post-run event, the result
 // sent to the parent as one JSON document.
 #include <fmt/format.h>
+#include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/geometric/SimpleSetup.h>
@@ -131,8 +132,16 @@ RunSetup::RunSetup(const Prepared& p, const PlannerSource& src, const PlannerCon
   auto checker = std::make_shared<planning::detail::QueryValidityChecker>(si, *p.space, req.space,
                                                                           corridor, counters);
   si->setStateValidityChecker(checker);
-  si->setMotionValidator(std::make_shared<planning::detail::QueryMotionValidator>(
-      si, *p.space, req.space, *checker, counters));
+  if (p.problem->checker == Checker::OmplFcl) {
+    // The usual OMPL + FCL setup: OMPL's own motion validator, states sampled every half voxel
+    // of the space's distance (a fraction of its maximum extent), each decided by FCL.
+    si->setMotionValidator(std::make_shared<ob::DiscreteMotionValidator>(si));
+    si->setStateValidityCheckingResolution(2.0 * p.space->resolution() /
+                                           ss.getStateSpace()->getMaximumExtent());
+  } else {
+    si->setMotionValidator(std::make_shared<planning::detail::QueryMotionValidator>(
+        si, *p.space, req.space, *checker, counters));
+  }
   ob::ScopedState<> start(ss.getStateSpace()), goal(ss.getStateSpace());
   planning::detail::to_state(req.space, req.start, start.get());
   planning::detail::to_state(req.space, req.goal, goal.get());

@@ -156,8 +156,9 @@ tl::expected<Prepared, support::LocatedErrors> prepare(const Spec& spec, const P
   Prepared out;
   out.problem = &problem;
   out.world = std::make_unique<world::World>(std::move(*w));
-  out.space = std::make_unique<WorldSpace>(out.world->checker(), 0.0,
-                                           problem.fcl_only ? Checking::FclOnly : Checking::Field);
+  out.space = std::make_unique<WorldSpace>(
+      out.world->checker(), 0.0,
+      problem.checker == Checker::Field ? Checking::Field : Checking::FclOnly);
 
   YawPose start;
   if (const auto it = points->find(problem.start); it != points->end()) {

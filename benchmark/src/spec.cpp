@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <set>
 
 #include "manobra/planning/planners.h"
@@ -75,10 +76,13 @@ std::optional<Problem> parse_problem(Reader& r, const Node& node) {
     if (auto b = r.boolean(node["if_present"], "if_present")) p.if_present = *b;
   if (node["checker"])
     if (auto t = r.text(node["checker"], "checker")) {
-      if (*t == "fcl")
-        p.fcl_only = true;
-      else if (*t != "field")
-        r.error(node["checker"], fmt::format("checker \"{}\": use field (the default) or fcl", *t));
+      bool known = false;
+      for (const Checker k : {Checker::Field, Checker::Fcl, Checker::OmplFcl}) {
+        if (*t == to_string(k)) p.checker = k, known = true;
+      }
+      if (!known)
+        r.error(node["checker"],
+                fmt::format("checker \"{}\": use field (the default), fcl or ompl-fcl", *t));
     }
   if (!node["map"]) {
     r.error(node, "a problem needs a \"map\" (an OctoMap .bt file)");
@@ -195,8 +199,21 @@ std::vector<std::pair<std::string, std::vector<std::string>>> bench_actions() {
           {"tunnel", {"LENGTH", "X", "Y", "Z", "TARGET", "CLEARANCE_WEIGHT"}}};
 }
 
+std::string_view to_string(Checker checker) {
+  switch (checker) {
+    case Checker::Fcl:
+      return "fcl";
+    case Checker::OmplFcl:
+      return "ompl-fcl";
+    case Checker::Field:
+      break;
+  }
+  return "field";
+}
+
 std::string seed_name(const Problem& problem) {
-  const std::string suffix = problem.fcl_only ? "_fcl" : "_field";
+  std::string suffix = "_" + std::string(to_string(problem.checker));
+  std::replace(suffix.begin(), suffix.end(), '-', '_');
   const std::string& n = problem.name;
   const bool named = n.size() > suffix.size() && n.ends_with(suffix);
   return named ? n.substr(0, n.size() - suffix.size()) : n;

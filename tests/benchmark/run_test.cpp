@@ -106,6 +106,20 @@ TEST_F(RunTest, TwinsUnderTheTwoCheckersGetTheSameSeeds) {
         << "run " << k;
 }
 
+TEST_F(RunTest, OmplsOwnMotionValidatorWithFclIsABaseline) {
+  std::string spec = small_spec("  - RRTConnect\n");
+  spec.replace(spec.find("planners:"), 0, "    checker: ompl-fcl\n");
+  const auto r = run(spec);
+  ASSERT_EQ(r.experiments.size(), 1u);
+  for (const auto& run : r.experiments[0].planners[0].runs) {
+    EXPECT_EQ(run.at("solved BOOLEAN"), "1");
+    EXPECT_GT(std::stoull(run.at("segment checks INTEGER")), 0u);
+    // Every state OMPL's validator samples is a counted FCL check.
+    EXPECT_GT(std::stoull(run.at("validity checks INTEGER")),
+              std::stoull(run.at("segment checks INTEGER")));
+  }
+}
+
 TEST_F(RunTest, ProblemErrorsAreLocatedBeforeAnyRun) {
   const std::string m = maps_dir() + "/maze.bt";
   const auto spec = [&](const std::string& start, const std::string& params,

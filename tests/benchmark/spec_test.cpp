@@ -111,6 +111,7 @@ TEST_F(SpecTest, TwinsUnderTheTwoCheckersShareTheirSeedName) {
       "  - {name: hop2_field, map: m.bt, start: [1, 2, 3]}\n"
       "  - {name: hop2_fcl, map: m.bt, start: [1, 2, 3]}\n"
       "  - {name: _fcl, map: m.bt, start: [1, 2, 3], checker: fcl}\n"
+      "  - {name: hop_ompl_fcl, map: m.bt, start: [1, 2, 3], checker: ompl-fcl}\n"
       "planners: [RRTConnect]\n");
   ASSERT_TRUE(r) << support::format_error(r.error().front());
   const auto& p = r->problems;
@@ -119,6 +120,7 @@ TEST_F(SpecTest, TwinsUnderTheTwoCheckersShareTheirSeedName) {
   EXPECT_EQ(seed_name(p[2]), "hop2");      // the default checker is the field
   EXPECT_EQ(seed_name(p[3]), "hop2_fcl");  // names a checker it does not use
   EXPECT_EQ(seed_name(p[4]), "_fcl");      // a name is never emptied
+  EXPECT_EQ(seed_name(p[5]), "hop");
 }
 
 TEST_F(SpecTest, FileLevelErrors) {
@@ -189,10 +191,11 @@ TEST_F(SpecTest, ProblemErrors) {
   EXPECT_THAT(errors_of(with_problem("    colour: red\n")),
               HasSubstr("s.yaml:5:5: unknown key \"colour\" in a problem"));
   EXPECT_EQ(errors_of(with_problem("    checker: quick\n")),
-            "s.yaml:5:14: checker \"quick\": use field (the default) or fcl");
-  EXPECT_FALSE(parse(with_problem(""))->problems[0].fcl_only);
-  EXPECT_TRUE(parse(with_problem("    checker: fcl\n"))->problems[0].fcl_only);
-  EXPECT_FALSE(parse(with_problem("    checker: field\n"))->problems[0].fcl_only);
+            "s.yaml:5:14: checker \"quick\": use field (the default), fcl or ompl-fcl");
+  EXPECT_EQ(parse(with_problem(""))->problems[0].checker, Checker::Field);
+  EXPECT_EQ(parse(with_problem("    checker: fcl\n"))->problems[0].checker, Checker::Fcl);
+  EXPECT_EQ(parse(with_problem("    checker: field\n"))->problems[0].checker, Checker::Field);
+  EXPECT_EQ(parse(with_problem("    checker: ompl-fcl\n"))->problems[0].checker, Checker::OmplFcl);
   EXPECT_THAT(errors_of(with_problem("    if_present: sometimes\n")),
               HasSubstr("s.yaml:5:17: if_present must be true or false"));
   EXPECT_THAT(errors_of(with_problem("    vehicle: ./nothere.yaml\n")),

@@ -26,6 +26,16 @@ struct ActionParam {
   support::Mark where;
 };
 
+/// How a problem's poses and motions are checked (`checker:` in a spec).
+enum class Checker {
+  Field,    ///< `field`: distance field, exact voxel test, FCL for what is left; clearance balls
+  Fcl,      ///< `fcl`: FCL for every pose; every motion sampled with it every quarter voxel
+  OmplFcl,  ///< `ompl-fcl`: FCL for every pose; OMPL's DiscreteMotionValidator every half voxel
+};
+
+/// The spec's word for a checker: field, fcl, ompl-fcl.
+std::string_view to_string(Checker checker);
+
 struct Problem {
   std::string name;                   ///< unique in the spec; [A-Za-z0-9_.-]+
   std::string map;                    ///< absolute path of the .bt map
@@ -34,7 +44,7 @@ struct Problem {
   std::string start;                  ///< "x,y,z[,yaw°]" or a named point of the map's sidecar
   std::string action{"goto"};         ///< goto, straight, curve or tunnel
   std::vector<ActionParam> params;
-  bool fcl_only = false;  ///< `checker: fcl`: FCL decides every pose and motion
+  Checker checker = Checker::Field;
   support::Mark where, map_where, start_where;
 };
 
@@ -78,8 +88,9 @@ SpecResult load_bench_spec(const std::filesystem::path& file);
 /// The actions a problem may name and the parameters each takes.
 std::vector<std::pair<std::string, std::vector<std::string>>> bench_actions();
 
-/// The name a problem's runs are seeded from: its name without a trailing `_field` or `_fcl`
-/// that names its own checker, so that twins differing only in checker get the same seeds.
+/// The name a problem's runs are seeded from: its name without a trailing `_field`, `_fcl` or
+/// `_ompl_fcl` that names its own checker, so that twins differing only in checker get the same
+/// seeds.
 std::string seed_name(const Problem& problem);
 
 /// The seed of one run: a hash of the spec's seed, the problem's seed_name(), the planner and
