@@ -1,5 +1,6 @@
 // Fuzz target: the vehicle spec reader (YAML). A vehicle read has finite, non-negative limits
-// and a shape whose collision radii make sense; an error has a position and a message.
+// (speed and rates positive) and a shape whose collision radii make sense; an error has a position
+// and a message.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -24,7 +25,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                          v->safety_margin, v->shape.radius, v->shape.length}) {
     FUZZ_CHECK(std::isfinite(x) && x >= 0);
   }
-  FUZZ_CHECK(v->max_speed > 0);
+  FUZZ_CHECK(v->max_speed > 0 && v->climb_rate > 0 && v->dive_rate > 0);
   FUZZ_CHECK(v->shape.size.allFinite() && (v->shape.size.array() >= 0).all());
   const Shape c = v->collision_shape();
   FUZZ_CHECK(std::isfinite(c.bounding_radius()) && c.bounding_radius() > 0);

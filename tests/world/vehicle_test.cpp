@@ -153,5 +153,16 @@ TEST(Vehicle, EveryErrorOfAFileInOnePass) {
             "v.yaml:2:13: \"climb_rate\" must be a number, not \"x\"\n");
 }
 
+TEST(Vehicle, ClimbAndDiveRatesOfZeroAreRefused) {
+  // To the path follower a rate of 0 is no limit at all: a vehicle file writing 0 got unlimited
+  // vertical speed without a word.
+  const auto v = parse_vehicle("climb_rate: 0\ndive_rate: 0\nmin_turn_radius: 0\n", "v.yaml");
+  ASSERT_FALSE(v);
+  EXPECT_EQ(support::format_errors(v.error()),
+            "v.yaml:1:13: \"climb_rate\" must be > 0, not 0\n"
+            "v.yaml:2:12: \"dive_rate\" must be > 0, not 0\n");
+  EXPECT_TRUE(parse_vehicle("climb_rate: 0.01\ndive_rate: 0.01\n", "v.yaml"));
+}
+
 }  // namespace
 }  // namespace manobra::world

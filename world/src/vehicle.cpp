@@ -240,12 +240,13 @@ Vehicle parse(Reader& r, const Node& root) {
   if (root["name"])
     if (const auto name = word(r, root["name"], "name")) v.name = *name;
   if (root["shape"]) v.shape = parse_shape(r, root["shape"], v.shape);
-  const std::pair<const char*, double*> positive[] = {{"max_speed", &v.max_speed}};
+  // Rates are positive: to the path follower a rate of 0 is no limit at all, the opposite of
+  // what a vehicle file writing 0 would mean.
+  const std::pair<const char*, double*> positive[] = {
+      {"max_speed", &v.max_speed}, {"climb_rate", &v.climb_rate}, {"dive_rate", &v.dive_rate}};
   for (const auto& [key, out] : positive)
     if (root[key]) set_if(number(r, root[key], key, false), *out);
-  const std::pair<const char*, double*> non_negative[] = {{"climb_rate", &v.climb_rate},
-                                                          {"dive_rate", &v.dive_rate},
-                                                          {"min_turn_radius", &v.min_turn_radius},
+  const std::pair<const char*, double*> non_negative[] = {{"min_turn_radius", &v.min_turn_radius},
                                                           {"safety_margin", &v.safety_margin}};
   for (const auto& [key, out] : non_negative)
     if (root[key]) set_if(number(r, root[key], key, true), *out);

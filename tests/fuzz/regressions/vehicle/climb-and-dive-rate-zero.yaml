@@ -1,0 +1,3 @@
+kind: multirotor
+climb_rate: 0
+dive_rate: 0
