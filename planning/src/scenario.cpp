@@ -4,6 +4,7 @@
 #include <cmath>
 #include <optional>
 
+#include "manobra/mission/limits.h"
 #include "manobra/planning/binding.h"
 #include "manobra/support/files.h"
 #include "manobra/support/limits.h"
@@ -32,6 +33,7 @@ class ScenarioReader {
         r_.error(box, "box sizes must be positive");
         return std::nullopt;
       }
+      if (!within_distance(box, {(*v)[3], (*v)[4], (*v)[5]}, "box sizes")) return std::nullopt;
       return world::Obstacle::box({(*v)[0], (*v)[1], (*v)[2]}, {(*v)[3], (*v)[4], (*v)[5]});
     }
     if (sphere) {
@@ -41,10 +43,23 @@ class ScenarioReader {
         r_.error(sphere, "sphere radius must be positive");
         return std::nullopt;
       }
+      if (!within_distance(sphere, {(*v)[3]}, "sphere radius")) return std::nullopt;
       return world::Obstacle::sphere({(*v)[0], (*v)[1], (*v)[2]}, (*v)[3]);
     }
     r_.error(entry, "an obstacle needs box: [x, y, z, sx, sy, sz] or sphere: [x, y, z, r]");
     return std::nullopt;
+  }
+
+  /// Sizes and radii as a mission's own lengths: at most mission::limits::kMaxDistance.
+  bool within_distance(const Node& n, std::initializer_list<double> values, std::string_view what) {
+    for (const double v : values) {
+      if (v > mission::limits::kMaxDistance) {
+        r_.error(n, fmt::format("{} must be at most {} m (got {})", what,
+                                mission::limits::kMaxDistance, v));
+        return false;
+      }
+    }
+    return true;
   }
 
   std::optional<mission::Micros> time(const Node& n, std::string_view what) {
@@ -55,6 +70,7 @@ class ScenarioReader {
       return std::nullopt;
     }
     // As a mission's own times (TIME, SECONDS): at most 10^9 s, so that microseconds fit.
+    static_assert(support::kMaxSeconds == mission::limits::kMaxSeconds);
     if (*v > support::kMaxSeconds) {
       r_.error(n, fmt::format("{} must be at most 1000000000 seconds", what));
       return std::nullopt;

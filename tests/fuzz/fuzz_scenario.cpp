@@ -1,11 +1,13 @@
 // Fuzz target: the scenario file reader (YAML obstacles appearing and vanishing at mission
-// times). Every event read has a finite time and obstacle; every error names file:line:column.
+// times). Every event read has a finite time and an obstacle of bounded size; every error names
+// file:line:column.
 #include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
 
 #include "fuzz_check.h"
+#include "manobra/mission/limits.h"
 #include "manobra/planning/binding.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -16,6 +18,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (const auto& e : r.error()) FUZZ_CHECK(e.file == "fuzz.yaml" && !e.message.empty());
     return 0;
   }
-  for (const auto& e : *r) FUZZ_CHECK(e.t >= 0);
+  for (const auto& e : *r) {
+    FUZZ_CHECK(e.t >= 0);
+    // Sizes within the mission's longest distance (a radius of 1e308 hung the picture writer).
+    const auto& o = e.obstacle;
+    FUZZ_CHECK(o.radius <= manobra::mission::limits::kMaxDistance);
+    FUZZ_CHECK((o.size.array() <= manobra::mission::limits::kMaxDistance).all());
+  }
   return 0;
 }

@@ -93,6 +93,16 @@ TEST(Scenario, ShapeErrors) {
             "s.yaml:2:13: sphere radius must be positive");
 }
 
+TEST(Scenario, SizesBeyondThePhysicalBoundAreRefused) {
+  // A sphere of radius 1e308 was accepted and hung the picture writer.
+  EXPECT_EQ(error_of("obstacles:\n  - sphere: [0, 0, 0, 1e308]\n    appear: 1\n"),
+            "s.yaml:2:13: sphere radius must be at most 10000 m (got 1e+308)");
+  EXPECT_EQ(error_of("obstacles:\n  - box: [0, 0, 0, 1, 20000, 1]\n    appear: 1\n"),
+            "s.yaml:2:10: box sizes must be at most 10000 m (got 20000)");
+  EXPECT_TRUE(
+      parse_scenario("obstacles:\n  - sphere: [0, 0, 0, 10000]\n    appear: 1\n", "s.yaml"));
+}
+
 TEST(Scenario, TimeErrors) {
   EXPECT_EQ(error_of("obstacles:\n  - sphere: [0, 0, 0, 1]\n"),
             "s.yaml:2:5: an obstacle needs appear: SECONDS (the mission time it appears)");
