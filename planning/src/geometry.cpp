@@ -1,10 +1,13 @@
 #include "manobra/planning/geometry.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "detail/cover.h"
 #include "manobra/planning/space_query.h"
+#include "manobra/world/collision.h"
 
 namespace manobra::planning {
 
@@ -26,6 +29,13 @@ double angle_diff(double from, double to) {
   return d;
 }
 
+std::optional<std::uint64_t> step_count(double length, double step) {
+  if (!(length >= 0.0) || !(step > 0.0)) return std::nullopt;
+  const double n = std::ceil(length / step);
+  if (!(n <= static_cast<double>(world::kMaxSegmentSteps))) return std::nullopt;
+  return static_cast<std::uint64_t>(n);
+}
+
 YawPose interpolate(const YawPose& a, const YawPose& b, double t) {
   YawPose p;
   p.position = a.position + t * (b.position - a.position);
@@ -35,6 +45,7 @@ YawPose interpolate(const YawPose& a, const YawPose& b, double t) {
 
 bool SpaceQuery::segment_free(const YawPose& a, const YawPose& b) const {
   const double length = (b.position - a.position).norm();
+  if (!std::isfinite(length)) return false;  // never certified free
   const auto at = [&](double t) { return clearance(interpolate(a, b, t)); };
   return detail::cover(at, length, clearance(a), resolution()).free;
 }
@@ -44,13 +55,16 @@ double min_clearance(const SpaceQuery& query, const Path& path, double step) {
   if (path.empty()) return best;
   best = query.clearance(path.front());
   for (std::size_t i = 1; i < path.size(); ++i) {
-    const double length = (path[i].position - path[i - 1].position).norm();
-    const auto n = static_cast<std::size_t>(std::ceil(length / step));
-    for (std::size_t k = 1; k <= n; ++k) {
-      const double t = static_cast<double>(k) / static_cast<double>(n);
+    const auto n = step_count((path[i].position - path[i - 1].position).norm(), step);
+    if (!n) {  // a segment that cannot be walked counts as touching: never an over-estimate
+      best = std::min({best, 0.0, query.clearance(path[i])});
+      continue;
+    }
+    for (std::uint64_t k = 1; k <= *n; ++k) {
+      const double t = static_cast<double>(k) / static_cast<double>(*n);
       best = std::min(best, query.clearance(interpolate(path[i - 1], path[i], t)));
     }
-    if (n == 0) best = std::min(best, query.clearance(path[i]));
+    if (*n == 0) best = std::min(best, query.clearance(path[i]));
   }
   return best;
 }

@@ -45,10 +45,10 @@ bool path_free_exact(const world::CollisionChecker& checker, const Path& path, d
   for (std::size_t i = 0; i < path.size(); ++i) {
     if (checker.check_exact(to_world(path[i])) != world::Validity::Free) return false;
     if (i == 0) continue;
-    const double len = (path[i].position - path[i - 1].position).norm();
-    const auto n = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(len / step)));
-    for (std::size_t k = 1; k < n; ++k) {
-      const YawPose p = interpolate(path[i - 1], path[i], static_cast<double>(k) / n);
+    const auto n = step_count((path[i].position - path[i - 1].position).norm(), step);
+    if (!n) return false;
+    for (std::uint64_t k = 1; k < *n; ++k) {
+      const YawPose p = interpolate(path[i - 1], path[i], static_cast<double>(k) / *n);
       if (checker.check_exact(to_world(p)) != world::Validity::Free) return false;
     }
   }

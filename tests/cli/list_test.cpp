@@ -13,9 +13,10 @@ using ListCli = CliTest;
 TEST_F(ListCli, ActionsAsText) {
   const auto r = run("list-actions");
   EXPECT_EQ(r.exit, 0);
-  EXPECT_NE(r.out.find("wait: succeeds DURATION seconds after it started\n"
-                       "  DURATION     number [s], required, min 0: how long to wait\n"),
-            std::string::npos)
+  EXPECT_NE(
+      r.out.find("wait: succeeds DURATION seconds after it started\n"
+                 "  DURATION     number [s], required, min 0, max 1000000000: how long to wait\n"),
+      std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("sub: "), std::string::npos);
   EXPECT_NE(r.out.find("set: "), std::string::npos);

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 #include <manobra/world/world.h>
 
+#include <limits>
+
 #include "test_maps.h"
 
 namespace manobra::world {
@@ -124,6 +126,27 @@ TEST(Collision, SegmentsAdvanceByClearance) {
       Validity::Collision);
   // Zero-length segment is a pose check.
   EXPECT_EQ(c.check_segment(Pose::at(1, 1, 1), Pose::at(1, 1, 1)).validity, Validity::Free);
+}
+
+TEST(Collision, SegmentsTooLongOrNotFiniteEndAtOnceAndAreNeverFree) {
+  // A length above ~1.3e154 overflows the norm to infinity: the walk's t never moved and the
+  // check spun forever. Both checks end at once, and neither calls such a segment free.
+  const World world = make(test::room_map(), sphere(0.3, UnknownSpace::Free));
+  const CollisionChecker c = world.checker();
+  // 1e100 is finite: t crept up by 1e-102 a pose, for ever.
+  for (const double far : {1e100, 1e155, 1e300, std::numeric_limits<double>::infinity(),
+                           std::numeric_limits<double>::quiet_NaN()}) {
+    const SegmentResult fast = c.check_segment(Pose::at(1, 1, 1), Pose::at(far, 1, 1));
+    EXPECT_EQ(fast.validity, Validity::Collision) << far;
+    EXPECT_LE(fast.poses, 1u) << far;
+    const SegmentResult exact = c.check_segment_exact(Pose::at(1, 1, 1), Pose::at(1, 1, -far));
+    EXPECT_EQ(exact.validity, Validity::Collision) << far;
+    EXPECT_LE(exact.poses, 1u) << far;
+  }
+  // Long but finite, through free unknown space beside the map: a bounded walk to the end.
+  const SegmentResult longer = c.check_segment(Pose::at(-100, -100, 50), Pose::at(-100, -100, 1e4));
+  EXPECT_EQ(longer.validity, Validity::Free);
+  EXPECT_LE(longer.poses, static_cast<std::uint64_t>(2 * 1e4 / (c.resolution() / 4.0)) + 2);
 }
 
 TEST(Collision, DistanceIsALowerBound) {

@@ -283,9 +283,21 @@ SegmentResult CollisionChecker::check_segment(const Pose& a, const Pose& b,
   const double turn = a.orientation.angularDistance(b.orientation);
   const double sweep = length + turn * radius_;  // farthest any point of the shape moves
   const double unit = resolution() / kUnitsPerCell;
+  // Never certified free: a segment with a non-finite end or sweep (a length beyond ~1.3e154
+  // overflows the norm), one of more than kMaxSegmentSteps band steps, or one that would take
+  // more poses than the count computed here. Every step advances at least band_step_, so
+  // ceil(sweep / band_step_) + 1 poses cover the segment; twice that, plus two, leaves room for
+  // rounding and is reached only if t stops moving.
+  const double steps = std::ceil(sweep / band_step_);
+  if (!(steps <= static_cast<double>(kMaxSegmentSteps)) || !a.position.allFinite() ||
+      !b.position.allFinite())
+    return SegmentResult{Validity::Collision, 0.0, 0};
+  const double max_poses = 2.0 * steps + 2.0;
   double t = 0.0;
   double last_free = 0.0;
   while (true) {
+    if (static_cast<double>(r.poses) >= max_poses)
+      return SegmentResult{Validity::Collision, last_free, r.poses};
     const Pose p = interpolate(a, b, t);
     ++r.poses;
     if (c != nullptr) ++c->checks;
@@ -354,6 +366,10 @@ SegmentResult CollisionChecker::check_segment_exact(const Pose& a, const Pose& b
   SegmentResult r;
   const double sweep =
       (b.position - a.position).norm() + a.orientation.angularDistance(b.orientation) * radius_;
+  // The step count, computed before the walk: a non-finite sweep, or one of more than
+  // kMaxSegmentSteps, is never walked, nor called free.
+  if (!(std::ceil(sweep / band_step_) <= static_cast<double>(kMaxSegmentSteps)))
+    return SegmentResult{Validity::Collision, 0.0, 0};
   const auto steps = static_cast<std::uint64_t>(std::ceil(sweep / band_step_));
   double last_free = 0.0;
   for (std::uint64_t i = 0; i <= steps; ++i) {

@@ -7,13 +7,16 @@
 #include <memory>
 #include <string>
 
+#include "manobra/mission/limits.h"
 #include "manobra/mission/registry.h"
 
 namespace manobra::mission {
 namespace {
 
+/// The schemas bound every duration by limits::kMaxSeconds (a `$var` is checked against them
+/// when its action starts); a value beyond still never wraps: it saturates.
 Micros seconds_to_micros(double s) {
-  return static_cast<Micros>(std::llround(s * 1e6));
+  return limits::to_micros(s);
 }
 
 class SubAction final : public Action {
@@ -145,7 +148,9 @@ ActionEntry wait_entry() {
   ActionEntry e;
   e.name = "wait";
   e.description = "succeeds DURATION seconds after it started";
-  e.params = {param::number("DURATION", "s", std::nullopt, "how long to wait", 0.0).required()};
+  e.params = {
+      param::number("DURATION", "s", std::nullopt, "how long to wait", 0.0, limits::kMaxSeconds)
+          .required()};
   e.factory = [] { return std::make_unique<WaitAction>(); };
   return e;
 }
@@ -194,7 +199,9 @@ TransitionEntry elapsed_entry() {
   TransitionEntry e;
   e.name = "elapsed";
   e.description = "the time in this maneuver is at least SECONDS";
-  e.params = {param::number("SECONDS", "s", std::nullopt, "time in the maneuver", 0.0).required()};
+  e.params = {
+      param::number("SECONDS", "s", std::nullopt, "time in the maneuver", 0.0, limits::kMaxSeconds)
+          .required()};
   e.factory = condition([](Context& ctx) {
     return ctx.time_in_maneuver() >= seconds_to_micros(ctx.param_number("SECONDS").value_or(0));
   });

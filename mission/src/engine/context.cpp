@@ -1,4 +1,6 @@
 // The Context a run hands to its actions and transitions.
+#include <fmt/format.h>
+
 #include <charconv>
 #include <cmath>
 #include <string>
@@ -36,6 +38,32 @@ const ParamBinding* RunContext::binding(std::string_view name) const {
   for (const auto& p : params)
     if (p.name == name) return &p;
   return nullptr;
+}
+
+std::optional<std::string> RunContext::refused_param() const {
+  const auto& m = run_.model();
+  std::span<const ParamBinding> params;
+  std::string_view owner;
+  if (action_ != kNone) {
+    params = m.params_of(m.actions[action_]);
+    owner = m.actions[action_].name;
+  } else if (transition_ != kNone) {
+    params = m.params_of(m.transitions[transition_]);
+    owner = m.transitions[transition_].name;
+  }
+  for (const auto& p : params) {
+    if (p.range >= m.param_ranges.size() || p.variable >= m.variables.size()) continue;
+    const ParamRange& r = m.param_ranges[p.range];
+    const Scalar& value = run_.value(p.variable);
+    const double v = to_double(value);
+    if (v >= r.min && v <= r.max) continue;
+    const std::string why = !std::isfinite(v) ? "is not a finite number"
+                            : v < r.min       ? fmt::format("is below {}", r.min)
+                                              : fmt::format("is above {}", r.max);
+    return fmt::format("<AV> parameter {} of {}: ${} = {} {}", p.name, owner,
+                       m.variables[p.variable].name, scalar_to_string(value), why);
+  }
+  return std::nullopt;
 }
 
 bool RunContext::has_param(std::string_view name) const {

@@ -4,6 +4,7 @@
 #include <limits>
 #include <utility>
 
+#include "manobra/mission/limits.h"
 #include "run_impl.h"
 
 namespace manobra::mission {
@@ -67,8 +68,13 @@ detail::Engine::Engine(const MissionModel& model, RunOptions options)
   std::optional<Micros> limit = opt_.call_limit;
   if (!limit) {
     if (const auto var = find_variable("CALL_LIMIT")) {
+      // The loader refuses any other value than 0 (none) or 1 µs to 10^9 s; a model built by
+      // hand with one gets the bound nearest, never a guard silently switched off.
       const double seconds = to_double(vars_[*var]);
-      limit = seconds > 0 && seconds < 1e9 ? static_cast<Micros>(seconds * 1e6 + 0.5) : 0;
+      limit =
+          seconds == 0
+              ? 0
+              : limits::to_micros(std::clamp(seconds, limits::kMinSeconds, limits::kMaxSeconds));
     } else if (!clock_->simulated()) {
       limit = kDefaultCallLimit;
     }
@@ -246,7 +252,10 @@ void detail::Engine::enter(Index mi) {
     const auto& tn = m_.transitions[ti];
     auto& ts = tr_[ti];
     ctx_.at_transition(mi, ti);
-    if (guard_) {
+    if (auto why = ctx_.refused_param()) {
+      ts.obj.reset();
+      error(mi, *why + "; the transition counts as false");
+    } else if (guard_) {
       create_condition(mi, ti);
     } else {
       try {
@@ -284,6 +293,11 @@ void detail::Engine::start_action(Index mi, Index ai) {
     emit(std::move(e));
   }
   ctx_.at_action(mi, ai);
+  if (auto why = ctx_.refused_param()) {
+    error(mi, *why + "; the action fails");
+    end_action(ai, ActionStatus::Failed);
+    return;
+  }
   if (guard_) {
     guarded_start(mi, ai);
     if (!as.running) return;

@@ -43,6 +43,9 @@ class RunContext final : public Context {
   Index transition() const { return transition_; }
   /// The run's service of that name (for the Context of guarded calls).
   void* find_service(std::string_view name) const { return service_by_name(name); }
+  /// Why the current action's or transition's parameters cannot be used (a `$var` outside its
+  /// parameter's range, or not finite), or nullopt when they can.
+  std::optional<std::string> refused_param() const;
 
   Micros now() const override;
   Micros time_in_maneuver() const override;

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 
+#include "manobra/mission/limits.h"
+
 namespace manobra::mission::lang {
 namespace {
 
@@ -200,6 +202,17 @@ void Builder::variable(const Item& it) {
                : fmt::format("VAL \"{}\" of variable {} is not a {} value", val->value, name,
                              is_integral(*vt) ? "whole-number" : "decimal"));
     return;
+  }
+  if (name == "CALL_LIMIT") {
+    // The engine's call limit in seconds: 0 (none) or a time it can keep, never one it would
+    // have to ignore.
+    const double seconds = to_double(*pv.value);
+    if (seconds != 0 && !(seconds >= limits::kMinSeconds && seconds <= limits::kMaxSeconds)) {
+      report(Code::AV, at(val->value_at),
+             fmt::format("VAL \"{}\" of CALL_LIMIT must be 0 (no limit) or from {} to {} seconds",
+                         val->value, limits::kMinSeconds, limits::kMaxSeconds));
+      return;
+    }
   }
   if (auto it = variable_index_.find(name); it != variable_index_.end()) {
     const Variable& old = model_.variables[it->second];

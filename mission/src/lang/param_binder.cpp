@@ -118,7 +118,9 @@ bool ParamBinder::check_literal(const BindSite& site, const syntax::Attribute& a
            fmt::format("parameter {} of {}: \"{}\" {}", a.key, owner, a.value, why));
     return false;
   };
-  const auto in_range = [&](long double v) {
+  // In the precision the bounds are given in and the run reads the value in (double): a long
+  // double "0.01" is below the double 0.01, and a documented minimum must be accepted.
+  const auto in_range = [&](double v) {
     if (spec.min && v < *spec.min) return bad(fmt::format("is below {}", fmt_bound(*spec.min)));
     if (spec.max && v > *spec.max) return bad(fmt::format("is above {}", fmt_bound(*spec.max)));
     return true;
@@ -127,13 +129,14 @@ bool ParamBinder::check_literal(const BindSite& site, const syntax::Attribute& a
     case ParamType::Integer: {
       const auto v = parse_integer(a.value);
       if (!v) return bad("is not a whole number");
-      return in_range(static_cast<long double>(*v));
+      return in_range(static_cast<double>(*v));
     }
     case ParamType::Number: {
       const auto v = parse_decimal(a.value);
       if (!v) return bad("is not a number");
-      if (!(std::fabs(*v) <= std::numeric_limits<double>::max())) return bad("is out of range");
-      return in_range(*v);
+      const auto d = static_cast<double>(*v);
+      if (!(std::fabs(d) <= std::numeric_limits<double>::max())) return bad("is out of range");
+      return in_range(d);
     }
     case ParamType::Bool:
       if (a.value == "0" || a.value == "1" || a.value == "true" || a.value == "false") return true;
@@ -215,6 +218,11 @@ IndexRange ParamBinder::bind(const BindSite& site, const Looked<Entry>* looked, 
     b.type = spec->type;
     if (!is_var) b.literal = texts_.add(a.value);
     b.variable = var;
+    if (is_var && (spec->type == ParamType::Number || spec->type == ParamType::Integer)) {
+      constexpr double kFinite = std::numeric_limits<double>::max();
+      b.range = static_cast<Index>(model_.param_ranges.size());
+      model_.param_ranges.push_back({spec->min.value_or(-kFinite), spec->max.value_or(kFinite)});
+    }
     b.where = {site.file, a.key_at.line, a.key_at.column};
     out.push_back(b);
   }

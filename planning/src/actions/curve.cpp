@@ -11,6 +11,9 @@
 namespace manobra::planning::actions {
 namespace {
 
+/// The most points a curve's arc is drawn with: ten turns at one point per 2π/1000 rad.
+constexpr std::uint64_t kMaxArcPoints = 10'000;
+
 class CurveAction final : public FlyAction {
   tl::expected<LegSpec, std::string> make_leg(mission::Context& ctx, Flight& flight) override {
     const YawPose& from = flight.pose();
@@ -21,9 +24,13 @@ class CurveAction final : public FlyAction {
     const Eigen::Vector3d left(-std::sin(from.yaw), std::cos(from.yaw), 0.0);
     const Eigen::Vector3d centre = from.position + side * radius * left;
     const double arc = std::abs(angle) * radius;
-    const auto n = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(arc / 0.1)));
+    // A point every 0.1 m, at most kMaxArcPoints in all (the schema bounds ANGLE and RADIUS; at
+    // the cap a point is every 2π/1000 rad at most, within 5 cm of the arc at 10 km radius).
+    const auto n =
+        std::clamp<std::uint64_t>(step_count(arc, 0.1).value_or(kMaxArcPoints), 1, kMaxArcPoints);
     Path path;
-    for (std::size_t k = 0; k <= n; ++k) {
+    path.reserve(n + 1);
+    for (std::uint64_t k = 0; k <= n; ++k) {
       const double a = angle * static_cast<double>(k) / static_cast<double>(n);
       const double yaw = from.yaw + a;
       YawPose p;
@@ -47,9 +54,11 @@ MANOBRA_PLANNING_ACTION(curve) {
   e.aliases = {"curva"};
   e.description = "turn by ANGLE degrees (positive left) on RADIUS";
   e.params = fly_params();
-  e.params.push_back(
-      param::number("ANGLE", "deg", std::nullopt, "turn, positive left", -3600, 3600).required());
-  e.params.push_back(param::number("RADIUS", "m", 2, "turn radius (at least the vehicle's)", 0.01));
+  e.params.push_back(param::number("ANGLE", "deg", std::nullopt, "turn, positive left",
+                                   -limits::kMaxAngle, limits::kMaxAngle)
+                         .required());
+  e.params.push_back(param::number("RADIUS", "m", 2, "turn radius (at least the vehicle's)", 0.01,
+                                   limits::kMaxDistance));
   e.factory = [] { return std::make_unique<CurveAction>(); };
   return e;
 }

@@ -76,9 +76,8 @@ void FlyAction::submit_plan(Context& ctx, Flight& flight, const YawPose& from) {
   // Optimising planners spend their whole budget: TIME_LIMIT of virtual time. Others finish
   // when they find a path: one engine step.
   const double limit = ctx.param_number("TIME_LIMIT").value_or(1.0);
-  const Micros cost = info != nullptr && info->optimizing
-                          ? static_cast<Micros>(std::llround(limit * 1e6))
-                          : ctx.step_period();
+  const Micros cost =
+      info != nullptr && info->optimizing ? limits::to_micros(limit) : ctx.step_period();
   job_ = job;
   submitted_ = ctx.now();
   handle_ = ctx.submit_stoppable(
@@ -159,8 +158,20 @@ std::vector<mission::ParamSpec> fly_params(double default_time_limit) {
           param::number("TIME_LIMIT", "s", std::nullopt,
                         "planning budget (work, not wall time, in simulated runs)", 0.01, 600)
               .with_default(std::to_string(default_time_limit)),
-          param::number("SPEED", "m/s", 1, "flying speed (clamped to the vehicle's)", 0.01),
+          param::number("SPEED", "m/s", 1, "flying speed (clamped to the vehicle's)",
+                        limits::kMinSpeed, limits::kMaxSpeed),
           param::boolean("REPLAN", false, "replan when the remaining path becomes blocked")};
+}
+
+std::vector<mission::ParamSpec> point_params(const std::string& what) {
+  std::vector<mission::ParamSpec> out;
+  for (const char* axis : {"X", "Y", "Z"}) {
+    std::string lower(axis);
+    lower[0] = static_cast<char>(lower[0] - 'A' + 'a');
+    out.push_back(param::number(axis, "m", std::nullopt, what + " " + lower,
+                                -limits::kMaxCoordinate, limits::kMaxCoordinate));
+  }
+  return out;
 }
 
 tl::expected<Eigen::Vector3d, std::string> goal_point(Context& ctx, const Flight& flight,

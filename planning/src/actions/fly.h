@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "actions/registration.h"
+#include "manobra/mission/limits.h"
 #include "manobra/mission/registry.h"
 #include "manobra/planning/flight.h"
 #include "manobra/planning/plan.h"
@@ -18,6 +19,7 @@
 namespace manobra::planning::actions {
 
 namespace param = mission::param;
+namespace limits = mission::limits;
 
 /// Planning work per second of TIME_LIMIT: the budget that makes simulated runs deterministic.
 constexpr double kChecksPerSecond = 100'000;
@@ -61,6 +63,9 @@ class FlyAction : public mission::Action {
 
 /// PLANNER, TIME_LIMIT, SPEED, REPLAN.
 std::vector<mission::ParamSpec> fly_params(double default_time_limit = 1.0);
+
+/// X, Y, Z of a point ("goal x", …), each within limits::kMaxCoordinate of the origin.
+std::vector<mission::ParamSpec> point_params(const std::string& what);
 
 /// Where X, Y, Z (any given; the others from `from`) or TARGET (a named point) put the goal.
 tl::expected<Eigen::Vector3d, std::string> goal_point(mission::Context& ctx, const Flight& flight,

@@ -25,10 +25,9 @@ MANOBRA_PLANNING_ACTION(goto) {
   e.name = "goto";
   e.description = "fly to X, Y, Z (or TARGET), planning round obstacles";
   e.params = fly_params();
-  e.params.push_back(param::number("X", "m", std::nullopt, "goal x"));
-  e.params.push_back(param::number("Y", "m", std::nullopt, "goal y"));
-  e.params.push_back(param::number("Z", "m", std::nullopt, "goal z"));
-  e.params.push_back(param::number("YAW", "deg", std::nullopt, "heading at the goal"));
+  for (auto& p : point_params("goal")) e.params.push_back(std::move(p));
+  e.params.push_back(param::number("YAW", "deg", std::nullopt, "heading at the goal",
+                                   -limits::kMaxAngle, limits::kMaxAngle));
   e.params.push_back(param::text("TARGET", std::nullopt, "a named point of the map"));
   e.factory = [] { return std::make_unique<GotoAction>(); };
   return e;

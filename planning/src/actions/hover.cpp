@@ -11,8 +11,7 @@ class HoverAction final : public mission::Action {
  public:
   void start(mission::Context& ctx) override {
     started_ = ctx.now();
-    duration_ = static_cast<mission::Micros>(
-        std::llround(ctx.param_number("DURATION").value_or(0.0) * 1e6));
+    duration_ = limits::to_micros(ctx.param_number("DURATION").value_or(0.0));
     if (ctx.service<Flight>() == nullptr) {
       ctx.note("error", "no world is bound to this run (run it with --map)");
     }
@@ -38,7 +37,8 @@ MANOBRA_PLANNING_ACTION(hover) {
   mission::ActionEntry e;
   e.name = "hover";
   e.description = "hold the current pose for DURATION seconds";
-  e.params = {param::number("DURATION", "s", std::nullopt, "how long", 0.0).required()};
+  e.params = {param::number("DURATION", "s", std::nullopt, "how long", 0.0, limits::kMaxSeconds)
+                  .required()};
   e.factory = [] { return std::make_unique<HoverAction>(); };
   return e;
 }

@@ -30,9 +30,13 @@ MANOBRA_PLANNING_ACTION(straight) {
   e.aliases = {"recta"};
   e.description = "LENGTH m ahead along the heading; round obstacles within MAX_DEVIATION";
   e.params = fly_params();
-  e.params.push_back(param::number("LENGTH", "m", std::nullopt, "distance ahead", 0.0).required());
-  e.params.push_back(param::number("CLIMB", "m", 0, "height gained over the leg"));
-  e.params.push_back(param::number("MAX_DEVIATION", "m", 2, "how far a detour may stray", 0.01));
+  e.params.push_back(
+      param::number("LENGTH", "m", std::nullopt, "distance ahead", 0.0, limits::kMaxDistance)
+          .required());
+  e.params.push_back(param::number("CLIMB", "m", 0, "height gained over the leg",
+                                   -limits::kMaxDistance, limits::kMaxDistance));
+  e.params.push_back(param::number("MAX_DEVIATION", "m", 2, "how far a detour may stray", 0.01,
+                                   limits::kMaxDistance));
   e.factory = [] { return std::make_unique<StraightAction>(); };
   return e;
 }

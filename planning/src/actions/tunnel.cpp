@@ -37,10 +37,9 @@ MANOBRA_PLANNING_ACTION(tunnel) {
   e.aliases = {"túnel", "tunel"};
   e.description = "traverse a passage maximising clearance (optimising planner)";
   e.params = fly_params(2.0);
-  e.params.push_back(param::number("LENGTH", "m", std::nullopt, "distance ahead", 0.0));
-  e.params.push_back(param::number("X", "m", std::nullopt, "goal x"));
-  e.params.push_back(param::number("Y", "m", std::nullopt, "goal y"));
-  e.params.push_back(param::number("Z", "m", std::nullopt, "goal z"));
+  e.params.push_back(
+      param::number("LENGTH", "m", std::nullopt, "distance ahead", 0.0, limits::kMaxDistance));
+  for (auto& p : point_params("goal")) e.params.push_back(std::move(p));
   e.params.push_back(param::text("TARGET", std::nullopt, "a named point of the map"));
   e.params.push_back(
       param::number("CLEARANCE_WEIGHT", "", 1, "weight of the clearance cost against length", 0));

@@ -8,7 +8,9 @@ MANOBRA_PLANNING_TRANSITION(clearance_below) {
   mission::TransitionEntry e;
   e.name = "clearance_below";
   e.description = "clearance to the nearest obstacle below METERS";
-  e.params = {param::number("METERS", "m", std::nullopt, "threshold").required()};
+  e.params = {param::number("METERS", "m", std::nullopt, "threshold", -limits::kMaxDistance,
+                            limits::kMaxDistance)
+                  .required()};
   e.factory = flight_condition([](mission::Context& ctx, const Flight& flight) {
     return flight.space().clearance(flight.pose()) < ctx.param_number("METERS").value_or(0.0);
   });

@@ -8,11 +8,10 @@ MANOBRA_PLANNING_TRANSITION(near) {
   mission::TransitionEntry e;
   e.name = "near";
   e.description = "within RADIUS of X, Y, Z or TARGET";
-  e.params = {param::number("X", "m", std::nullopt, "point x"),
-              param::number("Y", "m", std::nullopt, "point y"),
-              param::number("Z", "m", std::nullopt, "point z"),
-              param::text("TARGET", std::nullopt, "a named point of the map"),
-              param::number("RADIUS", "m", 1, "distance", 0.0)};
+  e.params = actions::point_params("point");
+  e.params.insert(e.params.end(),
+                  {param::text("TARGET", std::nullopt, "a named point of the map"),
+                   param::number("RADIUS", "m", 1, "distance", 0.0, limits::kMaxDistance)});
   e.factory = flight_condition([](mission::Context& ctx, const Flight& flight) {
     const auto p = actions::goal_point(ctx, flight, flight.pose().position);
     if (!p) return false;

@@ -27,8 +27,9 @@ MANOBRA_PLANNING_TRANSITION(obstacle_ahead) {
   mission::TransitionEntry e;
   e.name = "obstacle_ahead";
   e.description = "the remaining path meets an obstacle within DISTANCE";
-  e.params = {
-      param::number("DISTANCE", "m", std::nullopt, "look-ahead along the path", 0.0).required()};
+  e.params = {param::number("DISTANCE", "m", std::nullopt, "look-ahead along the path", 0.0,
+                            limits::kMaxDistance)
+                  .required()};
   e.factory = flight_condition([](mission::Context& ctx, const Flight& flight) {
     if (!flight.leg().active) return false;
     const Path ahead =

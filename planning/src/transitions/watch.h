@@ -9,6 +9,7 @@
 namespace manobra::planning::transitions {
 
 namespace param = mission::param;
+namespace limits = mission::limits;
 
 /// A condition reading the run's Flight (false when no world is bound).
 template <class F>

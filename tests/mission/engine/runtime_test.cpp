@@ -51,6 +51,43 @@ TEST(Runtime, AThrowingTestCountsAsFalseAndLaterTransitionsAreChecked) {
   EXPECT_EQ(r.result.mission_time, 0.3_s);
 }
 
+TEST(Runtime, ADurationVariableBeyondTheHorizonFailsTheActionInsteadOfWrapping) {
+  // llround(s * 1e6) overflowed: the wait was over after one step and the mission moved on.
+  for (const auto& [value, why] :
+       {std::pair{"1e4000", "is not a finite number"},
+        std::pair{"9223372036855", "is above 1000000000"}, std::pair{"-1", "is below 0"}}) {
+    const auto r = run_text(std::string(R"(<VAR> {N="d" TYPE="long double" VAL=")") + value +
+                                R"("} </VAR>
+      <MMAN="a"> <MAC="wait" DURATION="$d"></MAC>
+                 <TTRANS="failed" JPM="refused"> <TTRANS="done" JPM="END"> </MMAN>
+      <MMAN="refused"> <TTRANS="always" JPM="END"> </MMAN>)",
+                            {.step = 100'000});
+    const auto* err = first(r.events, "error");
+    ASSERT_NE(err, nullptr) << value;
+    EXPECT_EQ(err->action, "wait");
+    EXPECT_NE(err->message.find(std::string("<AV> parameter DURATION of wait: $d = ")),
+              std::string::npos)
+        << err->message;
+    EXPECT_NE(err->message.find(why), std::string::npos) << err->message;
+    EXPECT_EQ(r.result.visited, (std::vector<std::string>{"a", "refused"})) << value;
+  }
+}
+
+TEST(Runtime, ASecondsVariableBeyondTheHorizonIsRefusedAndTheTestCountsAsFalse) {
+  const auto r = run_text(R"(<VAR> {N="s" TYPE="long double" VAL="1e4000"} </VAR>
+    <MMAN="a"> <TTRANS="elapsed" SECONDS="$s" JPM="wrapped">
+               <TTRANS="elapsed" SECONDS="0.3" JPM="END"> </MMAN>
+    <MMAN="wrapped"> <TTRANS="always" JPM="END"> </MMAN>)",
+                          {.step = 100'000});
+  const auto* err = first(r.events, "error");
+  ASSERT_NE(err, nullptr);
+  EXPECT_EQ(err->transition, "elapsed");
+  EXPECT_NE(err->message.find("<AV> parameter SECONDS of elapsed: $s = "), std::string::npos)
+      << err->message;
+  EXPECT_EQ(r.result.visited, std::vector<std::string>{"a"});
+  EXPECT_EQ(r.result.mission_time, 0.3_s);
+}
+
 TEST(Runtime, OutOfRangeSetIsRefusedAsAVAndTheRunContinues) {
   // y's value is only known at run time: 70000 does not fit an int (16 bits).
   const std::string text =

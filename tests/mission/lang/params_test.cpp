@@ -107,5 +107,72 @@ TEST(ParamErrors, UndeclaredVariableIsAV) {
   EXPECT_EQ(r.diagnostics[1].where.column, 25u);
 }
 
+TEST(ParamErrors, InclusiveMinimaAndMaximaAreAccepted) {
+  // A bound is a double and the text is read as a long double: "0.01" as a long double is below
+  // the double 0.01, and was refused as "0.01 is below 0.01".
+  Registry reg;
+  ActionEntry e;
+  e.name = "fly";
+  e.params = {param::number("SPEED", "m/s", 1, "speed", 0.01, 0.3),
+              param::number("ANGLE", "deg", 0, "turn", -0.1, 0.7)};
+  e.factory = [] { return std::make_unique<NoopAction>(); };
+  ASSERT_EQ(reg.add_action(e), RegisterStatus::Ok);
+  ASSERT_EQ(register_builtins(reg), RegisterStatus::Ok);
+  const auto mission = [](std::string_view attrs) {
+    return "<MMAN=\"a\"><MAC=\"fly\" " + std::string(attrs) +
+           "></MAC><TTRANS=\"done\" JPM=\"END\"></MMAN>";
+  };
+  ok(mission("SPEED=\"0.01\" ANGLE=\"-0.1\""), reg);
+  ok(mission("SPEED=\"0.3\" ANGLE=\"0.7\""), reg);
+  ok(mission("SPEED=\"1e-2\" ANGLE=\"7e-1\""), reg);
+  one(mission("SPEED=\"0.0099999\""), Code::AV, 1, 29, "is below 0.01", reg);
+  one(mission("ANGLE=\"0.7000001\""), Code::AV, 1, 29, "is above 0.7", reg);
+}
+
+TEST(ParamErrors, DurationsBeyondTheHorizonAreAV) {
+  // 9 223 372 036 855 s overflowed llround(s * 1e6): the wait was over after one step.
+  ok("<MMAN=\"a\"><MAC=\"wait\" DURATION=\"1000000000\"></MAC>"
+     "<TTRANS=\"elapsed\" SECONDS=\"1e9\" JPM=\"END\"></MMAN>");
+  one("<MMAN=\"a\"><MAC=\"wait\" DURATION=\"9223372036855\"></MAC>"
+      "<TTRANS=\"done\" JPM=\"END\"></MMAN>",
+      Code::AV, 1, 33, "is above 1000000000");
+  one("<MMAN=\"a\"><TTRANS=\"elapsed\" SECONDS=\"1000000000.5\" JPM=\"END\"></MMAN>", Code::AV, 1,
+      38, "is above 1000000000");
+}
+
+TEST(ParamErrors, CallLimitOutsideWhatTheEngineKeepsIsAV) {
+  const auto with = [](std::string_view val) {
+    return "<VAR>{N=\"CALL_LIMIT\" TYPE=\"double\" VAL=\"" + std::string(val) +
+           "\"}</VAR><MMAN=\"a\"><TTRANS=\"always\" JPM=\"END\"></MMAN>";
+  };
+  ok(with("0"));
+  ok(with("0.000001"));
+  ok(with("1e9"));
+  for (const char* bad : {"-1", "1000000001", "0.0000001"}) {
+    const auto r = load(with(bad));
+    ASSERT_EQ(r.diagnostics.size(), 1u) << bad << all_lines(r);
+    EXPECT_EQ(r.diagnostics[0].code, Code::AV) << bad;
+    EXPECT_NE(r.diagnostics[0].message.find("of CALL_LIMIT must be 0 (no limit) or from"),
+              std::string::npos)
+        << all_lines(r);
+  }
+}
+
+TEST(Params, NumericVariablesCarryTheirParametersRange) {
+  const auto m =
+      ok(with_action("LENGTH=\"$f\" SPEED=\"$f\" COUNT=\"$i\" LABEL=\"$f\""), extended());
+  const auto p = m.params_of(m.actions[0]);
+  ASSERT_EQ(p[0].name, "LENGTH");
+  ASSERT_NE(p[0].range, kNone);
+  EXPECT_EQ(m.param_ranges[p[0].range].min, 0.0);
+  EXPECT_EQ(m.param_ranges[p[0].range].max, std::numeric_limits<double>::max());
+  ASSERT_EQ(p[1].name, "SPEED");
+  EXPECT_EQ(m.param_ranges[p[1].range].max, 5.0);
+  EXPECT_EQ(p[3].name, "COUNT");
+  EXPECT_EQ(m.param_ranges[p[3].range].min, 1.0);
+  EXPECT_EQ(p[4].name, "LABEL");
+  EXPECT_EQ(p[4].range, kNone);
+}
+
 }  // namespace
 }  // namespace manobra::mission::test

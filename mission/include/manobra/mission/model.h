@@ -59,6 +59,16 @@ struct ParamBinding {
   SourceRef where;
   ParamType type = ParamType::Text;
   bool defaulted = false;  ///< not written in the file; the spec's default
+  /// MissionModel::param_ranges: what a numeric `$var` must hold when its action starts or its
+  /// transition is created (kNone: no check).
+  Index range = kNone;
+};
+
+/// The inclusive bounds of a numeric parameter given as a `$var` (its spec's min and max, or
+/// the whole finite range): a value outside, or not finite, is refused at run time.
+struct ParamRange {
+  double min = 0.0;
+  double max = 0.0;
 };
 
 /// A registry action as the model holds it: copied in once per distinct action used.
@@ -133,8 +143,9 @@ struct MissionModel {
   FlatVector<Maneuver> maneuvers;
   FlatVector<ActionNode> actions;
   FlatVector<TransitionNode> transitions;
-  FlatVector<ParamBinding> params;  ///< of every action and transition, each in one range
-  FlatVector<Index> lists;          ///< actions, transitions and sub-maneuvers of each node
+  FlatVector<ParamBinding> params;       ///< of every action and transition, each in one range
+  FlatVector<Index> lists;               ///< actions, transitions and sub-maneuvers of each node
+  std::vector<ParamRange> param_ranges;  ///< of numeric `$var` parameters; ParamBinding::range
   std::vector<ActionKind> action_kinds;
   std::vector<TransitionKind> transition_kinds;
   std::shared_ptr<const TextStore> texts;  ///< what names, paths and literals view

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "manobra/world/types.h"
@@ -27,6 +29,13 @@ double path_length(const Path& path);
 
 /// The shortest signed angle from `from` to `to`, in (-pi, pi].
 double angle_diff(double from, double to);
+
+/// How many equal steps of at most `step` cover `length` (ceil(length / step); 0 for 0),
+/// computed before a walk:
+/// nullopt, and the walk is not made, when `length` is negative or not finite, `step` is not
+/// positive, or the count passes world::kMaxSegmentSteps (the bound of the world's own
+/// segment checks).
+std::optional<std::uint64_t> step_count(double length, double step);
 
 /// The point at fraction `t` in [0, 1] of the segment a→b (position linear, yaw along the shortest
 /// turn).

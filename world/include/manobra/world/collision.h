@@ -37,6 +37,10 @@ struct SegmentResult {
   std::uint64_t poses = 0;
 };
 
+/// The most band steps a segment check walks (10^8: 10 km at a band step of 0.1 mm); a longer
+/// motion is refused before the walk, never called free.
+constexpr std::uint64_t kMaxSegmentSteps = 100'000'000;
+
 /// A dynamic obstacle: an axis-aligned box (centre, full size) or a sphere (centre, radius).
 struct Obstacle {
   enum class Kind { Box, Sphere };
@@ -76,10 +80,12 @@ class CollisionChecker {
   Validity check_exact(const Pose& pose, CheckCounters* counters = nullptr) const;
   /// Is the straight motion from `a` to `b` free (position linear, orientation slerp)? Advances
   /// by the field's clearance where it can; in the band it decides poses at least band_step()
-  /// apart with the surface-voxel test (advancing by its clearance) or FCL.
+  /// apart with the surface-voxel test (advancing by its clearance) or FCL. A motion that is not
+  /// finite, or would take more than kMaxSegmentSteps band steps, is not walked: Collision.
   SegmentResult check_segment(const Pose& a, const Pose& b,
                               CheckCounters* counters = nullptr) const;
-  /// The same with FCL at every band_step() along the whole motion (for comparison).
+  /// The same with FCL at every band_step() along the whole motion (for comparison); the same
+  /// bound.
   SegmentResult check_segment_exact(const Pose& a, const Pose& b,
                                     CheckCounters* counters = nullptr) const;
 
