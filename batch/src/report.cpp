@@ -7,6 +7,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <type_traits>
 
 namespace manobra::batch {
 
@@ -93,6 +94,14 @@ struct Reader {
       return T{};
     }
     try {
+      // nlohmann converts -1 to an unsigned type without a word (to 2^64 - 1): an index, a
+      // count or a seed must be written as a whole number >= 0.
+      if constexpr (std::is_integral_v<T> && std::is_unsigned_v<T>) {
+        if (o.at(key).is_number() && !o.at(key).is_number_unsigned()) {
+          error = fmt::format("{}{} must be a whole number >= 0", path, key);
+          return T{};
+        }
+      }
       return o.at(key).get<T>();
     } catch (const json::exception&) {
       error = fmt::format("{}{} has the wrong type", path, key);
@@ -219,6 +228,9 @@ tl::expected<Results, std::string> merge(const std::vector<Results>& shards) {
     if (s.shard.count != first.shard.count)
       return tl::unexpected(fmt::format("result {} is shard {} of {}, the first of {}", i + 1,
                                         s.shard.index, s.shard.count, first.shard.count));
+    if (s.shard.index >= s.shard.count)
+      return tl::unexpected(
+          fmt::format("result {} names shard {} of {}", i + 1, s.shard.index, s.shard.count));
     if (!seen_shards.insert(s.shard.index).second)
       return tl::unexpected(
           fmt::format("shard {} of {} is given twice", s.shard.index, s.shard.count));
@@ -226,6 +238,15 @@ tl::expected<Results, std::string> merge(const std::vector<Results>& shards) {
       if (!seen_jobs.insert(j.job.index).second)
         return tl::unexpected(fmt::format("job {} ({} seed {}) is given twice", j.job.index,
                                           j.job.case_name, j.job.seed));
+      // Every job of the spec once, each in the shard that runs it: with the count checked
+      // below, no job is lost.
+      if (j.job.index >= m.total_jobs)
+        return tl::unexpected(fmt::format("job {} ({} seed {}) is not a job of the spec's {}",
+                                          j.job.index, j.job.case_name, j.job.seed, m.total_jobs));
+      if (s.shard.count > 1 && j.job.index % s.shard.count != s.shard.index)
+        return tl::unexpected(fmt::format("job {} ({} seed {}) is not one of shard {} of {}",
+                                          j.job.index, j.job.case_name, j.job.seed, s.shard.index,
+                                          s.shard.count));
       m.jobs.push_back(j);
     }
     m.wall_time += s.wall_time;

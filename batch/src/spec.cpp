@@ -40,6 +40,7 @@ SpecResult parse_spec(std::string_view text, const std::string& file, const fs::
     r.error(cases, "\"cases\" must be a non-empty list of cases");
   } else {
     std::set<std::string> names;
+    std::uint64_t jobs = 0;
     for (const auto& node : cases.items()) {
       if (!node.is_map()) {
         r.error(node, "a case must be a map (with at least \"mission\")");
@@ -52,6 +53,15 @@ SpecResult parse_spec(std::string_view text, const std::string& file, const fs::
         r.error(node["name"] ? node["name"] : node,
                 fmt::format("case name \"{}\" is used twice", c.name));
         continue;
+      }
+      // Counted as each case is read (a case copies the defaults' seeds), so that a spec of
+      // too many jobs is refused before it could fill the memory.
+      jobs += c.seeds.size();
+      if (jobs > support::kMaxJobs) {
+        r.error(node, fmt::format("the spec makes more than {} jobs (cases times seeds) by this "
+                                  "case; split it into several specs",
+                                  support::kMaxJobs));
+        break;
       }
       spec.cases.push_back(std::move(c));
     }

@@ -3,6 +3,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <unordered_map>
 
 #include "spec_detail.h"
 
@@ -10,7 +11,7 @@ namespace manobra::batch::detail {
 
 namespace {
 
-constexpr std::uint64_t kMaxSeeds = 1'000'000;
+using support::kMaxSeeds;
 
 bool valid_name(const std::string& s) {
   if (s.empty()) return false;
@@ -42,9 +43,20 @@ std::vector<std::uint64_t> parse_seeds(support::Reader& r, const support::Node& 
     }
   };
   if (n.is_sequence()) {
+    // Each seed names one trace file: a seed listed twice would run twice into the same one.
+    // (A list is bounded by the document's own bound, support::kMaxTreeNodes.)
     if (n.size() == 0) r.error(n, "\"seeds\" is an empty list");
-    for (const auto& item : n.items())
-      if (auto s = r.unsigned_int(item, "a seed")) out.push_back(*s);
+    std::unordered_map<std::uint64_t, support::Mark> first;
+    for (const auto& item : n.items()) {
+      const auto s = r.unsigned_int(item, "a seed");
+      if (!s) continue;
+      if (const auto [it, fresh] = first.emplace(*s, item.mark()); !fresh) {
+        r.error(item, fmt::format("seed {} is listed twice (first at line {}, column {})", *s,
+                                  it->second.line, it->second.column));
+        continue;
+      }
+      out.push_back(*s);
+    }
   } else if (n.is_map()) {
     r.check_keys(n, {"from", "to"}, "a seed range");
     if (!n["from"] || !n["to"]) {
@@ -244,11 +256,13 @@ Case parse_case(support::Reader& r, const support::Node& node, const Case& defau
         c.time_limit = *t;
     }
   }
-  // Beyond these, the child's --until/--step microseconds or the RLIMIT_AS bytes would overflow.
+  // Beyond these, the child's --until microseconds or the RLIMIT_AS bytes would overflow; the
+  // step is what every child's --step takes.
   if (const auto& v = node["step"]) {
     if (auto t = r.positive(v, "\"step\"")) {
-      if (*t > kMaxSeconds)
-        r.error(v, "\"step\" must be at most 1e9 s");
+      if (*t < support::kMinStepSeconds || *t > support::kMaxStepSeconds)
+        r.error(v, fmt::format("\"step\" must be from {} to {} s (as manobra run --step), not {}",
+                               support::kMinStepSeconds, support::kMaxStepSeconds, *t));
       else
         c.step = *t;
     }

@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "manobra/batch/spec.h"
+#include "manobra/support/limits.h"
 #include "manobra/support/reader.h"
 
 namespace manobra::batch::detail {

@@ -117,6 +117,15 @@ TEST(Json, ErrorsNameTheField) {
   j["shard"]["count"] = "two";
   EXPECT_EQ(from_edited(j), "shard.count has the wrong type");
   j = json_of(sample());
+  j["jobs"][0]["index"] = -1;
+  EXPECT_EQ(from_edited(j), "jobs[0].index must be a whole number >= 0");
+  j = json_of(sample());
+  j["shard"]["index"] = -1;
+  EXPECT_EQ(from_edited(j), "shard.index must be a whole number >= 0");
+  j = json_of(sample());
+  j["jobs"][0]["seed"] = 1.5;
+  EXPECT_EQ(from_edited(j), "jobs[0].seed must be a whole number >= 0");
+  j = json_of(sample());
   j["jobs"][0]["case"] = "z";
   EXPECT_EQ(from_edited(j), "jobs[0].case \"z\" is not among cases");
   EXPECT_EQ(from_edited(nlohmann::json{{"format", "x"}}),
@@ -218,6 +227,18 @@ TEST(Merge, Errors) {
   other = parts;
   other[1].jobs.push_back(other[0].jobs[0]);
   EXPECT_EQ(merge(other).error(), "job 0 (a seed 1) is given twice");
+  // A job index that is no job of the spec (-1 read as 2^64 - 1) took the place of a real one
+  // and the job was lost without a word.
+  other = parts;
+  other[1].jobs.back().job.index = 99;
+  EXPECT_EQ(merge(other).error(), "job 99 (b&c seed 3) is not a job of the spec's 5");
+  other = parts;
+  other[1].jobs.back().job.index = 0;
+  other[0].jobs.erase(other[0].jobs.begin());
+  EXPECT_EQ(merge(other).error(), "job 0 (b&c seed 3) is not one of shard 1 of 3");
+  other = parts;
+  other[1].shard.index = 7;
+  EXPECT_EQ(merge(other).error(), "result 2 names shard 7 of 3");
   other = parts;
   other[1].jobs.pop_back();
   EXPECT_EQ(merge(other).error(), "the shards hold 4 of the spec's 5 jobs (an interrupted shard?)");

@@ -186,6 +186,24 @@ TEST_F(SpecTest, SeedErrors) {
             "s.yaml:3:12: \"seeds\" \"1..x\" is not a range FROM..TO of whole numbers");
   EXPECT_EQ(error_of(head + "{from: 1, to: 2, step: 1}\n"),
             "s.yaml:3:29: unknown key \"step\" in a seed range (known: from, to)");
+  // Each seed names one trace file: a seed listed twice ran twice into the same one.
+  EXPECT_EQ(error_of(head + "[4, 7, 4]\n"),
+            "s.yaml:3:19: seed 4 is listed twice (first at line 3, column 13)");
+}
+
+TEST_F(SpecTest, TheJobCountIsCapped) {
+  // The defaults' seeds are copied into every case: 10^9 jobs from a few hundred bytes.
+  std::string spec = "defaults:\n  seeds: 0..999999\ncases:\n";
+  for (int i = 0; i < 1000; ++i) spec += "  - {mission: m.mis, name: c" + std::to_string(i) + "}\n";
+  EXPECT_EQ(error_of(spec),
+            "s.yaml:5:5: the spec makes more than 1000000 jobs (cases times seeds) by this case; "
+            "split it into several specs");
+  spec =
+      "defaults:\n  seeds: 0..499999\ncases:\n  - {mission: m.mis, name: a}\n"
+      "  - {mission: m.mis, name: b}\n";
+  const auto r = parse(spec);
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->cases.size(), 2u);
 }
 
 TEST_F(SpecTest, ValueErrors) {
@@ -200,7 +218,16 @@ TEST_F(SpecTest, ValueErrors) {
   // Beyond these the child's --until/--step microseconds and RLIMIT_AS bytes overflowed.
   EXPECT_EQ(error_of(head + "time_limit: 1e300\n"),
             "s.yaml:3:17: \"time_limit\" must be at most 1e9 s");
-  EXPECT_EQ(error_of(head + "step: 2e9\n"), "s.yaml:3:11: \"step\" must be at most 1e9 s");
+  // The step is what every child's --step takes: 1e-6 to 60 s (each child refused 1e-7 or 61).
+  EXPECT_EQ(
+      error_of(head + "step: 2e9\n"),
+      "s.yaml:3:11: \"step\" must be from 1e-06 to 60 s (as manobra run --step), not 2000000000");
+  EXPECT_EQ(error_of(head + "step: 61\n"),
+            "s.yaml:3:11: \"step\" must be from 1e-06 to 60 s (as manobra run --step), not 61");
+  EXPECT_EQ(error_of(head + "step: 0.0000001\n"),
+            "s.yaml:3:11: \"step\" must be from 1e-06 to 60 s (as manobra run --step), not 1e-07");
+  EXPECT_TRUE(parse(head + "step: 0.000001\n"));
+  EXPECT_TRUE(parse(head + "step: 60\n"));
   EXPECT_EQ(error_of(head + "wall_limit: 1e10\n"),
             "s.yaml:3:17: \"wall_limit\" must be at most 1e9 s");
   EXPECT_EQ(error_of(head + "memory_limit: 17592186044416\n"),
