@@ -45,6 +45,8 @@ struct RunArgs {
   std::string picture;  ///< .png or .svg; default beside the trace (PNG) when --trace is given
 };
 
+/// 0 completed, 1 load errors or failed, 2 usage, 3 aborted, 4 timeout, 5 completed with
+/// failures: only a mission that reached END with no failed action exits 0.
 int exit_code(RunOutcome r) {
   switch (r) {
     case RunOutcome::Completed:
@@ -55,6 +57,8 @@ int exit_code(RunOutcome r) {
       return 3;
     case RunOutcome::Timeout:
       return 4;
+    case RunOutcome::CompletedWithFailures:
+      return 5;
   }
   return 1;
 }
@@ -122,6 +126,9 @@ void print_summary(const RunArgs& a, const RunResult& result) {
                            static_cast<double>(result.wall_time) / 1e6);
   std::cout << fmt::format("maneuvers visited ({}):", result.visited.size());
   for (const auto& m : result.visited) std::cout << ' ' << m;
+  if (result.failed_actions > 0)
+    std::cout << fmt::format("\nfailed actions ({}): {}", result.failed_actions,
+                             failures_text(result));
   std::cout << fmt::format("\nerrors: {}\n", result.errors);
   if (!a.trace.empty()) std::cout << "trace: " << a.trace << '\n';
 }

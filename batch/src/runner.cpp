@@ -212,8 +212,9 @@ JobResult judge(const Case& c, const Job& job, int status, bool killed_for_time,
     r.failures.push_back(fmt::format("crashed: {} ({})", r.signal, ::strsignal(WTERMSIG(status))));
     return r;
   }
-  // manobra run: 0 completed, 1 load errors or failed, 2 usage, 3 aborted, 4 timeout.
-  const bool known = r.exit_code == 0 || r.exit_code == 1 || r.exit_code == 3 || r.exit_code == 4;
+  // manobra run: 0 completed, 1 load errors or failed, 2 usage, 3 aborted, 4 timeout,
+  // 5 completed with failures.
+  const bool known = r.exit_code == 0 || r.exit_code == 1 || (r.exit_code >= 3 && r.exit_code <= 5);
   if (!known || !facts || !facts->ended) {
     r.verdict = Verdict::Error;
     std::string why = !facts ? facts.error() : "the trace has no mission_end";

@@ -147,13 +147,14 @@ void parse_expect(support::Reader& r, const support::Node& n, Expectations& e) {
                "\"expect\"");
   if (const auto& v = n["result"]) {
     const auto t = v.is_scalar() ? v.scalar() : std::string();
-    if (t == "completed" || t == "aborted" || t == "timeout" || t == "failed")
+    if (t == "completed" || t == "completed with failures" || t == "aborted" || t == "timeout" ||
+        t == "failed")
       e.result = t;
     else if (t == "any")
       e.result.reset();
     else
-      r.error(v, fmt::format("\"result\" must be completed, aborted, timeout, failed or any "
-                             "(got \"{}\")",
+      r.error(v, fmt::format("\"result\" must be completed, completed with failures, aborted, "
+                             "timeout, failed or any (got \"{}\")",
                              t));
   }
   if (const auto& v = n["visited"]) e.visited = r.texts(v, "\"visited\"");

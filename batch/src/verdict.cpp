@@ -60,6 +60,9 @@ tl::expected<TraceFacts, std::string> read_trace(std::string_view text) {
     if (ev == "mission_end") {
       f.ended = true;
       f.result = e.value("result", std::string());
+      f.end_message = e.value("message", std::string());
+      if (e.contains("failed_actions") && e["failed_actions"].is_number_integer())
+        f.failed_actions = e["failed_actions"].get<std::int64_t>();
       f.mission_time = t;
     } else if (ev == "maneuver_enter" && e.contains("maneuver") && e["maneuver"].is_string()) {
       const auto m = e["maneuver"].get<std::string>();
@@ -82,8 +85,13 @@ std::vector<std::string> check(const Expectations& x, const TraceFacts& f) {
     out.push_back("the trace has no mission_end");
     return out;
   }
-  if (x.result && f.result != *x.result)
-    out.push_back(fmt::format("result {} (expected {})", f.result, *x.result));
+  if (x.result && f.result != *x.result) {
+    // A run whose actions failed says which, as its mission_end does.
+    out.push_back(
+        f.failed_actions > 0
+            ? fmt::format("result {} (expected {}): {}", f.result, *x.result, f.end_message)
+            : fmt::format("result {} (expected {})", f.result, *x.result));
+  }
   for (const auto& m : x.visited)
     if (std::find(f.entered.begin(), f.entered.end(), m) == f.entered.end())
       out.push_back(fmt::format("maneuver {} was never visited", m));

@@ -23,13 +23,15 @@ cases:
     seeds: {from: 1, to: 20}
     time_limit: 200
     expect:
-      # The arm watches forever (nothing puts material in reach): the limit ends the run.
-      result: timeout
-      visited: [leg_1, leg_2, leg_3, watch]
-      not_visited: [pick, place]
+      # The route and the arm both end: the arm picks on leg 2, stops once the route arrives.
+      result: completed
+      visited: [leg_1, leg_2, leg_3, arrived, watch, pick, place]
+      max_mission_time: 105.6
       trace:
         - {event: transition, sequence: route, target: leg_2, after: 30, before: 30.01}
-        - {event: transition, sequence: route, target: END, before: 105.51}
+        - {event: transition, sequence: arm, target: pick, after: 30, before: 30.01}
+        - {event: transition, sequence: route, target: END, before: 105.52}
+        - {event: action_end, status: failed, absent: true}
 
   - name: includes
     mission: ../includes.mis

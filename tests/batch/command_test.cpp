@@ -60,6 +60,28 @@ TEST_F(Command, FailedExpectationsKeepTheTraceAndExitOne) {
                          trace.size() - trace.rfind('\n', trace.size() - 2) - 2));
 }
 
+TEST_F(Command, ARunThatFailedOnTheWayToEndIsNotCompleted) {
+  // The set is refused (300 does not fit an unsigned char); failed leads to END all the same.
+  write("f.mis", R"(<VAR> {N="x" TYPE="unsigned char" VAL="0"} {N="big" TYPE="int" VAL="300"} </VAR>
+<MMAN="a"> <MAC="set" VAR="x" VAL="$big"></MAC> <TTRANS="failed" JPM="END"> </MMAN>
+)");
+  write("s.yaml",
+        "cases:\n  - {name: plain, mission: f.mis}\n"
+        "  - {name: owned, mission: f.mis, expect: {result: completed with failures}}\n");
+  const auto r = manobra("batch s.yaml --json r.json");
+  EXPECT_EQ(r.exit, 1) << r.out << r.err;
+  const auto jobs = json_file("r.json")["jobs"];
+  ASSERT_EQ(jobs.size(), 2u);
+  EXPECT_EQ(jobs[0]["verdict"], "failed");
+  EXPECT_EQ(jobs[0]["result"], "completed with failures");
+  EXPECT_EQ(jobs[0]["exit_code"], 5);
+  EXPECT_EQ(jobs[0]["failures"],
+            (nlohmann::json{"result completed with failures (expected completed): every "
+                            "sequence reached END; 1 action failed: set in a at 0.01 s"}));
+  EXPECT_EQ(jobs[1]["verdict"], "passed") << jobs[1].dump();
+  EXPECT_EQ(jobs[1]["result"], "completed with failures");
+}
+
 TEST_F(Command, ClearanceAndCollisionFromTheChildsTrace) {
   // report: min_clearance 0.2 + 0.1 × seed → seeds 0 and 1 are below 0.3, 2 and 3 are not.
   write("s.yaml", "cases:\n  - mission: report.mis\n    seeds: [0, 1, 2, 3]\n" + plugin() +
@@ -133,18 +155,19 @@ TEST_F(Command, CrashHangAndOutOfMemoryAreResultsAndTheBatchGoesOn) {
 }
 
 TEST_F(Command, WithACallLimitAHangingStepFailsItsActionAndTheRunEndsByItself) {
-  // The engine abandons the step after 0.3 s of wall time: the action fails, `done` ends the
-  // mission, and manobra run exits without waiting for the step (no signal needed).
+  // The engine abandons the step after 0.3 s of wall time: the action fails, so `done` (all the
+  // mission has left) can never fire and the run ends `failed` by itself, and manobra run exits
+  // without waiting for the step (no signal needed).
   write("s.yaml",
         "cases:\n  - mission: hang.mis\n    wall_limit: 20\n    args: [--call-limit, "
         "'0.3']\n" +
-            plugin() + "    expect: {result: completed}\n");
+            plugin() + "    expect: {result: failed, max_mission_time: 0.02}\n");
   const auto r = manobra("batch s.yaml --json r.json --out out");
   EXPECT_EQ(r.exit, 0) << r.out << r.err;
   const auto j = json_file("r.json")["jobs"][0];
   EXPECT_EQ(j["verdict"], "passed") << j.dump();
-  EXPECT_EQ(j["exit_code"], 0) << j.dump();
-  EXPECT_EQ(j["result"], "completed") << j.dump();
+  EXPECT_EQ(j["exit_code"], 1) << j.dump();
+  EXPECT_EQ(j["result"], "failed") << j.dump();
   EXPECT_EQ(j["signal"], "") << j.dump();  // it ended by itself: neither SIGTERM nor SIGKILL
   EXPECT_LT(j["wall_time"].get<double>(), 20.0);
   EXPECT_NE(j["output_tail"].dump().find("1 call(s) into actions or transitions never returned"),

@@ -90,7 +90,7 @@ cases:
   - {name: vacuum, mission: $src/missions/vacuum_robot.mis, seeds: "1..5", time_limit: 1000,
      expect: {result: completed, visited: [dock]}}
   - {name: route, mission: $src/missions/industrial_robot.mis, seeds: [1, 2, 3], time_limit: 200,
-     expect: {result: timeout}}
+     expect: {result: completed, visited: [pick]}}
   - {name: late, mission: $src/missions/includes.mis, seeds: [7], time_limit: 1000,
      expect: {max_mission_time: 30}}
 SPEC

@@ -104,6 +104,16 @@ TEST_F(SpecTest, JsonIsASpecToo) {
   EXPECT_FALSE(r->cases[0].expect.result.has_value());
 }
 
+TEST_F(SpecTest, EveryOutcomeIsAResultToExpect) {
+  for (const char* result :
+       {"completed", "completed with failures", "aborted", "timeout", "failed"}) {
+    const auto r =
+        parse(std::string("cases:\n  - mission: m.mis\n    expect: {result: ") + result + "}\n");
+    ASSERT_TRUE(r) << result;
+    EXPECT_EQ(r->cases[0].expect.result, result);
+  }
+}
+
 TEST_F(SpecTest, DefaultsAreSeedZeroAndCompleted) {
   const auto r = parse("cases:\n  - mission: m.mis\n");
   ASSERT_TRUE(r);
@@ -222,8 +232,8 @@ TEST_F(SpecTest, ExpectationErrors) {
   EXPECT_EQ(error_of(head + "completed\n"),
             "s.yaml:3:13: \"expect\" must be a map of expectations");
   EXPECT_EQ(error_of(head + "{result: done}\n"),
-            "s.yaml:3:22: \"result\" must be completed, aborted, timeout, failed or any (got "
-            "\"done\")");
+            "s.yaml:3:22: \"result\" must be completed, completed with failures, aborted, "
+            "timeout, failed or any (got \"done\")");
   EXPECT_EQ(error_of(head + "{max_mission_time: -3}\n"),
             "s.yaml:3:32: \"max_mission_time\" must be greater than 0 (got -3)");
   EXPECT_EQ(error_of(head + "{min_clearance: wide}\n"),

@@ -54,6 +54,20 @@ TEST(Check, Result) {
   EXPECT_TRUE(check(x, facts()).empty());
 }
 
+TEST(Check, AResultWithFailedActionsSaysWhichFailed) {
+  const auto f = facts(
+      "{\"t\":2,\"event\":\"mission_end\",\"result\":\"completed with failures\",\"message\":"
+      "\"every sequence reached END; 1 action failed: goto in a at 1 s\",\"failed_actions\":1}\n");
+  EXPECT_EQ(f.result, "completed with failures");
+  EXPECT_EQ(f.failed_actions, 1);
+  Expectations x;  // completed by default
+  EXPECT_EQ(check(x, f),
+            std::vector<std::string>{"result completed with failures (expected completed): every "
+                                     "sequence reached END; 1 action failed: goto in a at 1 s"});
+  x.result = "completed with failures";
+  EXPECT_TRUE(check(x, f).empty());
+}
+
 TEST(Check, VisitedAndNotVisited) {
   Expectations x;
   x.visited = {"a", "b"};

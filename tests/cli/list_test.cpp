@@ -44,10 +44,11 @@ TEST_F(ListCli, Json) {
   for (const char* name : {"wait", "set", "straight", "curve", "tunnel", "goto", "home", "hover"})
     EXPECT_TRUE(actions.count(name)) << name;
   const auto t = nlohmann::json::parse(run("list-transitions --json").out);
-  ASSERT_GE(t.size(), 5u);
-  EXPECT_EQ(t[4]["name"], "var");
-  EXPECT_EQ(t[4]["params"][1]["choices"].size(), 6u);
-  EXPECT_EQ(t[4]["has_execute"], false);
+  ASSERT_GE(t.size(), 6u);
+  EXPECT_EQ(t[2]["name"], "ended");
+  EXPECT_EQ(t[5]["name"], "var");
+  EXPECT_EQ(t[5]["params"][1]["choices"].size(), 6u);
+  EXPECT_EQ(t[5]["has_execute"], false);
   bool low_light_executes = false;
   for (const auto& e : t)
     if (e["name"] == "low_light") low_light_executes = e["has_execute"].get<bool>();

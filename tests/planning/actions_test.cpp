@@ -66,7 +66,7 @@ TEST(Actions, GoalInsideTheWallFiresPlanFailed) {
   <MAC="goto" X="5" Y="2" Z="1.5"></MAC>
   <TTRANS="plan_failed" JPM="END">
 </MMAN>)");
-  EXPECT_EQ(o.result.outcome, mission::RunOutcome::Completed) << o.result.message;
+  EXPECT_EQ(o.result.outcome, mission::RunOutcome::CompletedWithFailures) << o.result.message;
   ASSERT_NE(first(o, "plan_failed"), nullptr);
   EXPECT_NE(first(o, "plan_failed")->message.find("goal"), std::string::npos);
 }
@@ -151,7 +151,7 @@ TEST(Actions, WithoutAWorldActionsFailAndSayWhy) {
   mission::MissionRun run(*loaded.mission);
   mission::RecordingSink rec;
   run.add_sink(rec);
-  EXPECT_EQ(run.run().outcome, mission::RunOutcome::Completed);
+  EXPECT_EQ(run.run().outcome, mission::RunOutcome::CompletedWithFailures);
   bool said = false;
   for (const auto& e : rec.events()) said |= e.message.find("--map") != std::string::npos;
   EXPECT_TRUE(said);

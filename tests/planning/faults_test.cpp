@@ -49,7 +49,8 @@ constexpr double kChecksPerSecond = 100'000;
 constexpr double kIterationsPerSecond = 5'000;
 
 void expect_budget_honoured(const Outcome& o, double time_limit, bool optimizing) {
-  ASSERT_EQ(o.result.outcome, mission::RunOutcome::Completed) << o.result.message << o.jsonl;
+  ASSERT_EQ(o.result.outcome, mission::RunOutcome::CompletedWithFailures)
+      << o.result.message << o.jsonl;
   const mission::Event* plan = first(o, "plan");
   ASSERT_NE(plan, nullptr) << o.jsonl;
   EXPECT_EQ(field<std::string>(*plan, "status"), "no_solution");

@@ -1,7 +1,8 @@
 // mission/'s built-in actions and transitions: schema and behaviour.
 //   <MAC="wait" DURATION="2"></MAC>          <MAC="set" VAR="x" VAL="3"></MAC>
 //   <MAC="sub" INIT="1"> <MMAN="a">…</MMAN> <MMAN="b">…</MMAN> </MAC>
-//   <TTRANS="done" JPM="next">   <TTRANS="elapsed" SECONDS="5" JPM="next">
+//   <TTRANS="done" JPM="next">   <TTRANS="failed" JPM="ABORT">   <TTRANS="ended" JPM="next">
+//   <TTRANS="elapsed" SECONDS="5" JPM="next">
 //   <TTRANS="var" VAR="x" OP=">=" VALUE="3" JPM="next">
 #include <cmath>
 #include <memory>
@@ -96,7 +97,17 @@ ConditionFactory condition(F f) {
   return [f] { return std::make_unique<LambdaCondition<F>>(f); };
 }
 
+// done, failed and ended look at every action of the maneuver, or at the one named by ACTION.
+// done is success only: an action that failed never makes it true, whatever the file order.
+
 bool action_done(Context& ctx) {
+  const auto name = ctx.param_text("ACTION");
+  if (!name || name->empty()) return ctx.all_actions_finished() && !ctx.any_action_failed();
+  const auto st = ctx.action_status(*name);
+  return st && *st == ActionStatus::Succeeded;
+}
+
+bool action_ended(Context& ctx) {
   const auto name = ctx.param_text("ACTION");
   if (!name || name->empty()) return ctx.all_actions_finished();
   const auto st = ctx.action_status(*name);
@@ -167,9 +178,10 @@ ParamSpec action_param() {
 TransitionEntry done_entry() {
   TransitionEntry e;
   e.name = "done";
-  e.description = "every action of the maneuver has finished (or the one named by ACTION)";
+  e.description = "every action of the maneuver has succeeded (or the one named by ACTION)";
   e.params = {action_param()};
   e.factory = condition(action_done);
+  e.watches_actions_only = true;
   return e;
 }
 
@@ -179,6 +191,18 @@ TransitionEntry failed_entry() {
   e.description = "an action of the maneuver has failed (or the one named by ACTION)";
   e.params = {action_param()};
   e.factory = condition(action_failed);
+  e.watches_actions_only = true;
+  return e;
+}
+
+TransitionEntry ended_entry() {
+  TransitionEntry e;
+  e.name = "ended";
+  e.description =
+      "every action of the maneuver has ended, succeeded or failed (or the one named by ACTION)";
+  e.params = {action_param()};
+  e.factory = condition(action_ended);
+  e.watches_actions_only = true;
   return e;
 }
 
@@ -221,7 +245,8 @@ RegisterStatus register_builtins(Registry& registry) {
   for (auto make : {sub_entry, wait_entry, set_entry}) {
     if (auto s = registry.add_action(make()); s != RegisterStatus::Ok) return s;
   }
-  for (auto make : {done_entry, failed_entry, always_entry, elapsed_entry, var_entry}) {
+  for (auto make :
+       {done_entry, failed_entry, ended_entry, always_entry, elapsed_entry, var_entry}) {
     if (auto s = registry.add_transition(make()); s != RegisterStatus::Ok) return s;
   }
   return RegisterStatus::Ok;

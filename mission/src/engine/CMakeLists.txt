@@ -5,6 +5,7 @@ target_sources(manobra_mission PRIVATE
   clock.cpp
   context.cpp
   guard.cpp
+  outcome.cpp
   plugin.cpp
   run.cpp
   trace.cpp

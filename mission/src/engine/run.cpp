@@ -10,23 +10,19 @@ namespace manobra::mission {
 
 using detail::ActState;
 
-std::string_view outcome_name(RunOutcome r) {
-  switch (r) {
-    case RunOutcome::Completed:
-      return "completed";
-    case RunOutcome::Aborted:
-      return "aborted";
-    case RunOutcome::Timeout:
-      return "timeout";
-    case RunOutcome::Failed:
-      return "failed";
-  }
-  return "failed";
-}
-
 namespace {
 
 constexpr Micros kNever = std::numeric_limits<Micros>::max();
+
+/// The maneuver's transitions that watch more than its actions.
+std::int64_t open_transitions(const MissionModel& m, const Maneuver& mm) {
+  std::int64_t n = 0;
+  for (Index ti : m.transitions_of(mm)) {
+    const Index kind = m.transitions[ti].kind;
+    n += kind < m.transition_kinds.size() && m.transition_kinds[kind].watches_actions_only ? 0 : 1;
+  }
+  return n;
+}
 
 std::string_view status_name(ActionStatus s) {
   switch (s) {
@@ -267,6 +263,8 @@ void detail::Engine::enter(Index mi) {
     }
   }
   active_transitions_ += static_cast<std::int64_t>(mm.transitions.size());
+  active_open_transitions_ += open_transitions(m_, mm);
+  stall_deadline_ = kNoStall;
   for (Index ai : m_.actions_of(mm)) start_action(mi, ai);
 }
 
@@ -321,7 +319,14 @@ void detail::Engine::end_action(Index ai, ActionStatus status) {
   as.running = false;
   as.status = status;
   --running_actions_;
+  stall_deadline_ = kNoStall;
   stop_jobs(as);
+  if (status == ActionStatus::Failed) {
+    ++result_.failed_actions;
+    if (result_.failures.size() < kListedFailures)
+      result_.failures.push_back({now_, std::string(m_.maneuvers[m_.actions[ai].maneuver].path),
+                                  std::string(m_.actions[ai].name)});
+  }
   if (!sinks_.empty()) {
     auto e = event("action_end", m_.actions[ai].maneuver);
     e.action = m_.actions[ai].name;
@@ -369,6 +374,7 @@ void detail::Engine::leave(Index mi) {
   if (!sinks_.empty()) emit(event("maneuver_exit", mi));
   man_[mi].active = false;
   active_transitions_ -= static_cast<std::int64_t>(mm.transitions.size());
+  active_open_transitions_ -= open_transitions(m_, mm);
   for (Index ai : m_.actions_of(mm)) act_[ai].obj.reset();
   for (Index ti : m_.transitions_of(mm)) tr_[ti].obj.reset();
 }
@@ -446,8 +452,24 @@ StepStatus detail::Engine::step_once() {
     finish(RunOutcome::Completed, "every sequence reached END");
   } else if (running_actions_ == 0 && active_transitions_ == 0) {
     finish(RunOutcome::Failed, "no action is running and no transition can leave the maneuvers");
+  } else if (running_actions_ == 0 && active_open_transitions_ == 0) {
+    check_stall();
   }
   return finished_ ? StepStatus::Finished : StepStatus::Running;
+}
+
+void detail::Engine::check_stall() {
+  if (stall_deadline_ == kNoStall) {
+    // Every transition left is checked once more: untimed ones at the next step, timed ones at
+    // their next due time. Nothing they watch changes until then, so if none fires, none will.
+    stall_deadline_ = (now_ / opt_.step + 1) * opt_.step;
+    for (Index ti = 0; ti < m_.transitions.size(); ++ti)
+      if (m_.transitions[ti].period && man_[m_.transitions[ti].maneuver].active)
+        stall_deadline_ = std::max(stall_deadline_, tr_[ti].next_due);
+  } else if (now_ >= stall_deadline_) {
+    finish(RunOutcome::Failed,
+           "no action is running and the transitions left watch only actions that have ended");
+  }
 }
 
 void detail::Engine::finish(RunOutcome outcome, std::string message) {
@@ -459,6 +481,13 @@ void detail::Engine::finish(RunOutcome outcome, std::string message) {
     leave(top);
   }
   for (auto& job : pending_) job->request_stop();
+  // END reached is success only when nothing failed on the way; what failed is listed.
+  if (result_.failed_actions > 0) {
+    if (outcome == RunOutcome::Completed) outcome = RunOutcome::CompletedWithFailures;
+    message += "; " + std::to_string(result_.failed_actions) +
+               (result_.failed_actions == 1 ? " action failed: " : " actions failed: ") +
+               failures_text(result_);
+  }
   finished_ = true;
   result_.outcome = outcome;
   result_.mission_time = now_;
@@ -468,6 +497,8 @@ void detail::Engine::finish(RunOutcome outcome, std::string message) {
     auto e = event("mission_end", kNone);
     e.result = std::string(outcome_name(outcome));
     e.message = std::move(message);
+    if (result_.failed_actions > 0)
+      e.fields.push_back({"failed_actions", static_cast<std::int64_t>(result_.failed_actions)});
     emit(std::move(e));
   }
 }

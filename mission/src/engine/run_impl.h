@@ -23,6 +23,7 @@ class Engine;
 
 constexpr Index kTopList = kNone - 1;   ///< check result: a top-level list changed
 constexpr Index kAbortAll = kNone - 2;  ///< check result: the mission aborted
+constexpr Micros kNoStall = -1;
 
 /// The one Context of a run; the engine points it at the caller before each call.
 class RunContext final : public Context {
@@ -149,6 +150,8 @@ class Engine {
   void publish_jobs();
   void stop_jobs(ActState& a);
   Micros next_instant() const;
+  /// Ends the run `failed` once nothing can fire any more (see stall_deadline_).
+  void check_stall();
 
   // Guarded calls (calls.cpp): the same effects as the direct calls, through guard_.
   void create_condition(Index maneuver, Index transition);
@@ -187,6 +190,11 @@ class Engine {
   Micros min_due_ = 0;  ///< earliest due time of a timed transition (may be stale-early)
   std::int64_t running_actions_ = 0;
   std::int64_t active_transitions_ = 0;
+  /// Active transitions that watch more than their maneuver's actions (time, variables, world).
+  std::int64_t active_open_transitions_ = 0;
+  /// While no action runs and only transitions watching ended actions are left: the instant by
+  /// which each has been checked again (nothing can fire after it); kNoStall otherwise.
+  Micros stall_deadline_ = kNoStall;
 
   // Last, away from the state the instants use, and destroyed first (before ctx_).
   std::unique_ptr<CallGuard> guard_;  ///< set when calls have a limit

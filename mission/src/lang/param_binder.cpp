@@ -77,7 +77,7 @@ void ParamBinder::adopt(Looked<Entry>& l, std::vector<Kind>& kinds) {
   if (l.kind == kNone) {
     l.kind = static_cast<Index>(kinds.size());
     if constexpr (std::is_same_v<Entry, TransitionEntry>)
-      kinds.push_back({e.name, e.factory, e.execute});
+      kinds.push_back({e.name, e.factory, e.execute, e.watches_actions_only});
     else
       kinds.push_back({e.name, e.factory});
   }

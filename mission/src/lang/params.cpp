@@ -162,8 +162,8 @@ void Builder::transition(const Item& it, const Ctx& ctx) {
     }
   }
   const auto ti = static_cast<Index>(model_.transitions.size());
-  // done/failed name one action of their maneuver: known once the maneuver is complete.
-  if (entry && (entry->name == "done" || entry->name == "failed"))
+  // done/failed/ended name one action of their maneuver: known once the maneuver is complete.
+  if (entry && (entry->name == "done" || entry->name == "failed" || entry->name == "ended"))
     for (const auto& a : it.attrs)
       if (a.key == "ACTION" && !a.value.empty() && a.value[0] != '$')
         action_refs_.push_back({ti, a.value, ref(a.value_at), origin()});

@@ -36,15 +36,22 @@ TEST(ShippedMissions, VacuumRobotCleansThenDocks) {
   EXPECT_EQ(r.result.errors, 0u);
 }
 
-TEST(ShippedMissions, IndustrialRobotRouteEndsWhileTheArmKeepsWatching) {
-  const auto r = run_file("industrial_robot.mis", builtins(), {.step = 10'000, .until = 200_s});
+TEST(ShippedMissions, IndustrialRobotPicksOnTheWayAndCompletesWhenRouteAndArmHaveEnded) {
+  const auto r = run_file("industrial_robot.mis", builtins(), {.step = 10'000, .until = 3600_s});
   EXPECT_EQ(times(r.events, "transition", "leg_1"), std::vector<Micros>{30_s});
   EXPECT_EQ(times(r.events, "transition", "leg_2"), std::vector<Micros>{75.5_s});
   EXPECT_EQ(times(r.events, "transition", "leg_3"), std::vector<Micros>{105.5_s});
-  // Nothing puts material in reach: the arm sequence never ends, so the limit ends the run.
-  EXPECT_EQ(r.result.outcome, RunOutcome::Timeout);
-  EXPECT_EQ(r.result.mission_time, 200_s);
-  EXPECT_EQ(r.result.visited, (std::vector<std::string>{"leg_1", "watch", "leg_2", "leg_3"}));
+  EXPECT_EQ(times(r.events, "transition", "arrived"), std::vector<Micros>{105.51_s});
+  // Material comes in reach as leg 2 begins: the arm picks it at once and places it.
+  EXPECT_EQ(times(r.events, "transition", "pick"), std::vector<Micros>{34_s});
+  EXPECT_EQ(times(r.events, "transition", "place"), std::vector<Micros>{38_s});
+  // The arm stops watching at its first check after the route has arrived.
+  EXPECT_EQ(times(r.events, "transition", "watch"), (std::vector<Micros>{30_s, 105.6_s}));
+  EXPECT_EQ(r.result.outcome, RunOutcome::Completed) << r.result.message;
+  EXPECT_EQ(r.result.mission_time, 105.6_s);
+  EXPECT_EQ(r.result.visited, (std::vector<std::string>{"leg_1", "watch", "leg_2", "pick", "place",
+                                                        "leg_3", "arrived"}));
+  EXPECT_EQ(r.result.errors, 0u);
 }
 
 TEST(ShippedMissions, IncludesRunThroughEveryIncludedPiece) {

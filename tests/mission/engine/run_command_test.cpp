@@ -110,6 +110,27 @@ TEST_F(RunCommand, ExitCodeReflectsTheResult) {
   EXPECT_EQ(manobra("run " + stuck + " -q").code, 1);
 }
 
+TEST_F(RunCommand, EndReachedAfterAFailedActionIsNotSuccess) {
+  // The set is refused (300 does not fit an unsigned char); failed leads to END all the same.
+  const auto m = write("f.mis", R"(<VAR> {N="x" TYPE="unsigned char" VAL="0"}
+{N="big" TYPE="int" VAL="300"} </VAR>
+<MMAN="a"> <MAC="set" VAR="x" VAL="$big"></MAC> <TTRANS="done" JPM="END">
+  <TTRANS="failed" JPM="b"> </MMAN>
+<MMAN="b"> <TTRANS="always" JPM="END"> </MMAN>
+)");
+  const auto r = manobra("run " + m + " --step 0.1 --trace " + path("t.jsonl"));
+  EXPECT_EQ(r.code, 5) << r.text;
+  EXPECT_NE(r.text.find("result: completed with failures\n"), std::string::npos) << r.text;
+  EXPECT_NE(r.text.find("maneuvers visited (2): a b\nfailed actions (1): set in a at 0.1 s\n"),
+            std::string::npos)
+      << r.text;
+  EXPECT_NE(slurp(path("t.jsonl"))
+                .find("{\"t\":0.2,\"event\":\"mission_end\",\"result\":\"completed with "
+                      "failures\",\"message\":\"every sequence reached END; 1 action failed: set "
+                      "in a at 0.1 s\",\"failed_actions\":1}"),
+            std::string::npos);
+}
+
 TEST_F(RunCommand, UsageErrors) {
   const auto m = write("u.mis", R"(<MMAN="a"> <TTRANS="always" JPM="END"> </MMAN>)");
   EXPECT_EQ(manobra("run " + m + " --step 0").code, 2);

@@ -25,7 +25,7 @@ TEST(Runtime, AThrowingActionFailsAndTheMissionGoesOnByItsTransitions) {
   EXPECT_EQ(err->action, "boom");
   EXPECT_NE(err->message.find("boom in step"), std::string::npos);
   EXPECT_EQ(times(r.events, "transition", "a"), V{0.5_s});
-  EXPECT_EQ(r.result.outcome, RunOutcome::Completed);
+  EXPECT_EQ(r.result.outcome, RunOutcome::CompletedWithFailures);
   EXPECT_EQ(r.result.errors, 1u);
 }
 
@@ -73,7 +73,7 @@ TEST(Runtime, OutOfRangeSetIsRefusedAsAVAndTheRunContinues) {
   ASSERT_NE(set, nullptr);
   EXPECT_EQ(set->t, 0.1_s);
   EXPECT_EQ(set->value, "-7");
-  EXPECT_EQ(result.outcome, RunOutcome::Completed);
+  EXPECT_EQ(result.outcome, RunOutcome::CompletedWithFailures);  // the refused set failed
   EXPECT_EQ(std::get<std::int64_t>(*run.variable("x")), -7);
 }
 

@@ -127,8 +127,9 @@ void expect_clean_stop(const std::string& trace, const std::string& halted) {
       << trace;
   const auto last = trace.rfind("{\"t\":");
   ASSERT_NE(last, std::string::npos) << trace;
+  // A stuck call abandoned on the way adds its failed action to the message.
   EXPECT_NE(trace.find("\"event\":\"mission_end\",\"result\":\"aborted\",\"message\":\"stop "
-                       "requested\"}",
+                       "requested",
                        last),
             std::string::npos)
       << trace;
@@ -188,9 +189,9 @@ TEST_F(SignalRun, AStuckStepDoesNotKeepTheProcessFromEnding) {
   start(m, {"--realtime", "--step", "0.05", "--call-limit", "0.3", "--plugin", STUCK_PLUGIN});
   const Exit e = finish(0, 15);
   ASSERT_TRUE(e.in_time) << "still running after " << e.seconds << " s";
-  EXPECT_EQ(e.code, 0) << output();
+  EXPECT_EQ(e.code, 5) << output();  // the stuck action failed on the way to END
   const std::string out = output();
-  EXPECT_NE(out.find("result: completed"), std::string::npos) << out;
+  EXPECT_NE(out.find("result: completed with failures"), std::string::npos) << out;
   EXPECT_NE(out.find("errors: 1"), std::string::npos) << out;
   EXPECT_NE(out.find("0.05  [other] call overrun in s: step of action stuck has not returned "
                      "after 0.3 s"),
@@ -202,7 +203,7 @@ TEST_F(SignalRun, AStuckStepDoesNotKeepTheProcessFromEnding) {
       << out;
   const std::string t = trace();
   EXPECT_NE(t.find("\"t\":0.05,\"event\":\"call_overrun\""), std::string::npos) << t;
-  EXPECT_NE(t.find("\"t\":0.5,\"event\":\"mission_end\",\"result\":\"completed\""),
+  EXPECT_NE(t.find("\"t\":0.5,\"event\":\"mission_end\",\"result\":\"completed with failures\""),
             std::string::npos)
       << t;
 }

@@ -191,13 +191,13 @@ TEST(Structure, DoneAndFailedWatchTheActionsOfTheirManeuver) {
     <MMAN="a"> <MAC="wait" DURATION="0.2"></MAC> <MAC="wait" DURATION="0.4"></MAC>
                <TTRANS="done" JPM="b"> </MMAN>
     <MMAN="b"> <MAC="boom"></MAC> <MAC="wait" DURATION="9"></MAC>
-               <TTRANS="done" ACTION="boom" JPM="c"> </MMAN>
+               <TTRANS="ended" ACTION="boom" JPM="c"> </MMAN>
     <MMAN="c"> <MAC="boom_start"></MAC> <TTRANS="failed" JPM="END"> </MMAN>)";
   const auto r = run_text(text, {.step = 100'000});
   EXPECT_EQ(times(r.events, "transition", "a"), V{0.4_s});
   EXPECT_EQ(times(r.events, "transition", "b"), V{0.5_s});
   EXPECT_EQ(times(r.events, "transition", "c"), V{0.6_s});
-  EXPECT_EQ(r.result.outcome, RunOutcome::Completed);
+  EXPECT_EQ(r.result.outcome, RunOutcome::CompletedWithFailures);
 }
 
 }  // namespace

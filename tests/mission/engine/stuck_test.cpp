@@ -191,7 +191,7 @@ TEST_F(Stuck, AStepThatNeverReturnsFailsItsActionAndTheRealTimeRunGoesOn) {
   // The other sequence kept stepping and checking at its times, and the mission ended.
   EXPECT_EQ(times(events(), "tick").size(), 30u);
   EXPECT_EQ(times(events(), "exec"), (V{0.1_s, 0.2_s, 0.3_s, 0.4_s, 0.5_s, 0.6_s}));
-  EXPECT_EQ(result_.outcome, RunOutcome::Completed);
+  EXPECT_EQ(result_.outcome, RunOutcome::CompletedWithFailures);
   EXPECT_EQ(result_.mission_time, 0.6_s);
   EXPECT_EQ(result_.overruns, 1u);
   EXPECT_EQ(result_.errors, 1u);
@@ -205,7 +205,7 @@ TEST_F(Stuck, AStartThatNeverReturnsFailsItsAction) {
   ASSERT_EQ(all(events(), "call_overrun").size(), 1u);
   EXPECT_EQ(field(*all(events(), "call_overrun")[0], "call"), "start");
   EXPECT_EQ(times(events(), "action_start"), (V{0, 0}));  // tick started after it
-  EXPECT_EQ(result_.outcome, RunOutcome::Completed);
+  EXPECT_EQ(result_.outcome, RunOutcome::CompletedWithFailures);
   EXPECT_EQ(result_.mission_time, 0.05_s);
 }
 
@@ -266,7 +266,8 @@ TEST_F(Stuck, AStopWhileAStepIsStuckEndsTheRunWithinTheGrace) {
       {.step = 20'000, .call_limit = 60 * kMicrosPerSecond});
   stopper.join();
   EXPECT_EQ(result_.outcome, RunOutcome::Aborted);
-  EXPECT_EQ(result_.message, "stop requested");
+  EXPECT_EQ(result_.message.rfind("stop requested; 1 action failed: stuck_step in a at ", 0), 0u)
+      << result_.message;
   const auto overruns = all(events(), "call_overrun");
   ASSERT_EQ(overruns.size(), 1u);
   EXPECT_NE(overruns[0]->message.find("had not returned 0.5 s after the stop request"),
@@ -288,7 +289,7 @@ TEST_F(Stuck, SimulatedRunsWithALimitReportAStuckStepToo) {
   ASSERT_EQ(all(events(), "call_overrun").size(), 1u);
   EXPECT_NE(all(events(), "call_overrun")[0]->message.find("after 0.15 s (the call limit)"),
             std::string::npos);
-  EXPECT_EQ(result_.outcome, RunOutcome::Completed);
+  EXPECT_EQ(result_.outcome, RunOutcome::CompletedWithFailures);
   EXPECT_EQ(result_.mission_time, 0.1_s);
 }
 
@@ -298,7 +299,7 @@ TEST_F(Stuck, RealTimeRunsHaveALimitByDefault) {
   ASSERT_EQ(all(events(), "call_overrun").size(), 1u);
   EXPECT_NE(all(events(), "call_overrun")[0]->message.find("after 1 s (the call limit)"),
             std::string::npos);
-  EXPECT_EQ(result_.outcome, RunOutcome::Completed);
+  EXPECT_EQ(result_.outcome, RunOutcome::CompletedWithFailures);
 }
 
 TEST(Guarded, SimulatedRunsAreByteIdenticalWithAndWithoutALimit) {
@@ -314,7 +315,7 @@ TEST(Guarded, SimulatedRunsAreByteIdenticalWithAndWithoutALimit) {
                           <TTRANS="elapsed" SECONDS="1.2" JPM="END"> </MMAN> </MSEQ>)";
   const auto plain = run_text(text, {.step = 50'000, .seed = 4});
   const auto guarded = run_text(text, {.step = 50'000, .seed = 4, .call_limit = 5'000'000});
-  EXPECT_EQ(plain.result.outcome, RunOutcome::Completed);
+  EXPECT_EQ(plain.result.outcome, RunOutcome::CompletedWithFailures);
   EXPECT_GE(plain.result.errors, 2u);
   EXPECT_EQ(guarded.result.overruns, 0u);
   EXPECT_FALSE(plain.jsonl.empty());

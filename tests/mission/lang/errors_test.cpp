@@ -71,12 +71,15 @@ TEST(ErrorsR, ExecWithoutExecuteFunction) {
   one("<MMAN=\"a\"><TTRANS=\"always\" EXEC=\"2\"></MMAN>", Code::R, 1, 34, "EXEC 2");
 }
 
-TEST(ErrorsR, DoneAndFailedNameAnActionOfTheirManeuver) {
+TEST(ErrorsR, DoneFailedAndEndedNameAnActionOfTheirManeuver) {
   one("<MMAN=\"a\"><MAC=\"wait\" DURATION=\"1\"></MAC><TTRANS=\"done\" ACTION=\"wiat\" "
       "JPM=\"END\"></MMAN>",
       Code::R, 1, 65, "no action \"wiat\" in maneuver \"a\" (did you mean \"wait\"?); it has wait");
   one("<MMAN=\"a\"><TTRANS=\"failed\" ACTION=\"wait\" JPM=\"ABORT\"></MMAN>", Code::R, 1, 36,
       "no action \"wait\" in maneuver \"a\": it has no actions");
+  one("<MMAN=\"a\"><MAC=\"wait\" DURATION=\"1\"></MAC><TTRANS=\"ended\" ACTION=\"set\" "
+      "JPM=\"END\"></MMAN>",
+      Code::R, 1, 66, "no action \"set\" in maneuver \"a\"");
   // An action of another maneuver does not count; one written after the transition does.
   one("<MMAN=\"a\"><MAC=\"wait\" DURATION=\"1\"></MAC>" + std::string(kEnd) +
           "</MMAN><MMAN=\"b\"><MAC=\"sub\"><MMAN=\"c\"><TTRANS=\"done\" ACTION=\"wait\" "

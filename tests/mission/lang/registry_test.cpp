@@ -109,7 +109,8 @@ TEST(Registry, BuiltinsHaveTheirExactNamesAndSchemas) {
   for (const auto& a : r.actions()) actions.push_back(a.name);
   for (const auto& t : r.transitions()) transitions.push_back(t.name);
   EXPECT_EQ(actions, (std::vector<std::string>{"sub", "wait", "set"}));
-  EXPECT_EQ(transitions, (std::vector<std::string>{"done", "failed", "always", "elapsed", "var"}));
+  EXPECT_EQ(transitions,
+            (std::vector<std::string>{"done", "failed", "ended", "always", "elapsed", "var"}));
   EXPECT_TRUE(r.find_action("sub")->holds_sub_maneuvers);
   EXPECT_FALSE(r.find_action("wait")->holds_sub_maneuvers);
   const auto wait = r.find_action("wait");

@@ -29,12 +29,13 @@ struct TraceCondition {
 
 /// What a run must show. Unset optionals are not checked.
 struct Expectations {
-  std::optional<std::string> result{"completed"};  ///< completed/aborted/timeout/failed; unset: any
-  std::vector<std::string> visited;                ///< maneuver paths that must be entered
-  std::vector<std::string> not_visited;            ///< maneuver paths that must never be entered
-  std::optional<double> max_mission_time;          ///< seconds
-  std::optional<double> min_clearance;             ///< metres, over every clearance in the trace
-  bool no_collision = false;                       ///< no `collision` event
+  /// completed, completed with failures, aborted, timeout or failed; unset: any.
+  std::optional<std::string> result{"completed"};
+  std::vector<std::string> visited;        ///< maneuver paths that must be entered
+  std::vector<std::string> not_visited;    ///< maneuver paths that must never be entered
+  std::optional<double> max_mission_time;  ///< seconds
+  std::optional<double> min_clearance;     ///< metres, over every clearance in the trace
+  bool no_collision = false;               ///< no `collision` event
   std::vector<TraceCondition> trace;
 };
 

@@ -2,6 +2,7 @@
 // expectations. Trace keys are read generically: planning's own events and fields count too.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <tl/expected.hpp>
@@ -15,6 +16,8 @@ namespace manobra::batch {
 struct TraceFacts {
   bool ended = false;                ///< a mission_end event was seen
   std::string result;                ///< its result
+  std::string end_message;           ///< its message (why it ended, which actions failed)
+  std::int64_t failed_actions = 0;   ///< its failed_actions (0 when absent)
   double mission_time = -1;          ///< its t
   std::vector<std::string> entered;  ///< maneuver paths entered, first entry order
   std::vector<double> clearances;    ///< every numeric clearance field, in order

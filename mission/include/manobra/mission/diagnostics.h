@@ -32,7 +32,7 @@ struct Location {
 struct Diagnostic {
   Code code = Code::LF;
   Location where;
-  std::string message;                ///< one line, no trailing newline
+  std::string message;                  ///< one line, no trailing newline
   std::vector<Location> included_from;  ///< LFILE chain, innermost first; empty for the top file
 };
 

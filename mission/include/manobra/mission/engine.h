@@ -46,13 +46,15 @@ class Engine;
 }
 
 enum class RunOutcome {
-  Completed,  ///< every sequence reached END
-  Aborted,    ///< a transition jumped to ABORT, or request_stop()
-  Timeout,    ///< the time limit came first
-  Failed,     ///< the mission can make no more progress (no running action, no transition left)
+  Completed,              ///< every sequence reached END and no action failed on the way
+  CompletedWithFailures,  ///< every sequence reached END, but some action failed on the way
+  Aborted,                ///< a transition jumped to ABORT, or request_stop()
+  Timeout,                ///< the time limit came first
+  Failed,  ///< the mission can make no more progress (no running action, no transition left)
 };
 
-std::string_view outcome_name(RunOutcome r);  ///< "completed", "aborted", "timeout", "failed"
+/// "completed", "completed with failures", "aborted", "timeout", "failed".
+std::string_view outcome_name(RunOutcome r);
 
 struct RunOptions {
   Micros step = 10'000;                        ///< engine step (> 0)
@@ -73,6 +75,16 @@ constexpr Micros kDefaultCallLimit = kMicrosPerSecond;
 /// Once a stop is requested, a call gets at most this long (or its limit if shorter).
 constexpr Micros kStopGrace = 500'000;
 
+/// An action that ended failed (its action_end event).
+struct FailedAction {
+  Micros t = 0;          ///< when it failed
+  std::string maneuver;  ///< its maneuver's path
+  std::string action;    ///< its registry name
+};
+
+/// How many failed actions RunResult::failures (and mission_end's message) list.
+constexpr std::size_t kListedFailures = 10;
+
 struct RunResult {
   RunOutcome outcome = RunOutcome::Failed;
   Micros mission_time = 0;              ///< t of mission_end
@@ -83,8 +95,13 @@ struct RunResult {
   std::uint64_t errors = 0;             ///< error events (call_overrun events included)
   std::uint64_t overruns = 0;           ///< calls abandoned for taking longer than the limit
   std::vector<std::string> visited;     ///< maneuver paths in order of first entry
+  std::uint64_t failed_actions = 0;     ///< actions that ended failed, in the whole run
+  std::vector<FailedAction> failures;   ///< the first kListedFailures of them, in order
   std::string message;                  ///< why it ended, one line
 };
+
+/// The listed failures: "goto in approach at 12.5 s, set in pick at 30 s" (and "and N more").
+std::string failures_text(const RunResult& r);
 
 enum class StepStatus { Running, Finished };
 

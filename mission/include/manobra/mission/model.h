@@ -71,7 +71,8 @@ struct ActionKind {
 struct TransitionKind {
   std::string name;  ///< canonical registry name
   ConditionFactory factory;
-  ExecuteFunction execute;  ///< empty when the transition has no execute function
+  ExecuteFunction execute;            ///< empty when the transition has no execute function
+  bool watches_actions_only = false;  ///< TransitionEntry::watches_actions_only
 };
 
 struct ActionNode {

@@ -94,6 +94,10 @@ struct TransitionEntry {
   ExecMode default_exec = ExecMode::Never;
   ConditionFactory factory;
   ExecuteFunction execute;  ///< empty when the transition has no execute function
+  /// Its test (and execute function) depends on nothing but the status of its maneuver's
+  /// actions (done, failed, ended): once they have all ended, its answer never changes. A run in
+  /// which no action runs and only such transitions are left ends `failed` instead of waiting.
+  bool watches_actions_only = false;
 };
 
 enum class RegisterStatus { Ok, DuplicateName, InvalidEntry };
