@@ -171,22 +171,13 @@ class Analyser {
           break;
         }
       }
-      if (t.exec != ExecMode::Never && t.jump.kind == Jump::Kind::None) {
-        const char* when = t.exec == ExecMode::WhenTrue ? "true" : "false";
-        const double rate = t.period && *t.period > 0 ? 1e6 / static_cast<double>(*t.period) : 0;
-        warn(
-            a, WarningKind::ExecEveryCheck, t.where,
-            t.period && *t.period > 0
-                ? fmt::format("transition \"{}\" has EXEC and no JPM: its function runs at every "
-                              "check its test is {}, every {} s (up to {:g} call{} a second) while "
-                              "maneuver \"{}\" is active",
-                              t.written_as, when, format_seconds(*t.period), rate,
-                              rate == 1.0 ? "" : "s", man.path)
-                : fmt::format("transition \"{}\" has EXEC and no JPM: its function runs at every "
-                              "check its test is {}, at every engine step while maneuver \"{}\" "
-                              "is active (give it a TIME)",
-                              t.written_as, when, man.path));
-      }
+      // With a TIME the author chose the rate; without one the function may run at every step.
+      if (t.exec != ExecMode::Never && t.jump.kind == Jump::Kind::None && !t.period)
+        warn(a, WarningKind::ExecEveryCheck, t.where,
+             fmt::format("transition \"{}\" has EXEC, no JPM and no TIME: its function runs at "
+                         "every engine step its test is {} while maneuver \"{}\" is active (give "
+                         "it a TIME to choose the rate)",
+                         t.written_as, t.exec == ExecMode::WhenTrue ? "true" : "false", man.path));
     }
   }
 

@@ -107,25 +107,21 @@ TEST(Analysis, ARepeatedTestThatJumpsShadowsTheSecond) {
   EXPECT_EQ(warnings("<MMAN=\"a\">\n<TTRANS=\"low_light\" EXEC=\"1\" TIME=\"1\">\n"
                      "<TTRANS=\"low_light\" TIME=\"1\" JPM=\"END\">\n</MMAN>\n",
                      extended()),
-            Lines{"warning: m.mis:2:1: transition \"low_light\" has EXEC and no JPM: its function "
-                  "runs at every check its test is true, every 1 s (up to 1 call a second) while "
-                  "maneuver \"a\" is active"});
+            Lines{});
 }
 
-TEST(Analysis, ExecWithoutAJumpSaysHowOftenItRuns) {
-  EXPECT_EQ(warnings("<MMAN=\"a\">\n<TTRANS=\"low_light\" EXEC=\"2\" TIME=\"0.25\">\n"
+TEST(Analysis, ExecWithoutAJumpOrATimeRunsAtEveryStep) {
+  EXPECT_EQ(warnings("<MMAN=\"a\">\n<TTRANS=\"low_light\" EXEC=\"2\">\n"
                      "<TTRANS=\"elapsed\" SECONDS=\"5\" JPM=\"END\">\n</MMAN>\n",
                      extended()),
-            Lines{"warning: m.mis:2:1: transition \"low_light\" has EXEC and no JPM: its function "
-                  "runs at every check its test is false, every 0.25 s (up to 4 calls a second) "
-                  "while maneuver \"a\" is active"});
-  EXPECT_EQ(warnings("<MMAN=\"a\">\n<TTRANS=\"low_light\" EXEC=\"1\">\n"
+            Lines{"warning: m.mis:2:1: transition \"low_light\" has EXEC, no JPM and no TIME: its "
+                  "function runs at every engine step its test is false while maneuver \"a\" is "
+                  "active (give it a TIME to choose the rate)"});
+  // With a TIME (the rate chosen) or a jump (it runs once, as it leaves): no warning.
+  EXPECT_EQ(warnings("<MMAN=\"a\">\n<TTRANS=\"low_light\" EXEC=\"1\" TIME=\"0.5\">\n"
                      "<TTRANS=\"elapsed\" SECONDS=\"5\" JPM=\"END\">\n</MMAN>\n",
                      extended()),
-            Lines{"warning: m.mis:2:1: transition \"low_light\" has EXEC and no JPM: its function "
-                  "runs at every check its test is true, at every engine step while maneuver "
-                  "\"a\" is active (give it a TIME)"});
-  // With a jump it runs once, as it leaves.
+            Lines{});
   EXPECT_EQ(warnings("<MMAN=\"a\">\n<TTRANS=\"low_light\" EXEC=\"1\" JPM=\"END\">\n</MMAN>\n",
                      extended()),
             Lines{});

@@ -20,7 +20,7 @@ enum class WarningKind {
   NoTransition,    ///< a maneuver with no transition at all
   NoAction,        ///< done/failed/ended on a maneuver with no action
   Shadowed,        ///< a transition that repeats an earlier one of its maneuver (never fires)
-  ExecEveryCheck,  ///< EXEC without a jump: the function runs at every check, say how often
+  ExecEveryCheck,  ///< EXEC without a jump or a TIME: the function may run at every engine step
 };
 
 struct Warning {
