@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "manobra/mission/behaviour.h"
 #include "manobra/mission/trace.h"
 
 namespace manobra::planning {
@@ -20,9 +21,14 @@ Flight::Flight(world::World& world, YawPose start, std::map<std::string, Eigen::
   flown_.push_back({0, start_, {}});
 }
 
-void Flight::sync(mission::Micros now) {
+void Flight::sync(mission::Context& ctx) {
+  for (const auto& refused : sync(ctx.now())) ctx.note("error", refused);
+}
+
+std::vector<std::string> Flight::sync(mission::Micros now) {
+  std::vector<std::string> refused;
   while (next_event_ < events_.size() && events_[next_event_].t <= now) {
-    if (stop_.stop_requested()) return;  // the run is ending: the rest would be lost work
+    if (stop_.stop_requested()) break;  // the run is ending: the rest would be lost work
     const WorldEvent& e = events_[next_event_];
     const std::string when = mission::format_seconds(e.t);
     if (!e.remove) {
@@ -32,6 +38,8 @@ void Flight::sync(mission::Micros now) {
         event_log_.push_back("t=" + when + " obstacle added");
       } else {
         event_log_.push_back("t=" + when + " obstacle refused: " + id.error());
+        refused.push_back("the scenario's obstacle due at " + when +
+                          " s was refused: " + id.error());
       }
     } else {
       // Vanish: the latest earlier addition of the same box.
@@ -50,6 +58,7 @@ void Flight::sync(mission::Micros now) {
     }
     ++next_event_;
   }
+  return refused;
 }
 
 WorldSpace Flight::space() const {

@@ -100,6 +100,22 @@ TEST_F(RunPicture, ScenarioObstacleOnTheWayFailsTheStraight) {
   EXPECT_EQ(r.exit, 0) << r.out << r.err;
 }
 
+TEST_F(RunPicture, AScenarioObstacleTheWorldRefusesIsAnErrorInTheTraceAndOnTheTerminal) {
+  // A sphere far outside the maze: refused when it is due, and said so; the hop still flies.
+  write("hop.mis", kMazeHop);
+  write("far.yaml", "obstacles:\n  - sphere: [500, 500, 1.5, 0.5]\n    appear: 0\n");
+  const auto r = run("run hop.mis " + maze() + " --scenario far.yaml --trace t.jsonl");
+  EXPECT_EQ(r.exit, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("error in hop: the scenario's obstacle due at 0 s was refused: "),
+            std::string::npos)
+      << r.out;
+  const std::string trace = slurp(dir_ / "t.jsonl");
+  EXPECT_NE(trace.find("\"event\":\"error\",\"sequence\":\"main\",\"maneuver\":\"hop\""),
+            std::string::npos)
+      << trace;
+  EXPECT_NE(trace.find("was refused: "), std::string::npos) << trace;
+}
+
 TEST_F(RunPicture, TraceAndPictureSharingAFileAreRefused) {
   // --trace t.png: the picture beside the trace would have replaced it.
   write("hop.mis", kMazeHop);

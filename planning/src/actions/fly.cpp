@@ -34,7 +34,7 @@ void FlyAction::start(Context& ctx) {
     ctx.note("error", "no world is bound to this run (run it with --map)");
     return;
   }
-  flight->sync(ctx.now());
+  flight->sync(ctx);
   speed_ = ctx.param_number("SPEED").value_or(1.0);
   replan_ = ctx.param_number("REPLAN").value_or(0.0) != 0.0;
   auto leg = make_leg(ctx, *flight);
@@ -137,7 +137,7 @@ ActionStatus FlyAction::fly(Context& ctx, Flight& flight) {
 ActionStatus FlyAction::step(Context& ctx) {
   Flight* flight = ctx.service<Flight>();
   if (flight == nullptr || phase_ == Phase::Done) return ActionStatus::Failed;
-  flight->sync(ctx.now());
+  flight->sync(ctx);
   if (phase_ == Phase::Planning) {
     if (!handle_->ready()) return ActionStatus::Running;
     return finish_plan(ctx, *flight);

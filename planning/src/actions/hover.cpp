@@ -19,7 +19,7 @@ class HoverAction final : public mission::Action {
   mission::ActionStatus step(mission::Context& ctx) override {
     Flight* flight = ctx.service<Flight>();
     if (flight == nullptr) return mission::ActionStatus::Failed;
-    flight->sync(ctx.now());
+    flight->sync(ctx);
     flight->move_to(flight->pose(), ctx.now(), ctx.maneuver_path());
     return ctx.now() - started_ >= duration_ ? mission::ActionStatus::Succeeded
                                              : mission::ActionStatus::Running;

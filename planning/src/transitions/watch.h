@@ -19,7 +19,7 @@ class FlightCondition final : public mission::Condition {
   bool test(mission::Context& ctx) override {
     Flight* flight = ctx.service<Flight>();
     if (flight == nullptr) return false;
-    flight->sync(ctx.now());
+    flight->sync(ctx);
     return f_(ctx, *flight);
   }
 

@@ -50,9 +50,13 @@ class Flight {
   Flight(world::World& world, YawPose start, std::map<std::string, Eigen::Vector3d> points = {},
          std::vector<WorldEvent> events = {}, EnergyModel energy = {});
 
-  /// Applies the events due at or before `now` (idempotent). Called by every planning action
-  /// and transition before it looks at the world. None once `stop` (set_stop) is requested.
-  void sync(mission::Micros now);
+  /// Applies the events due at or before `now` (idempotent). None once `stop` (set_stop) is
+  /// requested. Returns what the world refused (an obstacle outside the map's bounds, …), one
+  /// message per event, for the caller to report.
+  [[nodiscard]] std::vector<std::string> sync(mission::Micros now);
+  /// sync(ctx.now()), each refusal an `error` event of the run (in the trace and on the
+  /// terminal). Called by every planning action and transition before it looks at the world.
+  void sync(mission::Context& ctx);
   /// A stop request (a signal) that ends sync() between two events.
   void set_stop(std::stop_token stop) { stop_ = std::move(stop); }
   /// The events applied so far, with their error text when the world refused one.
