@@ -1,7 +1,8 @@
 // Fuzz target: the VAR value parser (parse_value, fit_to_type, parse_var_type) and the strict
 // number texts under it (decimals, integers, TIME seconds). The first byte picks the type, the
-// rest is the VAL text. Properties: a parsed value fits its type and prints back to a text that
-// parses to the same value; a type name parses back to its type.
+// rest is the VAL text. Properties: a parsed value fits its type and prints back (in the long
+// double's and in its type's shortest form) to a text that parses to the same value; another
+// type holds it rounded to its precision or refuses it; a type name parses back to its type.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -31,12 +32,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const ParsedValue again = parse_value(type, printed);
     FUZZ_CHECK(again.value && *again.value == *v.value);
     FUZZ_CHECK(std::isfinite(to_double(*v.value)) || type == VarType::LongDouble);
-    // Every other type either takes the value as it is or refuses it.
+    // The value in its type's shortest form reads back the same.
+    const ParsedValue typed = parse_value(type, format_value(type, *v.value));
+    FUZZ_CHECK(typed.value && *typed.value == *v.value);
+    // Every other type either takes the value, rounded to its own precision, or refuses it.
+    const long double wide =
+        std::visit([](auto x) { return static_cast<long double>(x); }, *v.value);
     for (int k = 0; k < 15; ++k) {
       const auto other = static_cast<VarType>(k);
       if (const auto f = fit_to_type(other, *v.value)) {
         FUZZ_CHECK(std::holds_alternative<std::int64_t>(*f) == is_integral(other));
-        FUZZ_CHECK(to_double(*f) == to_double(*v.value));
+        if (is_integral(other))
+          FUZZ_CHECK(to_double(*f) == to_double(*v.value));
+        else
+          FUZZ_CHECK(std::get<long double>(*f) == round_to_type(other, wide));
       }
     }
   }

@@ -143,7 +143,10 @@ bool compare_var(Context& ctx) {
   const auto as_ld = [](const Scalar& s) {
     return std::visit([](auto v) { return static_cast<long double>(v); }, s);
   };
-  return cmp(as_ld(*var), as_ld(*rhs));
+  // In the variable's type: a float holding 0.1f equals VALUE="0.1", as it would in C.
+  const auto type = ctx.variable_type(ctx.param_text("VAR").value_or(""));
+  const long double b = as_ld(*rhs);
+  return cmp(as_ld(*var), type && !is_integral(*type) ? round_to_type(*type, b) : b);
 }
 
 ActionEntry sub_entry() {
@@ -171,7 +174,9 @@ ActionEntry set_entry() {
   e.name = "set";
   e.description = "writes VAL into the mission variable VAR (refused out of the type's range)";
   e.params = {param::var_name("VAR", "variable to write").required(),
-              param::number("VAL", "", std::nullopt, "value (a number or $var)").required()};
+              param::number("VAL", "", std::nullopt, "value (a number or $var)")
+                  .required()
+                  .fits_variable_of("VAR")};
   e.factory = [] { return std::make_unique<SetAction>(); };
   return e;
 }

@@ -61,7 +61,8 @@ std::optional<std::string> RunContext::refused_param() const {
                             : v < r.min       ? fmt::format("is below {}", r.min)
                                               : fmt::format("is above {}", r.max);
     return fmt::format("<AV> parameter {} of {}: ${} = {} {}", p.name, owner,
-                       m.variables[p.variable].name, scalar_to_string(value), why);
+                       m.variables[p.variable].name,
+                       format_value(m.variables[p.variable].type, value), why);
   }
   return std::nullopt;
 }
@@ -74,7 +75,7 @@ std::optional<std::string> RunContext::param_text(std::string_view name) const {
   const auto* b = binding(name);
   if (!b) return std::nullopt;
   if (b->variable != kNone && b->variable < run_.model().variables.size())
-    return scalar_to_string(run_.value(b->variable));
+    return format_value(run_.model().variables[b->variable].type, run_.value(b->variable));
   return std::string(b->literal);
 }
 
@@ -97,6 +98,12 @@ std::optional<Scalar> RunContext::variable(std::string_view name) const {
   const auto i = run_.find_variable(name);
   if (!i) return std::nullopt;
   return run_.value(*i);
+}
+
+std::optional<VarType> RunContext::variable_type(std::string_view name) const {
+  const auto i = run_.find_variable(name);
+  if (!i) return std::nullopt;
+  return run_.model().variables[*i].type;
 }
 
 SetStatus RunContext::set_variable(std::string_view name, const Scalar& value) {

@@ -51,6 +51,9 @@ class ClosableContext final : public Context {
   std::optional<Scalar> variable(std::string_view name) const override {
     return via(std::optional<Scalar>(), [&] { return inner_.variable(name); });
   }
+  std::optional<VarType> variable_type(std::string_view name) const override {
+    return via(std::optional<VarType>(), [&] { return inner_.variable_type(name); });
+  }
   SetStatus set_variable(std::string_view name, const Scalar& value) override {
     return via(SetStatus::UnknownVariable, [&] { return inner_.set_variable(name, value); });
   }

@@ -147,7 +147,7 @@ SetStatus detail::Engine::set_variable(std::string_view name, const Scalar& valu
       e.value = scalar_to_string(value);
       e.message = "<AV> " + scalar_to_string(value) + " is out of the range of " + var.name + " (" +
                   std::string(var_type_name(var.type)) + "); the variable keeps " +
-                  scalar_to_string(vars_[*index]);
+                  format_value(var.type, vars_[*index]);
       for (auto* sink : sinks_) sink->on_event(e);
     }
     return SetStatus::OutOfRange;
@@ -158,7 +158,7 @@ SetStatus detail::Engine::set_variable(std::string_view name, const Scalar& valu
     if (ctx_.action() != kNone) e.action = m_.actions[ctx_.action()].name;
     if (ctx_.transition() != kNone) e.transition = m_.transitions[ctx_.transition()].name;
     e.var = var.name;
-    e.value = scalar_to_string(*fitted);
+    e.value = format_value(var.type, *fitted);
     for (auto* sink : sinks_) sink->on_event(e);
   }
   return SetStatus::Ok;

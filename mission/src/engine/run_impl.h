@@ -59,6 +59,7 @@ class RunContext final : public Context {
   std::optional<std::string> param_text(std::string_view name) const override;
   std::optional<double> param_number(std::string_view name) const override;
   std::optional<Scalar> variable(std::string_view name) const override;
+  std::optional<VarType> variable_type(std::string_view name) const override;
   SetStatus set_variable(std::string_view name, const Scalar& value) override;
   std::optional<ActionStatus> action_status(std::string_view action) const override;
   bool all_actions_finished() const override;

@@ -220,7 +220,7 @@ void Builder::variable(const Item& it) {
       report(Code::AV, at(n->value_at),
              fmt::format("variable {} redeclared as {} {} (declared {} {} at {}:{}:{})", name,
                          type->value, val->value, var_type_name(old.type),
-                         scalar_to_string(old.initial), model_.files[old.where.file],
+                         format_value(old.type, old.initial), model_.files[old.where.file],
                          old.where.line, old.where.column));
     return;
   }

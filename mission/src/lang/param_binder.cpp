@@ -154,6 +154,30 @@ bool ParamBinder::check_literal(const BindSite& site, const syntax::Attribute& a
   return true;
 }
 
+void ParamBinder::check_fits_variable(const BindSite& site, const std::vector<ParamSpec>& specs,
+                                      const std::vector<const syntax::Attribute*>& given,
+                                      const Owner& owner) {
+  for (std::size_t k = 0; k < specs.size(); ++k) {
+    const ParamSpec& s = specs[k];
+    const syntax::Attribute* a = given[k];
+    if (s.fits_variable_of.empty() || a == nullptr || a->value.starts_with('$')) continue;
+    const auto j = std::find_if(specs.begin(), specs.end(),
+                                [&](const ParamSpec& o) { return o.name == s.fits_variable_of; });
+    if (j == specs.end()) continue;
+    const syntax::Attribute* var_attr = given[static_cast<std::size_t>(j - specs.begin())];
+    if (var_attr == nullptr) continue;
+    const auto it = variables_.find(var_attr->value);
+    const auto value = parse_decimal(a->value);
+    if (it == variables_.end() || !value) continue;  // reported with the parameter itself
+    // As the run would write it: integral types take integral values only, none wraps.
+    const Variable& var = model_.variables[it->second];
+    if (fit_to_type(var.type, Scalar(*value))) continue;
+    report(site, Code::AV, a->value_at,
+           fmt::format("parameter {} of {}: \"{}\" does not fit variable {} ({})", a->key, owner,
+                       a->value, var.name, var_type_name(var.type)));
+  }
+}
+
 template <class Entry>
 IndexRange ParamBinder::bind(const BindSite& site, const Looked<Entry>* looked, const Owner& owner,
                              std::initializer_list<std::string_view> reserved) {
@@ -230,6 +254,7 @@ IndexRange ParamBinder::bind(const BindSite& site, const Looked<Entry>* looked, 
     return IndexRange{static_cast<Index>(first), static_cast<Index>(out.size() - first)};
   };
   if (!specs) return range();
+  check_fits_variable(site, *specs, given, owner);
   // Required parameters, and defaults, in manifest order after the written ones.
   for (std::size_t k = 0; k < specs->size(); ++k) {
     const ParamSpec& s = (*specs)[k];

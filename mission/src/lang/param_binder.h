@@ -88,6 +88,9 @@ class ParamBinder {
   void adopt(Looked<Entry>& l, std::vector<Kind>& kinds);
   bool check_literal(const BindSite& site, const syntax::Attribute& a, const ParamSpec& spec,
                      const Owner& owner);
+  /// The literals of parameters with `fits_variable_of` against the named variable's type.
+  void check_fits_variable(const BindSite& site, const std::vector<ParamSpec>& specs,
+                           const std::vector<const syntax::Attribute*>& given, const Owner& owner);
   void report(const BindSite& site, Code code, syntax::Pos p, std::string message);
 
   const Registry& registry_;

@@ -27,6 +27,12 @@ ParamBuilder ParamBuilder::with_range(std::optional<double> min, std::optional<d
   return b;
 }
 
+ParamBuilder ParamBuilder::fits_variable_of(std::string var_param) const {
+  ParamBuilder b = *this;
+  b.spec_.fits_variable_of = std::move(var_param);
+  return b;
+}
+
 namespace param {
 namespace {
 

@@ -88,10 +88,16 @@ std::string_view strip_plus(std::string_view t) {
   return !t.empty() && t[0] == '+' ? t.substr(1) : t;
 }
 
+long double narrow_to(VarType type, long double value);
+
+/// In the type's own precision: the table's 3.4E-38 is a float's 3.3999999e-38, and a float
+/// read from "3.4E-38" holds that.
 bool real_fits(const TypeInfo& ti, long double v) {
   if (!std::isfinite(v)) return false;
-  const long double m = std::fabs(v);
-  return m == 0.0L || (m >= ti.min_magnitude && m <= ti.max_magnitude);
+  if (v == 0.0L) return true;
+  const long double m = narrow_to(ti.type, std::fabs(v));
+  return
+         (m >= narrow_to(ti.type, ti.min_magnitude) && m <= narrow_to(ti.type, ti.max_magnitude));
 }
 
 }  // namespace
@@ -119,6 +125,47 @@ std::string scalar_to_string(const Scalar& s) {
   const auto r =
       std::visit([&](auto v) { return std::to_chars(buf.data(), buf.data() + buf.size(), v); }, s);
   return std::string(buf.data(), r.ptr);
+}
+
+namespace {
+long double narrow_to(VarType type, long double value) {
+  return round_to_type(type, value);
+}
+}  // namespace
+
+long double round_to_type(VarType type, long double value) {
+  // Beyond the type's largest finite value (and its rounding margin) the nearest is infinity.
+  const auto narrow = [&](auto zero) -> long double {
+    using T = decltype(zero);
+    constexpr long double kMax = std::numeric_limits<T>::max();
+    if (std::isnan(value) || std::fabs(value) <= kMax) return static_cast<T>(value);
+    const long double half_ulp = kMax * std::numeric_limits<T>::epsilon() / 4;
+    return std::fabs(value) < kMax + half_ulp
+               ? std::copysign(kMax, value)
+               : std::copysign(std::numeric_limits<long double>::infinity(), value);
+  };
+  switch (type) {
+    case VarType::Float:
+      return narrow(0.0F);
+    case VarType::Double:
+      return narrow(0.0);
+    default:
+      return value;
+  }
+}
+
+std::string format_value(VarType type, const Scalar& s) {
+  const auto* r = std::get_if<long double>(&s);
+  if (r == nullptr || (type != VarType::Float && type != VarType::Double))
+    return scalar_to_string(s);
+  std::array<char, 64> buf{};
+  // Only a value the type holds exactly is written in the type's shortest form.
+  const auto res = type == VarType::Float && static_cast<float>(*r) == *r
+                       ? std::to_chars(buf.data(), buf.data() + buf.size(), static_cast<float>(*r))
+                   : static_cast<double>(*r) == *r
+                       ? std::to_chars(buf.data(), buf.data() + buf.size(), static_cast<double>(*r))
+                       : std::to_chars(buf.data(), buf.data() + buf.size(), *r);
+  return std::string(buf.data(), res.ptr);
 }
 
 namespace lang {
@@ -190,6 +237,24 @@ namespace {
 
 using lang::parse_decimal;
 
+/// A decimal text read once, in the type's own precision (a float read through a long double
+/// could be rounded twice). `wide` is the same text read as a long double.
+long double read_in_type(VarType type, std::string_view text, long double wide) {
+  const auto t = strip_plus(text);
+  const auto read = [&](auto v) -> long double {
+    const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+    return r.ec == std::errc{} && r.ptr == t.data() + t.size() ? v : round_to_type(type, wide);
+  };
+  switch (type) {
+    case VarType::Float:
+      return read(0.0F);
+    case VarType::Double:
+      return read(0.0);
+    default:
+      return wide;
+  }
+}
+
 }  // namespace
 
 ParsedValue parse_value(VarType type, std::string_view text) {
@@ -224,7 +289,7 @@ ParsedValue parse_value(VarType type, std::string_view text) {
     out.error = ValueError::OutOfRange;
     return out;
   }
-  out.value = *v;
+  out.value = read_in_type(type, text, *v);
   return out;
 }
 
@@ -240,7 +305,7 @@ std::optional<Scalar> fit_to_type(VarType type, const Scalar& value) {
     return Scalar(static_cast<std::int64_t>(r));
   }
   const long double r = std::visit([](auto v) { return static_cast<long double>(v); }, value);
-  return real_fits(ti, r) ? std::optional<Scalar>(r) : std::nullopt;
+  return real_fits(ti, r) ? std::optional<Scalar>(round_to_type(type, r)) : std::nullopt;
 }
 
 }  // namespace manobra::mission

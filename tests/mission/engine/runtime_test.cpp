@@ -114,6 +114,28 @@ TEST(Runtime, OutOfRangeSetIsRefusedAsAVAndTheRunContinues) {
   EXPECT_EQ(std::get<std::int64_t>(*run.variable("x")), -7);
 }
 
+TEST(Runtime, AFloatVariableHoldsAFloatAndComparesAsOne) {
+  const std::string text =
+      R"(<VAR> {N="f" TYPE="float" VAL="16777217"} {N="g" TYPE="float" VAL="0"} </VAR>
+    <MMAN="a"> <MAC="set" VAR="g" VAL="0.1"></MAC>
+      <TTRANS="var" VAR="g" OP="==" VALUE="0.1" JPM="b"> </MMAN>
+    <MMAN="b"> <TTRANS="var" VAR="f" OP="==" VALUE="16777217" JPM="END"> </MMAN>)";
+  const auto model = load(text, test_registry());
+  ASSERT_TRUE(model);
+  MissionRun run(*model, {.step = 100'000});
+  RecordingSink rec;
+  run.add_sink(rec);
+  const auto result = run.run();
+  EXPECT_EQ(std::get<long double>(*run.variable("f")), 16777216.0L);
+  EXPECT_EQ(std::get<long double>(*run.variable("g")), static_cast<long double>(0.1F));
+  const auto* set = first(rec.events(), "var_set");
+  ASSERT_NE(set, nullptr);
+  EXPECT_EQ(set->value, "0.1");  // the float's shortest form
+  // 0.1f is not the long double 0.1, nor 2^24 + 1 a float: both compare in the float's type.
+  EXPECT_EQ(result.outcome, RunOutcome::Completed);
+  EXPECT_EQ(result.visited, (std::vector<std::string>{"a", "b"}));
+}
+
 TEST(Runtime, VarTransitionComparesTheCurrentValue) {
   const auto r = run_text(R"(<VAR> {N="n" TYPE="unsigned char" VAL="0"} </VAR>
     <MMAN="a"> <TTRANS="yes" EXEC="1" TIME="0.1"> <TTRANS="var" VAR="n" OP=">=" VALUE="3" JPM="END"> </MMAN>)",

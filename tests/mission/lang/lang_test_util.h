@@ -75,16 +75,16 @@ inline const Registry& extended() {
     ActionEntry s;
     s.name = "straight";
     s.aliases = {"recta"};
-    ParamSpec length{"LENGTH", ParamType::Number, "m", std::nullopt, true, 0.0, std::nullopt, {},
-                     ""};
-    ParamSpec speed{"SPEED", ParamType::Number, "m/s", "1", false, 0.0, 5.0, {}, ""};
+    ParamSpec length{"LENGTH", ParamType::Number, "m", std::nullopt, true,
+                     0.0,      std::nullopt,      {},  "",           ""};
+    ParamSpec speed{"SPEED", ParamType::Number, "m/s", "1", false, 0.0, 5.0, {}, "", ""};
     ParamSpec mode{"MODE",       ParamType::Choice, "", "slow", false, std::nullopt,
-                   std::nullopt, {"fast", "slow"},  ""};
-    ParamSpec count{"COUNT", ParamType::Integer, "", std::nullopt, false, 1.0, 10.0, {}, ""};
-    ParamSpec flag{"FLAG", ParamType::Bool, "", std::nullopt, false, std::nullopt, std::nullopt, {},
-                   ""};
-    ParamSpec label{
-        "LABEL", ParamType::Text, "", std::nullopt, false, std::nullopt, std::nullopt, {}, ""};
+                   std::nullopt, {"fast", "slow"},  "", ""};
+    ParamSpec count{"COUNT", ParamType::Integer, "", std::nullopt, false, 1.0, 10.0, {}, "", ""};
+    ParamSpec flag{"FLAG",       ParamType::Bool, "", std::nullopt, false,
+                   std::nullopt, std::nullopt,    {}, "",           ""};
+    ParamSpec label{"LABEL",      ParamType::Text, "", std::nullopt, false,
+                    std::nullopt, std::nullopt,    {}, "",           ""};
     s.params = {length, speed, mode, count, flag, label};
     s.factory = [] { return std::make_unique<NoopAction>(); };
     EXPECT_EQ(reg.add_action(s), RegisterStatus::Ok);

@@ -96,6 +96,31 @@ TEST(ParamErrors, WrongTypeOrRangeIsAV) {
       Code::AV, 1, 72, "is not a number");
 }
 
+std::string set_text(std::string_view type, std::string_view val) {
+  return "<VAR>{N=\"v\" TYPE=\"" + std::string(type) +
+         "\" VAL=\"0\"}{N=\"w\" TYPE=\"long int\" VAL=\"300\"}</VAR>\n<MMAN=\"a\">\n"
+         "<MAC=\"set\" VAR=\"v\" VAL=\"" +
+         std::string(val) + "\"></MAC>\n<TTRANS=\"done\" JPM=\"END\">\n</MMAN>";
+}
+
+TEST(ParamErrors, ASetLiteralThatCannotFitItsVariableIsAV) {
+  // As the declaration `{N="v" TYPE="unsigned char" VAL="300"}` would be.
+  one(set_text("unsigned char", "300"), Code::AV, 3, 25,
+      "\"300\" does not fit variable v (unsigned char)");
+  one(set_text("unsigned char", "-1"), Code::AV, 3, 25, "does not fit variable v");
+  one(set_text("int", "2.5"), Code::AV, 3, 25, "does not fit variable v (int)");
+  one(set_text("float", "1e39"), Code::AV, 3, 25, "does not fit variable v (float)");
+  one(set_text("long int", "2147483648"), Code::AV, 3, 25, "does not fit variable v");
+  // Just inside: accepted. A $var is known only at run time, where the write is refused.
+  for (const auto& [type, val] : {std::pair{"unsigned char", "255"},
+                                  {"unsigned char", "0"},
+                                  {"int", "2.0"},
+                                  {"float", "3.4e38"},
+                                  {"long int", "-2147483648"},
+                                  {"unsigned char", "$w"}})
+    EXPECT_TRUE(load(set_text(type, val)).mission) << type << " " << val;
+}
+
 TEST(ParamErrors, UndeclaredVariableIsAV) {
   one(with_action("LENGTH=\"$nope\""), Code::AV, 3, 25, "undeclared variable $nope", extended());
   // Even where the action itself is unknown, its $var references are checked.

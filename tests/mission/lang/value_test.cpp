@@ -130,6 +130,61 @@ TEST(Value, FitToType) {
   EXPECT_FALSE(fit_to_type(VarType::Double, Scalar(std::numeric_limits<long double>::infinity())));
 }
 
+TEST(Value, RealsHoldTheirDeclaredTypesPrecision) {
+  // 2^24 + 1 is no float, 2^53 + 1 no double: both round to the even neighbour below.
+  EXPECT_EQ(std::get<long double>(*parse_value(VarType::Float, "16777217").value), 16777216.0L);
+  EXPECT_EQ(std::get<long double>(*parse_value(VarType::Double, "9007199254740993").value),
+            9007199254740992.0L);
+  EXPECT_EQ(std::get<long double>(*parse_value(VarType::LongDouble, "9007199254740993").value),
+            9007199254740993.0L);
+  EXPECT_EQ(std::get<long double>(*parse_value(VarType::Float, "0.1").value),
+            static_cast<long double>(0.1F));
+  EXPECT_EQ(std::get<long double>(*parse_value(VarType::Double, "0.1").value),
+            static_cast<long double>(0.1));
+  // A value written at run time is rounded as C's assignment rounds it.
+  EXPECT_EQ(std::get<long double>(*fit_to_type(VarType::Float, Scalar(0.1L))),
+            static_cast<long double>(0.1F));
+  EXPECT_EQ(std::get<long double>(*fit_to_type(VarType::Float, Scalar(std::int64_t{16777217}))),
+            16777216.0L);
+  EXPECT_EQ(std::get<long double>(*fit_to_type(VarType::Double, Scalar(0.1L))),
+            static_cast<long double>(0.1));
+  EXPECT_EQ(std::get<long double>(*fit_to_type(VarType::LongDouble, Scalar(0.1L))), 0.1L);
+}
+
+TEST(Value, RangesAreComparedInTheTypesPrecision) {
+  // The table's bounds, read as the type reads them, are inside; what rounds past them is not.
+  EXPECT_TRUE(parse_value(VarType::Float, "3.4E-38").value);
+  EXPECT_TRUE(parse_value(VarType::Float, "-3.4E+38").value);
+  EXPECT_TRUE(fit_to_type(VarType::Float, *parse_value(VarType::Float, "3.4E-38").value));
+  EXPECT_FALSE(parse_value(VarType::Float, "3.3E-38").value);
+  EXPECT_FALSE(parse_value(VarType::Float, "1e-50").value);  // would round to 0
+  EXPECT_FALSE(fit_to_type(VarType::Float, Scalar(1e-50L)));
+  EXPECT_FALSE(parse_value(VarType::Float, "3.5E+38").value);
+  EXPECT_TRUE(parse_value(VarType::Double, "1.7E-308").value);
+  EXPECT_FALSE(parse_value(VarType::Double, "1e-320").value);
+}
+
+TEST(Value, RoundingBeyondTheLargestFiniteGoesToInfinity) {
+  constexpr long double kMax = std::numeric_limits<float>::max();
+  EXPECT_EQ(round_to_type(VarType::Float, kMax), kMax);
+  EXPECT_EQ(round_to_type(VarType::Float, -kMax), -kMax);
+  EXPECT_EQ(round_to_type(VarType::Float, kMax * 1.00000001L), kMax);  // within half an ulp
+  EXPECT_EQ(round_to_type(VarType::Float, 1e39L), std::numeric_limits<long double>::infinity());
+  EXPECT_EQ(round_to_type(VarType::Double, -1e309L), -std::numeric_limits<long double>::infinity());
+  EXPECT_EQ(round_to_type(VarType::Int, 3.5L), 3.5L);
+}
+
+TEST(Value, ValuesAreWrittenInTheirTypesShortestForm) {
+  const Scalar f = *fit_to_type(VarType::Float, Scalar(0.1L));
+  EXPECT_EQ(format_value(VarType::Float, f), "0.1");
+  EXPECT_NE(scalar_to_string(f), "0.1");  // the long double's own form is longer
+  EXPECT_EQ(format_value(VarType::Double, *fit_to_type(VarType::Double, Scalar(0.1L))), "0.1");
+  EXPECT_EQ(format_value(VarType::Float, *parse_value(VarType::Float, "16777217").value),
+            "16777216");
+  EXPECT_EQ(format_value(VarType::LongDouble, Scalar(0.1L)), "0.1");
+  EXPECT_EQ(format_value(VarType::Int, Scalar(std::int64_t{-3})), "-3");
+}
+
 TEST(Value, ScalarText) {
   EXPECT_EQ(scalar_to_string(Scalar(std::int64_t{-3})), "-3");
   EXPECT_EQ(scalar_to_string(Scalar(2.5L)), "2.5");

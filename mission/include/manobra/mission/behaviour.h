@@ -74,6 +74,8 @@ class Context {
 
   // Mission variables.
   virtual std::optional<Scalar> variable(std::string_view name) const = 0;
+  /// The declared type of a mission variable (nullopt: no such variable).
+  virtual std::optional<VarType> variable_type(std::string_view name) const = 0;
   virtual SetStatus set_variable(std::string_view name, const Scalar& value) = 0;
 
   // The maneuver the caller belongs to.

@@ -34,6 +34,9 @@ struct ParamSpec {
   std::optional<double> max;  ///< inclusive
   std::vector<std::string> choices;
   std::string description;
+  /// A Number written as a literal must fit the type of the variable that the VarName parameter
+  /// of this name names (set's VAL and VAR): refused at load as the declaration would be.
+  std::string fits_variable_of;
 };
 
 /// Builds a ParamSpec step by step and converts to one where a ParamSpec is wanted:
@@ -48,6 +51,8 @@ class ParamBuilder {
   /// The default in its text form, exactly as `list-actions` shows it and the model keeps it.
   ParamBuilder with_default(std::string text) const;
   ParamBuilder with_range(std::optional<double> min, std::optional<double> max) const;
+  /// A literal must fit the type of the variable named by the VarName parameter `var_param`.
+  ParamBuilder fits_variable_of(std::string var_param) const;
 
   const ParamSpec& spec() const { return spec_; }
   operator ParamSpec() const& { return spec_; }         // NOLINT(google-explicit-constructor)
