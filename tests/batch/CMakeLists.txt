@@ -25,4 +25,16 @@ add_test(NAME batch.slurm
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh $<TARGET_FILE:manobra>
           ${MANOBRA_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slurm_work)
 set_tests_properties(batch.slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 RUN_SERIAL TRUE)
+# Under CI=true a cluster that cannot start is a failure, never a skip: here without Slurm's
+# tools on PATH, the script must exit 1 (and 77 without CI).
+add_test(NAME batch.slurm_missing_is_a_failure_in_ci
+  COMMAND env CI=true PATH=/nonexistent /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh
+          $<TARGET_FILE:manobra> ${MANOBRA_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slurm_ci_work)
+set_tests_properties(batch.slurm_missing_is_a_failure_in_ci PROPERTIES
+  PASS_REGULAR_EXPRESSION "FAILED \\(CI=true")
+add_test(NAME batch.slurm_missing_is_a_skip_outside_ci
+  COMMAND env -u CI PATH=/nonexistent /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh
+          $<TARGET_FILE:manobra> ${MANOBRA_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slurm_ci_work)
+set_tests_properties(batch.slurm_missing_is_a_skip_outside_ci PROPERTIES
+  PASS_REGULAR_EXPRESSION "^SKIPPED: munged is not installed")
 target_link_libraries(manobra_batch_tests PRIVATE manobra_test_common manobra_support)

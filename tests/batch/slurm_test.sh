@@ -2,11 +2,21 @@
 # A real single-node Slurm cluster on 127.0.0.1: munged, slurmctld and slurmd started here
 # (private config, socket, ports and state under WORK), a batch run through `sbatch --array`
 # (scripts/slurm/submit.sh) and its dependent merge, compared with the same batch run
-# directly. Daemons are stopped by PID. Exit 77 (SKIPPED) when the cluster cannot start.
+# directly. Daemons are stopped by PID. Exit 77 (SKIPPED) when the cluster cannot start, except
+# under CI=true: there scripts/install-deps.sh has installed Slurm and runs as root, so a cluster
+# that does not start is a broken Slurm path, and a failure.
 #   slurm_test.sh MANOBRA SOURCE_DIR WORK
 set -uo pipefail
 manobra=$1 src=$2 work=$3
-skip() { echo "SKIPPED: $*"; exit 77; }
+skip() {
+  if [ "${CI:-}" = true ]; then
+    echo "FAILED (CI=true, where the cluster must start): $*"
+    for f in "$work"/*.log; do [ -f "$f" ] && { echo "== $f"; tail -20 "$f"; }; done
+    exit 1
+  fi
+  echo "SKIPPED: $*"
+  exit 77
+}
 fail() { echo "FAILED: $*"; for f in "$work"/*.log; do echo "== $f"; tail -20 "$f"; done; exit 1; }
 
 for tool in munged mungekey slurmctld slurmd sbatch squeue sinfo; do
