@@ -1,9 +1,11 @@
 // Crash isolation with real failures: planners from a test plugin segfault, throw, hang and
 // exhaust memory inside their child; each run is recorded as OMPL records a crashed run and
 // the benchmark goes on with the next.
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 
 #include "bench_test_util.h"
+#include "slowdown.h"
 
 namespace manobra::benchmark::test {
 namespace {
@@ -57,14 +59,17 @@ TEST_F(CrashTest, AHangIsKilledAtTheWallLimit) {
   const auto s = parse(one_run("  - TroubleHang\n  - RRTConnect\n", "0.4"));
   ASSERT_TRUE(s) << support::format_error(s.error().front());
   BenchOptions o;
-  o.grace = 0.5;
+  // The wall limit is 1.25 × 0.4 s plus the grace: 1 s, longer where the build runs slower, so
+  // that the RRTConnect run beside the hang is never cut.
+  o.grace = 0.5 * manobra::test::kSlowdown;
+  const std::string limit = fmt::format("wall limit {:g} s exceeded", 0.4 * 1.25 + o.grace);
   std::vector<RunOutcome> outcomes;
   o.progress = [&](const RunEvent& e) { outcomes.push_back(e.outcome); };
   const auto r = run_bench(*s, o);
   ASSERT_TRUE(r) << support::format_error(r.error().front());
   EXPECT_EQ(outcomes, (std::vector<RunOutcome>{RunOutcome::WallLimit, RunOutcome::Completed}));
   const auto& planners = r->experiments.at(0).planners;
-  EXPECT_THAT(planners[0].runs[0].at("crash STRING"), HasSubstr("wall limit 1 s exceeded"));
+  EXPECT_THAT(planners[0].runs[0].at("crash STRING"), HasSubstr(limit));
   EXPECT_EQ(planners[0].runs[0].at("status ENUM"), "7");
   EXPECT_EQ(planners[1].runs[0].at("solved BOOLEAN"), "1");
 }

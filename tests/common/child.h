@@ -14,20 +14,9 @@
 #include <thread>
 #include <vector>
 
-namespace manobra::test {
+#include "slowdown.h"
 
-// Sanitizer builds run several times slower: bounds on how long something may take scale by it.
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-constexpr double kSlowdown = 5.0;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
-constexpr double kSlowdown = 5.0;
-#else
-constexpr double kSlowdown = 1.0;
-#endif
-#else
-constexpr double kSlowdown = 1.0;
-#endif
+namespace manobra::test {
 
 struct ChildOptions {
   std::filesystem::path output;    ///< stdout and stderr go here

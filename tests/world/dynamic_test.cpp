@@ -3,6 +3,7 @@
 #include <manobra/world/world.h>
 
 #include <atomic>
+#include <chrono>
 #include <thread>
 
 #include "test_maps.h"
@@ -88,29 +89,41 @@ TEST(Dynamic, ReadersOnOtherThreadsSeeConsistentSnapshots) {
   World world = make_world();
   const Pose p = Pose::at(4.5, 1.0, 1.5);
   std::atomic<bool> stop{false};
-  std::atomic<int> inconsistent{0}, seen_blocked{0};
+  std::atomic<int> inconsistent{0}, seen_blocked{0}, seen_clear{0};
   std::vector<std::thread> readers;
   for (int t = 0; t < 2; ++t)
     readers.emplace_back([&] {
       while (!stop.load()) {
         const CollisionChecker c = world.checker();
         const bool blocked = c.obstacle_count() > 0;
-        if (blocked) ++seen_blocked;
+        ++(blocked ? seen_blocked : seen_clear);
         if ((c.check(p) == Validity::Collision) != blocked) ++inconsistent;
         if ((c.check_segment(Pose::at(4.5, 0.6, 1.5), Pose::at(4.5, 3.4, 1.5)).validity ==
              Validity::Collision) != blocked)
           ++inconsistent;
       }
     });
-  for (int i = 0; i < 40; ++i) {
+  // Each state stays until a reader has seen it (a guard against hanging, not a timing claim),
+  // so the readers are checked in both: with the obstacle and without it.
+  const auto until_seen = [&](std::atomic<int>& counter) {
+    const int before = counter.load();
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (counter.load() <= before + 2 && std::chrono::steady_clock::now() < give_up)
+      std::this_thread::yield();
+  };
+  int rounds = 0;
+  for (int i = 0; i < 40; ++i, ++rounds) {
     auto id = world.add_obstacle(Obstacle::sphere(p.position, 0.3));
     ASSERT_TRUE(id);
-    std::this_thread::yield();
+    until_seen(seen_blocked);
     ASSERT_TRUE(world.remove_obstacle(*id));
+    until_seen(seen_clear);
   }
   stop = true;
   for (auto& r : readers) r.join();
   EXPECT_EQ(inconsistent.load(), 0);
+  EXPECT_GE(seen_blocked.load(), 3 * rounds);
+  EXPECT_GE(seen_clear.load(), 3 * rounds);
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 #include <manobra/world/generate.h>
 #include <manobra/world/world.h>
 
+#include <array>
+
 namespace manobra::world {
 namespace {
 
@@ -37,7 +39,26 @@ TEST_P(Generator, KnowsFreeOccupiedAndUnknownAndPointsAreFree) {
   const MapStats s = g->map.stats();
   EXPECT_GT(s.occupied_leaves, 100U);
   EXPECT_GT(s.free_leaves, 100U);
+  EXPECT_LE(s.unknown_voxels, s.total_voxels);
   EXPECT_NE(g->map.occupancy(g->points.front().point), Occupancy::Occupied);
+  // Every kind of space is told apart: a sample over the bounds finds free and occupied voxels
+  // (and as many unknown ones as the map's statistics count), and beyond the bounds is unknown.
+  const Aabb b = g->map.bounds();
+  const double step = g->map.resolution();
+  const Eigen::Vector3d extent = b.max - b.min;
+  const auto cells = (extent / step).array().round().cast<long>();
+  std::array<std::uint64_t, 3> count{};
+  for (long i = 0; i < cells.x(); ++i)
+    for (long j = 0; j < cells.y(); ++j)
+      for (long k = 0; k < cells.z(); ++k) {
+        const Point p = b.min + step * Eigen::Vector3d(i + 0.5, j + 0.5, k + 0.5);
+        ++count[static_cast<std::size_t>(g->map.occupancy(p))];
+      }
+  EXPECT_GT(count[static_cast<std::size_t>(Occupancy::Free)], 0U);
+  EXPECT_GT(count[static_cast<std::size_t>(Occupancy::Occupied)], 0U);
+  EXPECT_EQ(count[static_cast<std::size_t>(Occupancy::Unknown)], s.unknown_voxels);
+  EXPECT_EQ(g->map.occupancy(b.max + Eigen::Vector3d::Constant(1.0)), Occupancy::Unknown);
+  EXPECT_EQ(g->map.occupancy(b.min - Eigen::Vector3d::Constant(1.0)), Occupancy::Unknown);
   auto world = World::create(std::make_shared<Map>(std::move(g->map)),
                              Vehicle::defaults(VehicleKind::Multirotor));
   ASSERT_TRUE(world) << world.error();

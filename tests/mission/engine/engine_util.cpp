@@ -1,6 +1,7 @@
 #include "engine_util.h"
 
 #include <chrono>
+#include <cstdint>
 #include <stdexcept>
 #include <thread>
 
@@ -48,7 +49,16 @@ class BoomAction final : public Action {
   bool in_start_;
 };
 
-/// Submits JOB seconds of virtual work that really sleeps WALL_MS on a worker thread.
+/// CPU work (no sleep) until `wall` has passed: a planner's load on its core.
+std::uint64_t spin_for(std::chrono::milliseconds wall) {
+  const auto until = std::chrono::steady_clock::now() + wall;
+  std::uint64_t x = 88172645463325252ULL;
+  while (std::chrono::steady_clock::now() < until)
+    for (int k = 0; k < 1000; ++k) x ^= x << 13, x ^= x >> 7, x ^= x << 17;
+  return x;
+}
+
+/// Submits JOB seconds of virtual work that really computes for WALL_MS on a worker thread.
 class SlowAction final : public Action {
  public:
   void start(Context& ctx) override {
@@ -59,9 +69,9 @@ class SlowAction final : public Action {
     const bool fail = ctx.param_number("THROW").value_or(0) != 0;
     job_ = ctx.submit(
         [result, wall, fail] {
-          std::this_thread::sleep_for(wall);
+          const std::uint64_t x = spin_for(wall);
           if (fail) throw std::runtime_error("planner exploded");
-          result->store(42);
+          result->store(x != 0 ? 42 : 41);  // x is never 0: xorshift keeps it so
         },
         cost);
   }

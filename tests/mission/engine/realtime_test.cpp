@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "engine_util.h"
+#include "slowdown.h"
 
 namespace manobra::mission::test {
 namespace {
@@ -39,8 +40,9 @@ Registry probe_registry(std::shared_ptr<WallProbe> probe) {
   return reg;
 }
 
-// Tolerance: never early; at most 300 ms late (CI machines are shared and may be loaded).
-constexpr Micros kLate = 300'000;
+// Tolerance: never early; at most 300 ms late (CI machines are shared and may be loaded), and
+// as many times more as the build runs slower.
+constexpr Micros kLate = static_cast<Micros>(300'000 * manobra::test::kSlowdown);
 
 void expect_on_time(const std::vector<Micros>& wall, Micros period) {
   for (std::size_t k = 0; k < wall.size(); ++k) {
@@ -69,7 +71,7 @@ TEST(RealTime, ChecksHappenAtTheirWallTimes) {
 }
 
 TEST(RealTime, HeavyWorkDoesNotDelayADueCheck) {
-  // The slow action's job really takes 600 ms of wall time on a worker thread.
+  // The slow action's job keeps a worker thread's core busy for 600 ms of wall time.
   auto probe = std::make_shared<WallProbe>();
   const Registry reg = probe_registry(probe);
   const auto model = load(R"(
