@@ -5,6 +5,7 @@ add_library(manobra_batch
   src/spec_cases.cpp
   src/verdict.cpp
   src/runner.cpp
+  src/file_lines.cpp
   src/report.cpp
   src/junit.cpp
   src/shard.cpp

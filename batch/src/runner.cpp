@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "file_lines.h"
 #include "manobra/batch/verdict.h"
 #include "manobra/support/files.h"
 #include "manobra/support/process.h"
@@ -26,25 +27,6 @@ namespace fs = std::filesystem;
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-/// A child's trace or output: whole, up to 1 GiB (empty when it cannot be read: the verdict
-/// then says the trace has no mission_end).
-std::string slurp(const fs::path& p) {
-  return support::read_file(p, std::uint64_t{1} << 30).value_or(std::string());
-}
-
-std::vector<std::string> last_lines(std::string_view text, std::size_t n) {
-  std::vector<std::string> lines;
-  std::size_t from = 0;
-  while (from < text.size()) {
-    auto nl = text.find('\n', from);
-    if (nl == std::string_view::npos) nl = text.size();
-    lines.emplace_back(text.substr(from, nl - from));
-    from = nl + 1;
-  }
-  if (lines.size() > n) lines.erase(lines.begin(), lines.end() - static_cast<std::ptrdiff_t>(n));
-  return lines;
-}
 
 bool mentions_oom(std::string_view text) {
   return text.find("bad_alloc") != std::string_view::npos ||
@@ -174,27 +156,70 @@ std::vector<std::string> child_arguments(const Case& c, std::uint64_t seed,
   return a;
 }
 
+namespace {
+
+/// A child's trace, read once as it is judged: its facts and the case's trace conditions.
+struct TraceRead {
+  detail::FileLines file;
+  tl::expected<TraceFacts, std::string> facts;
+};
+
+TraceRead read_child_trace(const fs::path& path, const Expectations& expect,
+                           std::size_t tail_lines) {
+  TraceReader reader(expect);
+  std::string error;
+  TraceRead r;
+  r.file = detail::read_lines(path, tail_lines, [&](std::string_view line, bool too_long) {
+    const auto ok =
+        too_long ? reader.add_too_long_line(detail::FileLines::kMaxLine) : reader.add_line(line);
+    if (!ok && error.empty()) error = ok.error();
+  });
+  r.facts = error.empty() ? tl::expected<TraceFacts, std::string>(reader.take_facts())
+                          : tl::unexpected(error);
+  return r;
+}
+
+/// The child's own output: its tail, and whether it says it ran out of memory.
+struct OutputRead {
+  detail::FileLines file;
+  bool mentions_oom = false;
+};
+
+OutputRead read_child_output(const fs::path& path, std::size_t tail_lines) {
+  OutputRead r;
+  r.file = detail::read_lines(
+      path, std::max<std::size_t>(tail_lines, 3),
+      [&](std::string_view line, bool) { r.mentions_oom = r.mentions_oom || mentions_oom(line); });
+  return r;
+}
+
+std::vector<std::string> last(const std::vector<std::string>& lines, std::size_t n) {
+  return {lines.end() - static_cast<std::ptrdiff_t>(std::min(n, lines.size())), lines.end()};
+}
+
 JobResult judge(const Case& c, const Job& job, int status, bool killed_for_time,
-                std::string_view trace, std::string_view output, std::size_t tail_lines) {
+                const TraceRead& trace, const OutputRead& output, std::size_t tail_lines) {
   JobResult r;
   r.job = job;
-  r.trace_tail = last_lines(trace, tail_lines);
-  r.output_tail = last_lines(output, tail_lines);
-  r.trace_hash = support::hex64(support::fnv1a(trace));
-  r.trace_bytes = trace.size();
-  const auto facts = read_trace(trace);
+  r.trace_tail = last(trace.file.tail, tail_lines);
+  r.output_tail = last(output.file.tail, tail_lines);
+  r.trace_hash = support::hex64(trace.file.hash);
+  r.trace_bytes = trace.file.bytes;
+  const auto& facts = trace.facts;
   if (facts) {
     r.result = facts->result;
     r.mission_time = facts->mission_time;
   }
   bool oom_in_trace = false;
-  if (facts)
+  if (facts) {
     for (const auto& e : facts->errors) oom_in_trace = oom_in_trace || mentions_oom(e);
+    oom_in_trace = oom_in_trace || mentions_oom(facts->last_error);
+  }
   // Under an address-space limit too small to load the program the kernel kills the child
   // (SIGSEGV) before its main: nothing written, no trace.
-  const bool starved =
-      c.memory_limit_mib > 0 && WIFSIGNALED(status) && trace.empty() && output.empty();
-  const bool oom = c.memory_limit_mib > 0 && (mentions_oom(output) || oom_in_trace || starved);
+  const bool starved = c.memory_limit_mib > 0 && WIFSIGNALED(status) && trace.file.bytes == 0 &&
+                       output.file.bytes == 0;
+  const bool oom = c.memory_limit_mib > 0 && (output.mentions_oom || oom_in_trace || starved);
   if (WIFSIGNALED(status)) r.signal = support::signal_name(WTERMSIG(status));
   if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
 
@@ -225,7 +250,7 @@ JobResult judge(const Case& c, const Job& job, int status, bool killed_for_time,
     r.verdict = Verdict::Error;
     std::string why = !facts ? facts.error() : "the trace has no mission_end";
     r.failures.push_back(fmt::format("manobra run exited {} ({})", r.exit_code, why));
-    for (const auto& line : last_lines(output, 3))
+    for (const auto& line : last(output.file.tail, 3))
       if (!line.empty()) r.failures.push_back(line);
     return r;
   }
@@ -233,6 +258,8 @@ JobResult judge(const Case& c, const Job& job, int status, bool killed_for_time,
   r.verdict = r.failures.empty() ? Verdict::Passed : Verdict::Failed;
   return r;
 }
+
+}  // namespace
 
 std::vector<JobResult> run_jobs(const Spec& spec, const std::vector<Job>& jobs,
                                 const RunnerOptions& o, const Progress& progress,
@@ -291,8 +318,10 @@ std::vector<JobResult> run_jobs(const Spec& spec, const std::vector<Job>& jobs,
         if (it->killed_for_time || WIFSIGNALED(status)) ::kill(-it->pid, SIGKILL);  // leftovers
         const Job& job = jobs[it->slot];
         const Paths p = paths_of(o.out_dir, job);
-        JobResult r = judge(spec.cases.at(job.case_index), job, status, it->killed_for_time,
-                            slurp(p.trace), slurp(p.output), o.tail_lines);
+        const Case& c = spec.cases.at(job.case_index);
+        JobResult r = judge(c, job, status, it->killed_for_time,
+                            read_child_trace(p.trace, c.expect, o.tail_lines),
+                            read_child_output(p.output, o.tail_lines), o.tail_lines);
         r.wall_time = wall;
         const std::size_t slot = it->slot;
         it = running.erase(it);

@@ -5,7 +5,10 @@
 namespace manobra::support {
 
 std::uint64_t fnv1a(std::string_view bytes) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
+  return fnv1a(bytes, kFnv1aBasis);
+}
+
+std::uint64_t fnv1a(std::string_view bytes, std::uint64_t h) {
   for (const unsigned char c : bytes) {
     h ^= c;
     h *= 0x100000001b3ull;

@@ -10,6 +10,7 @@ add_executable(manobra_batch_tests
   report_test.cpp
   command_test.cpp
   shard_test.cpp
+  runner_test.cpp
 )
 target_link_libraries(manobra_batch_tests PRIVATE manobra_warnings manobra_batch GTest::gtest_main
                                                   nlohmann_json::nlohmann_json)

@@ -16,8 +16,8 @@ const std::string kTrace =
 {"t":1.5,"event":"mission_end","result":"completed","message":"every sequence reached END"}
 )";
 
-TraceFacts facts(const std::string& text = kTrace) {
-  auto f = read_trace(text);
+TraceFacts facts(const std::string& text = kTrace, const Expectations& x = {}) {
+  auto f = read_trace(text, x);
   EXPECT_TRUE(f) << f.error();
   return f ? *f : TraceFacts{};
 }
@@ -28,9 +28,10 @@ TEST(ReadTrace, CollectsTheFacts) {
   EXPECT_EQ(f.result, "completed");
   EXPECT_EQ(f.mission_time, 1.5);
   EXPECT_EQ(f.entered, (std::vector<std::string>{"a", "b"}));
-  EXPECT_EQ(f.clearances, (std::vector<double>{0.75, 0.4}));
+  EXPECT_EQ(f.clearances, 2u);
+  EXPECT_EQ(f.least_clearance, 0.4);
   EXPECT_EQ(f.collisions, 0u);
-  EXPECT_EQ(f.lines.size(), 7u);
+  EXPECT_EQ(f.events, 7u);
 }
 
 TEST(ReadTrace, RefusesLinesThatAreNotEvents) {
@@ -38,6 +39,31 @@ TEST(ReadTrace, RefusesLinesThatAreNotEvents) {
             "trace line 2: not a JSON object");
   EXPECT_EQ(read_trace("[1]\n").error(), "trace line 1: not a JSON object");
   EXPECT_EQ(read_trace("{\"event\":\"x\"}\n").error(), "trace line 1: no \"t\" and \"event\"");
+}
+
+TEST(ReadTrace, KeepsBoundedFactsWhateverTheTracesLength) {
+  // 100 000 error events: every one counted, the first kMaxErrors and the last kept.
+  std::string text;
+  for (int i = 0; i < 100'000; ++i)
+    text += "{\"t\":" + std::to_string(i) + ",\"event\":\"error\",\"message\":\"e" +
+            std::to_string(i) + "\",\"clearance\":" + std::to_string(1000 - i % 1000) + "}\n";
+  const auto f = facts(text);
+  EXPECT_EQ(f.events, 100'000u);
+  EXPECT_EQ(f.error_count, 100'000u);
+  EXPECT_EQ(f.errors.size(), TraceFacts::kMaxErrors);
+  EXPECT_EQ(f.errors.front(), "e0");
+  EXPECT_EQ(f.last_error, "e99999");
+  EXPECT_EQ(f.clearances, 100'000u);
+  EXPECT_EQ(f.least_clearance, 1.0);
+}
+
+TEST(ReadTrace, TheFirstBadLineEndsTheReading) {
+  TraceReader reader;
+  EXPECT_TRUE(reader.add_line(R"({"t":0,"event":"a"})"));
+  EXPECT_EQ(reader.add_too_long_line(16).error(), "trace line 2: longer than 16 bytes");
+  EXPECT_EQ(reader.add_line(R"({"t":1,"event":"b"})").error(),
+            "trace line 2: longer than 16 bytes");
+  EXPECT_EQ(reader.facts().events, 1u);
 }
 
 TEST(Check, NoMissionEndFails) {
@@ -118,7 +144,7 @@ TEST(Check, TraceConditions) {
   TraceCondition numeric{"plan", {{"length", "4.5"}}, std::nullopt, std::nullopt, false, "plan"};
   TraceCondition absent{"error", {}, std::nullopt, std::nullopt, true, "error"};
   x.trace = {fired, numeric, absent};
-  EXPECT_TRUE(check(x, facts()).empty());
+  EXPECT_TRUE(check(x, facts(kTrace, x)).empty());
   fired.before = 1;  // before is exclusive
   fired.text = "transition target=b before 1";
   numeric.match = {{"length", "4.50001"}};
@@ -126,7 +152,7 @@ TEST(Check, TraceConditions) {
   absent.event = "arrived";
   absent.text = "arrived";
   x.trace = {fired, numeric, absent};
-  EXPECT_EQ(check(x, facts()),
+  EXPECT_EQ(check(x, facts(kTrace, x)),
             (std::vector<std::string>{"trace has no transition target=b before 1",
                                       "trace has no plan length=4.50001",
                                       "trace has arrived (it must not)"}));

@@ -41,8 +41,4 @@ std::vector<JobResult> run_jobs(const Spec& spec, const std::vector<Job>& jobs,
                                 const RunnerOptions& options, const Progress& progress = {},
                                 const std::atomic<bool>* stop = nullptr);
 
-/// Classifies a finished child from its wait status, trace text and output text.
-JobResult judge(const Case& c, const Job& job, int wait_status, bool killed_for_time,
-                std::string_view trace, std::string_view output, std::size_t tail_lines);
-
 }  // namespace manobra::batch

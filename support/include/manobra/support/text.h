@@ -10,8 +10,12 @@
 
 namespace manobra::support {
 
+/// FNV-1a 64's offset basis: the hash of no bytes.
+constexpr std::uint64_t kFnv1aBasis = 0xcbf29ce484222325ull;
 /// FNV-1a 64 of the bytes (spec, map and trace identities).
 std::uint64_t fnv1a(std::string_view bytes);
+/// The same, going on from the hash `h` of the bytes before them: a file hashed block by block.
+std::uint64_t fnv1a(std::string_view bytes, std::uint64_t h);
 /// `v` as 16 lowercase hex digits.
 std::string hex64(std::uint64_t v);
 
