@@ -34,8 +34,10 @@ bool mentions_oom(std::string_view text) {
          text.find("out of memory") != std::string_view::npos;
 }
 
+/// The shortest text that reads back the same double: the child runs with the spec's values
+/// exactly ({:g} kept six digits: a time limit of 1234567.25 s became 1.23457e+06).
 std::string seconds(double s) {
-  return fmt::format("{:g}", s);
+  return fmt::format("{}", s);
 }
 
 struct Running {

@@ -72,5 +72,20 @@ TEST_F(RunnerTest, ALongTraceIsJudgedLineByLine) {
   EXPECT_EQ(r[0].trace_tail[1], end);
 }
 
+TEST(ChildArguments, TimesAreGivenExactly) {
+  Case c;
+  c.mission = "/m.mis";
+  c.time_limit = 1234567.25;  // six significant digits would make it 1.23457e+06
+  c.step = 0.00125;
+  const auto a = child_arguments(c, 7, "manobra", "t.jsonl", "t.log");
+  const auto after = [&](const std::string& flag) {
+    const auto it = std::find(a.begin(), a.end(), flag);
+    return it == a.end() || it + 1 == a.end() ? std::string() : *(it + 1);
+  };
+  EXPECT_EQ(after("--until"), "1234567.25");
+  EXPECT_EQ(after("--step"), "0.00125");
+  EXPECT_EQ(after("--seed"), "7");
+}
+
 }  // namespace
 }  // namespace manobra::batch::test
