@@ -12,13 +12,13 @@
 #include <thread>
 
 #include "commands.h"
+#include "interrupt.h"
 #include "manobra/batch/report.h"
 #include "manobra/batch/runner.h"
 #include "manobra/batch/shard.h"
 #include "manobra/batch/spec.h"
 #include "manobra/support/files.h"
 #include "manobra/support/text.h"
-#include "interrupt.h"
 #include "output.h"
 #include "progress.h"
 
@@ -28,7 +28,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace manobra::batch;
-
 
 struct BatchArgs {
   std::string spec;
@@ -66,15 +65,17 @@ class ProgressView {
       ++passed_;
     else
       ++failed_;
-    const std::string first = r.failures.empty() ? "" : r.failures.front();
+    // A run that could not be judged says why in the child's own words, on the same line.
+    std::string first = r.failures.empty() ? "" : r.failures.front();
+    if (r.verdict == Verdict::Error)
+      for (std::size_t i = 1; i < r.failures.size(); ++i) first += " | " + r.failures[i];
     const std::string plain =
         fmt::format("{} {} seed={} ({:.2f} s){}", verdict_name(r.verdict), r.job.case_name,
                     r.job.seed, r.wall_time, first.empty() ? "" : ": " + first);
-    const std::string notable =
-        r.verdict == Verdict::Passed
-            ? std::string()
-            : fmt::format("{} {} seed={}: {}", verdict_name(r.verdict), r.job.case_name,
-                          r.job.seed, first);
+    const std::string notable = r.verdict == Verdict::Passed
+                                    ? std::string()
+                                    : fmt::format("{} {} seed={}: {}", verdict_name(r.verdict),
+                                                  r.job.case_name, r.job.seed, first);
     line_.advance(done, total_, passed_, failed_, plain, notable);
   }
 

@@ -1,7 +1,10 @@
 #include "manobra/planning/binding.h"
 
+#include <fmt/format.h>
+
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <sstream>
@@ -9,6 +12,7 @@
 #include "manobra/mission/trace.h"
 #include "manobra/mission/value.h"
 #include "manobra/support/files.h"
+#include "manobra/support/text.h"
 
 namespace manobra::planning {
 namespace {
@@ -132,6 +136,13 @@ tl::expected<std::unique_ptr<Binding>, std::string> Binding::create(
   world::Vehicle vehicle;
   if (auto kind = world::parse_vehicle_kind(options.vehicle)) {
     vehicle = world::Vehicle::defaults(*kind);
+  } else if (std::error_code ec; !std::filesystem::exists(options.vehicle, ec) &&
+                                 options.vehicle.find('/') == std::string::npos &&
+                                 !options.vehicle.ends_with(".yaml")) {
+    return tl::unexpected(fmt::format(
+        "vehicle \"{}\" is neither a vehicle kind (multirotor, auv, fixed-wing, ground) nor a "
+        "vehicle file",
+        support::escape_non_utf8(options.vehicle)));
   } else {
     auto loaded = world::load_vehicle(options.vehicle);
     if (!loaded) return tl::unexpected(support::format_error(loaded.error().front()));

@@ -242,6 +242,21 @@ TEST_F(Command, SpecErrorsAndUsageExitTwo) {
   EXPECT_EQ(json_file("r.json")["jobs"][0]["exit_code"], 127);
 }
 
+TEST_F(Command, ARunThatCannotStartSaysWhyOnTheProgressLine) {
+  // "quadrotor" is no vehicle kind: the child's own reason, not only "exited 2".
+  write("m.mis", kOneSecond);
+  write("s.yaml", "cases:\n  - name: c\n    mission: m.mis\n    map: " MANOBRA_SOURCE_DIR
+                  "/maps/maze.bt\n    vehicle: quadrotor\n");
+  const auto r = manobra("batch s.yaml");
+  EXPECT_EQ(r.exit, 1);
+  EXPECT_NE(r.err.find("error c seed=0"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("exited 2 (the trace has no mission_end) | manobra: vehicle \"quadrotor\" "
+                       "is neither a vehicle kind (multirotor, auv, fixed-wing, ground) nor a "
+                       "vehicle file"),
+            std::string::npos)
+      << r.out << r.err;
+}
+
 TEST_F(Command, ShardsUnionIsTheSingleRunAndMergeRebuildsIt) {
   write("s.yaml",
         "cases:\n  - {mission: ok.mis, seeds: \"0..6\"}\n"
