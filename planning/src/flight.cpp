@@ -66,7 +66,8 @@ WorldSpace Flight::space() const {
 }
 
 MotionLimits Flight::limits() const {
-  return MotionLimits{vehicle_.max_speed, std::max(vehicle_.climb_rate, 0.0), 0.0};
+  return MotionLimits{vehicle_.max_speed, std::max(vehicle_.climb_rate, 0.0), 0.0,
+                      std::max(vehicle_.dive_rate, 0.0)};
 }
 
 void Flight::move_to(const YawPose& pose, mission::Micros now, std::string_view maneuver) {

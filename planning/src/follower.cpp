@@ -16,8 +16,10 @@ tl::expected<PathFollower, std::string> PathFollower::make(Path path, double spe
     return tl::unexpected(std::string("the vehicle's maximum speed must be positive"));
   }
   if (!std::isfinite(limits.max_climb_rate) || limits.max_climb_rate < 0.0 ||
+      !std::isfinite(limits.max_dive_rate) || limits.max_dive_rate < 0.0 ||
       !std::isfinite(limits.max_yaw_rate) || limits.max_yaw_rate < 0.0) {
-    return tl::unexpected(std::string("climb and yaw rates must be zero (unlimited) or positive"));
+    return tl::unexpected(
+        std::string("climb, dive and yaw rates must be zero (unlimited) or positive"));
   }
   for (const YawPose& p : path) {
     if (!p.position.allFinite() || !std::isfinite(p.yaw)) {
@@ -38,7 +40,9 @@ double PathFollower::segment_time(std::size_t i) const {
   const YawPose& b = path_[i + 1];
   const Eigen::Vector3d d = b.position - a.position;
   double t = d.norm() / speed_;
-  if (limits_.max_climb_rate > 0.0) t = std::max(t, std::abs(d.z()) / limits_.max_climb_rate);
+  // Up at the climb rate, down at the dive rate.
+  const double vertical = d.z() >= 0.0 ? limits_.max_climb_rate : limits_.max_dive_rate;
+  if (vertical > 0.0) t = std::max(t, std::abs(d.z()) / vertical);
   if (limits_.max_yaw_rate > 0.0) {
     t = std::max(t, std::abs(angle_diff(a.yaw, b.yaw)) / limits_.max_yaw_rate);
   }

@@ -1,9 +1,9 @@
+#include "manobra/planning/follower.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
-
-#include "manobra/planning/follower.h"
 
 namespace manobra::planning {
 namespace {
@@ -41,6 +41,27 @@ TEST(Follower, ClimbRateSlowsASteepSegment) {
   EXPECT_NEAR(f->pose().position.z(), 1.5, 1e-12);
   f->advance(1.5);
   EXPECT_TRUE(f->arrived());
+}
+
+TEST(Follower, DescentIsLimitedByTheDiveRateNotTheClimbRate) {
+  // 3 m down over 4 m ahead at 5 m/s: the dive rate (0.5 m/s) holds it, the climb rate (2 m/s)
+  // does not.
+  auto f = PathFollower::make({{{0, 0, 3}, 0}, {{4, 0, 0}, 0}}, 5.0,
+                              {.max_speed = 5.0, .max_climb_rate = 2.0, .max_dive_rate = 0.5});
+  ASSERT_TRUE(f);
+  f->advance(3.0);
+  EXPECT_NEAR(f->pose().position.z(), 1.5, 1e-12);
+  f->advance(2.9);
+  EXPECT_FALSE(f->arrived());
+  f->advance(0.1);
+  EXPECT_TRUE(f->arrived());
+  // And up again at the climb rate: 3 m at 2 m/s.
+  auto up = PathFollower::make({{{0, 0, 0}, 0}, {{4, 0, 3}, 0}}, 5.0,
+                               {.max_speed = 5.0, .max_climb_rate = 2.0, .max_dive_rate = 0.5});
+  ASSERT_TRUE(up);
+  up->advance(1.5);
+  EXPECT_TRUE(up->arrived());
+  EXPECT_FALSE(PathFollower::make(kLine, 1.0, {.max_speed = 1.0, .max_dive_rate = -1.0}));
 }
 
 TEST(Follower, YawRateLimitsATurnInPlace) {

@@ -27,8 +27,8 @@ const fs::path kSource = MANOBRA_SOURCE_DIR;
 
 /// The trace identities of the shipped missions (see trace_id).
 const std::map<std::string, std::string> kPinned = {
-    {"warehouse", "c82915f694a77740"},       {"forest_events", "76cb32830c3d7fce"},
-    {"forest_scenario", "76cb32830c3d7fce"}, {"forest", "283f5998b763fcb0"},
+    {"warehouse", "c82915f694a77740"},       {"forest_events", "3bd0cb901dee54a4"},
+    {"forest_scenario", "3bd0cb901dee54a4"}, {"forest", "1988082348dca770"},
     {"urban", "2f6b8c39222d1284"},           {"geb079", "acb0a3e25d950934"},
     {"tunnel", "31ade465998f7ec1"},
 };

@@ -14,8 +14,9 @@ namespace manobra::planning {
 
 struct MotionLimits {
   double max_speed = 1.0;       ///< m/s, > 0
-  double max_climb_rate = 0.0;  ///< m/s of vertical speed; 0: unlimited
+  double max_climb_rate = 0.0;  ///< m/s of vertical speed upwards; 0: unlimited
   double max_yaw_rate = 0.0;    ///< rad/s; 0: unlimited (turns in place take no time)
+  double max_dive_rate = 0.0;   ///< m/s of vertical speed downwards; 0: unlimited
 };
 
 class PathFollower {
