@@ -8,6 +8,7 @@ add_subdirectory(planning)
 add_subdirectory(cli)
 add_subdirectory(batch)
 add_subdirectory(benchmark)
+add_subdirectory(docs)  # the marked examples of README.md and docs/ run as written
 add_subdirectory(fuzz)  # replay of the fuzz corpora and regressions (tests/fuzz)
 
 # GoogleTest precompiled once per test executable (nlohmann/json too where tests read JSON):
