@@ -206,7 +206,8 @@ Runner setup_batch(CLI::App& app) {
   sub->add_option("--json", a->json, "write the JSON results to PATH")->type_name("PATH");
   sub->add_option("--shard-index", a->shard_index, "this shard (default from the environment)");
   sub->add_option("--shard-count", a->shard_count, "number of shards")->check(CLI::PositiveNumber);
-  sub->add_flag("--keep-traces", a->keep, "keep the files of passing jobs too");
+  sub->add_flag("--keep-all,--keep-traces", a->keep,
+                "keep the files of passing jobs too (trace, output, flown path, picture)");
   sub->add_flag("--list", a->list, "list this shard's jobs and exit");
   sub->add_option("--grace", a->grace, "seconds between SIGTERM and SIGKILL at the wall limit")
       ->capture_default_str()

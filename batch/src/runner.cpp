@@ -60,6 +60,17 @@ Paths paths_of(const fs::path& out_dir, const Job& job) {
   return {dir / (stem + ".jsonl"), dir / (stem + ".out"), dir / (stem + ".load.log")};
 }
 
+/// Every file a child writes beside its trace (`manobra run --trace T` puts the flown path and
+/// the picture there): all kept for a run that did not pass, none for one that did.
+std::vector<fs::path> files_of(const Paths& p) {
+  return {p.trace,
+          p.output,
+          p.load_log,
+          fs::path(p.trace).replace_extension(".flown.csv"),
+          fs::path(p.trace).replace_extension(".flown.ply"),
+          fs::path(p.trace).replace_extension(".png")};
+}
+
 #if defined(__SANITIZE_ADDRESS__)
 #define MANOBRA_ADDRESS_SANITIZER 1
 #elif defined(__has_feature)
@@ -276,9 +287,7 @@ std::vector<JobResult> run_jobs(const Spec& spec, const std::vector<Job>& jobs,
     const Paths p = paths_of(o.out_dir, jobs[slot]);
     std::error_code ec;
     if (r.verdict == Verdict::Passed && !o.keep_all) {
-      fs::remove(p.trace, ec);
-      fs::remove(p.output, ec);
-      fs::remove(p.load_log, ec);
+      for (const auto& f : files_of(p)) fs::remove(f, ec);
     } else {
       r.trace_file = fs::relative(p.trace, o.out_dir, ec).generic_string();
     }
@@ -296,7 +305,7 @@ std::vector<JobResult> run_jobs(const Spec& spec, const std::vector<Job>& jobs,
       const Paths p = paths_of(o.out_dir, job);
       std::error_code ec;
       fs::create_directories(p.trace.parent_path(), ec);
-      fs::remove(p.trace, ec);
+      for (const auto& f : files_of(p)) fs::remove(f, ec);  // none left from an earlier batch
       const auto args = child_arguments(c, job.seed, o.executable, p.trace, p.load_log);
       const pid_t pid = spawn(args, p.output, c.memory_limit_mib);
       if (pid < 0) {

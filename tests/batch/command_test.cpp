@@ -242,6 +242,26 @@ TEST_F(Command, SpecErrorsAndUsageExitTwo) {
   EXPECT_EQ(json_file("r.json")["jobs"][0]["exit_code"], 127);
 }
 
+TEST_F(Command, PicturesAndFlownPathsAreKeptForRunsThatDidNotPassOnly) {
+  // Over a map the child draws its picture and writes its flown path beside its trace.
+  write("m.mis",
+        R"(<MMAN="a"> <MAC="hover" DURATION="0.5"></MAC> <TTRANS="done" JPM="END"> </MMAN>)");
+  write("s.yaml", "cases:\n  - name: c\n    mission: m.mis\n    map: " MANOBRA_SOURCE_DIR
+                  "/maps/maze.bt\n    seeds: [1, 2]\n    expect: {max_mission_time: 10}\n"
+                  "  - name: d\n    mission: m.mis\n    map: " MANOBRA_SOURCE_DIR
+                  "/maps/maze.bt\n    expect: {max_mission_time: 0.1}\n");
+  const auto r = manobra("batch s.yaml -j 2");
+  EXPECT_EQ(r.exit, 1) << r.err;
+  for (const char* ext : {".jsonl", ".flown.csv", ".flown.ply", ".png"}) {
+    EXPECT_FALSE(fs::exists(dir_ / ("batch-out/c/seed-1" + std::string(ext)))) << ext;
+    EXPECT_TRUE(fs::exists(dir_ / ("batch-out/d/seed-0" + std::string(ext)))) << ext;
+  }
+  // --keep-all keeps them for every run.
+  EXPECT_EQ(manobra("batch s.yaml -j 2 --keep-all").exit, 1);
+  EXPECT_TRUE(fs::exists(dir_ / "batch-out/c/seed-2.png"));
+  EXPECT_TRUE(fs::exists(dir_ / "batch-out/c/seed-2.flown.csv"));
+}
+
 TEST_F(Command, ARunThatCannotStartSaysWhyOnTheProgressLine) {
   // "quadrotor" is no vehicle kind: the child's own reason, not only "exited 2".
   write("m.mis", kOneSecond);
