@@ -45,7 +45,10 @@ TEST_F(PictureTest, TopViewShowsWallsDarkAndTheFloorLightBelowTheRoof) {
   const Projection p = project_top(in, 1000);
   ASSERT_GT(p.width, 0);
   EXPECT_DOUBLE_EQ(p.cell_x, 0.1);  // the map's resolution: 1000 cells would be finer
-  EXPECT_NEAR(p.cut, 3.0, 1e-9);    // 1.5 m above the highest path point
+  // The band flown in (every path at z = 1.5), widened by the vehicle's size, 0.5 m at least.
+  const double margin = std::max(0.5, 2 * in.map->shape().bounding_radius());
+  EXPECT_NEAR(p.cut, 1.5 + margin, 1e-9);
+  EXPECT_NEAR(p.band_low, 1.5 - margin, 1e-9);
   const auto cell = [&p](double x, double y) {
     return p.at(static_cast<int>((x - p.x0) / p.cell_x), static_cast<int>((y - p.y0) / p.cell_y));
   };
@@ -54,6 +57,33 @@ TEST_F(PictureTest, TopViewShowsWallsDarkAndTheFloorLightBelowTheRoof) {
   EXPECT_GE(cell(2.0, 2.0), 0.0f);
   EXPECT_LT(cell(5.0, 4.6), 0.2f);   // the door: floor again
   EXPECT_GT(cell(10.2, 3.0), 0.9f);  // the outer wall
+}
+
+TEST_F(PictureTest, TopViewShowsTheBandFlownInNotALintelAboveIt) {
+  // A lintel over the door from z = 2.3 m up to the roof: above the band of a path at 1.5 m.
+  world::Map map = testing::room_map();
+  map.set_box(world::Aabb{world::Point(4.8, 4, 2.3), world::Point(5.2, 5.2, 3)},
+              world::Occupancy::Occupied);
+  map.prune();
+  auto w = world::World::create(std::make_shared<world::Map>(std::move(map)),
+                                world_.checker().vehicle());
+  ASSERT_TRUE(w) << w.error();
+  PictureInput in = room_picture();
+  in.map = w->checker();
+  const Projection p = project_top(in, 1000);
+  const auto cell = [&p](double x, double y) {
+    return p.at(static_cast<int>((x - p.x0) / p.cell_x), static_cast<int>((y - p.y0) / p.cell_y));
+  };
+  EXPECT_LT(p.cut, 2.3);
+  EXPECT_GE(cell(5.0, 4.6), 0.0f);  // the floor under the door, not the lintel over it
+  EXPECT_LT(cell(5.0, 4.6), 0.1f);
+  EXPECT_GT(cell(5.0, 2.0), 0.9f);  // the wall beside it still reaches the band's top
+  // A path flown just under the lintel takes it into the band.
+  in.flown.push_back({"high", {{5, 4.6, 2.0}}});
+  const Projection high = project_top(in, 1000);
+  EXPECT_GT(high.at(static_cast<int>((5.0 - high.x0) / high.cell_x),
+                    static_cast<int>((4.6 - high.y0) / high.cell_y)),
+            0.5f);
 }
 
 TEST_F(PictureTest, SideViewShowsFloorAndRoofAlongThePath) {

@@ -254,6 +254,7 @@ class Drawing {
     if (in_.map) {
       const Projection proj = project_top(in_, 900);
       cut_ = proj.cut;
+      band_low_ = proj.band_low;
       picture::raster(cr_, p, proj);
     }
     cairo_save(cr_);
@@ -339,7 +340,8 @@ class Drawing {
     cairo_set_source_rgb(cr_, 0, 0, 0);
     picture::text(cr_, x, y, "top view: highest occupied", 12, 0, true);
     y += 16;
-    picture::text(cr_, x, y, fmt::format("below z = {:.1f} m", cut_), 12, 0, true);
+    picture::text(cr_, x, y, fmt::format("in z = {:.1f} to {:.1f} m", band_low_, cut_), 12, 0,
+                  true);
     y += 10;
     Projection bar;
     bar.width = 100;
@@ -361,6 +363,7 @@ class Drawing {
   const PictureInput& in_;
   const Spine& spine_;
   double cut_ = 0.0;
+  double band_low_ = 0.0;
   std::map<std::string, std::size_t> colours_;
   std::vector<std::string> order_;
 };

@@ -1,22 +1,27 @@
 // Occupancy projections of a run's picture (no drawing here): top-down and along the path.
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "manobra/planning/picture.h"
 
 namespace manobra::planning {
 namespace {
 
-/// Highest point of every path and the start: the top-down cut goes a little above it.
-double highest_path_point(const PictureInput& in) {
-  double z = in.start.position.z();
+/// Lowest and highest point of every path and the start: the band the vehicle flew in.
+std::pair<double, double> path_heights(const PictureInput& in) {
+  double lo = in.start.position.z(), hi = lo;
   for (const auto* set : {&in.planned, &in.flown}) {
     for (const PicturePath& p : *set) {
-      for (const auto& q : p.points) z = std::max(z, q.z());
+      for (const auto& q : p.points) lo = std::min(lo, q.z()), hi = std::max(hi, q.z());
     }
   }
-  return z;
+  return {lo, hi};
 }
+
+/// Shades of the top view: what lies below the band, and the band's lowest voxels.
+constexpr double kBelowBand = 0.06;
+constexpr double kBandFloor = 0.25;
 
 bool occupied(const world::CollisionChecker& c, const Eigen::Vector3d& p) {
   return c.occupancy(p) == world::Occupancy::Occupied;
@@ -38,18 +43,29 @@ Projection project_top(const PictureInput& in, int max_cells) {
   out.x0 = b.min.x();
   out.y0 = b.min.y();
   out.cell_x = out.cell_y = cell;
-  out.cut = std::clamp(highest_path_point(in) + 1.5, b.min.z() + res, b.max.z());
-  const double span = std::max(out.cut - b.min.z(), res);
+  // The band the vehicle flew in, widened by its own size (at least half a metre) on each side:
+  // a ceiling, lintels or lamps above it and the floor below it do not hide what it flew past.
+  const auto [lo, hi] = path_heights(in);
+  const double margin = std::max({0.5, 2.0 * c.shape().bounding_radius(), 2.0 * res});
+  out.cut = std::clamp(hi + margin, b.min.z() + res, b.max.z());
+  out.band_low = std::clamp(lo - margin, b.min.z(), out.cut - res);
+  const double span = std::max(out.cut - out.band_low, res);
+  // Voxel rows from the cut down to the map's floor: a count known before the walk.
+  const auto rows = static_cast<long>(std::ceil((out.cut - b.min.z()) / res - 1e-9));
   out.value.assign(static_cast<std::size_t>(out.width) * out.height, -1.0f);
   for (int j = 0; j < out.height; ++j) {
     for (int i = 0; i < out.width; ++i) {
       const double x = out.x0 + (i + 0.5) * cell, y = out.y0 + (j + 0.5) * cell;
-      for (double z = out.cut - res / 2; z > b.min.z(); z -= res) {
-        if (occupied(c, {x, y, z})) {
-          out.value[static_cast<std::size_t>(j) * out.width + i] =
-              static_cast<float>(std::clamp((z - b.min.z()) / span, 0.0, 1.0));
-          break;
-        }
+      for (long k = 0; k < rows; ++k) {
+        const double z = out.cut - (static_cast<double>(k) + 0.5) * res;
+        if (!occupied(c, {x, y, z})) continue;
+        // In the band: shaded by height there; below it (the floor): the lightest shade.
+        out.value[static_cast<std::size_t>(j) * out.width + i] =
+            z >= out.band_low
+                ? static_cast<float>(std::clamp(
+                      kBandFloor + (1.0 - kBandFloor) * (z - out.band_low) / span, kBandFloor, 1.0))
+                : static_cast<float>(kBelowBand);
+        break;
       }
     }
   }

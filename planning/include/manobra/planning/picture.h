@@ -3,8 +3,10 @@
 // named points, a legend, scale bars and axes in metres. PNG or SVG (by the file's extension),
 // drawn once with cairo for both.
 //
-// Top-down: for each column of the map, the highest occupied voxel below a cut plane a little
-// above the highest path point (so roofs and ceilings do not hide the way), shaded by height.
+// Top-down: for each column of the map, the highest occupied voxel in the band the vehicle flew
+// in (its lowest to its highest path point, widened by the vehicle's size, at least 0.5 m each
+// side), shaded by height there, so that ceilings, lintels and lamps above do not hide the way;
+// a column with nothing in the band but something below it (the floor) gets the lightest shade.
 // Side: a section along the flown path (or the planned ones when nothing was flown) unrolled by
 // distance travelled, occupied voxels within 1 m either side shaded by their distance to it.
 //
@@ -63,7 +65,8 @@ struct Projection {
   int height = 0;
   double x0 = 0.0, y0 = 0.0;          ///< world (or along-path) coordinates of cell (0, 0)'s corner
   double cell_x = 0.0, cell_y = 0.0;  ///< metres per cell along each axis
-  double cut = 0.0;                   ///< top-down: the cut plane's height (m)
+  double cut = 0.0;                   ///< top-down: the band's top (m)
+  double band_low = 0.0;              ///< top-down: the band's bottom (m)
   std::vector<float> value;           ///< row-major, row 0 at y0 (bottom)
   float at(int x, int y) const { return value[static_cast<std::size_t>(y) * width + x]; }
 };
