@@ -206,5 +206,48 @@ TEST_F(PictureTest, BoundRunLeavesPlannedFlownEventsAndPoints) {
   EXPECT_TRUE(write_picture(in, dir_ / "run.png"));
 }
 
+TEST_F(PictureTest, AGoalThatCouldNotBeReachedIsMarkedWithWhy) {
+  ASSERT_TRUE(testing::room_map().save(dir_ / "room.bt"));
+  mission::Registry registry;
+  ASSERT_EQ(mission::register_builtins(registry), mission::RegisterStatus::Ok);
+  ASSERT_EQ(register_planning(registry), mission::RegisterStatus::Ok);
+  // The first goal lies inside the dividing wall; the second, on this side of it, is reached.
+  const auto loaded = mission::load_mission_text(R"(<MMAN="wall">
+  <MAC="goto" X="5" Y="2" Z="1.5" SPEED="2"></MAC>
+  <TTRANS="failed" JPM="door">
+  <TTRANS="done" JPM="END">
+</MMAN>
+<MMAN="door">
+  <MAC="goto" X="3.5" Y="4.5" Z="1.5" SPEED="2"></MAC>
+  <TTRANS="failed" JPM="ABORT">
+  <TTRANS="done" JPM="END">
+</MMAN>)",
+                                                 registry);
+  ASSERT_TRUE(loaded.mission);
+  BindingOptions o;
+  o.map = dir_ / "room.bt";
+  o.start = "2,2,1.5";
+  auto b = Binding::create(o, *loaded.mission);
+  ASSERT_TRUE(b) << b.error();
+  mission::Services services;
+  (*b)->provide(services);
+  mission::RunOptions run;
+  run.services = &services;
+  run.until = 60'000'000;
+  const auto rec = testing::record_run(*loaded.mission, run);
+  ASSERT_EQ(rec.result.outcome, mission::RunOutcome::CompletedWithFailures) << rec.jsonl;
+  const PictureInput in = (*b)->picture("room run");
+  ASSERT_EQ(in.failed.size(), 1U);
+  EXPECT_TRUE(in.failed[0].at.isApprox(Eigen::Vector3d(5, 2, 1.5)));
+  EXPECT_EQ(in.failed[0].label, "t=0.01 s: the goal pose is in collision or outside the pla…");
+  ASSERT_EQ(in.planned.size(), 1U);  // only the leg that was flown
+  // The mark is drawn: the same picture without it differs.
+  EXPECT_TRUE(write_picture(in, dir_ / "failed.png"));
+  PictureInput unmarked = in;
+  unmarked.failed.clear();
+  EXPECT_TRUE(write_picture(unmarked, dir_ / "unmarked.png"));
+  EXPECT_NE(slurp(dir_ / "failed.png"), slurp(dir_ / "unmarked.png"));
+}
+
 }  // namespace
 }  // namespace manobra::planning

@@ -17,11 +17,14 @@ struct FlyAction::Job {
   PlanResult result;
 };
 
-ActionStatus FlyAction::fail(Context& ctx, Flight* flight, const std::string& why) {
+ActionStatus FlyAction::fail(Context& ctx, Flight* flight, const std::string& why,
+                             const YawPose* goal) {
   ctx.note("plan_failed", why);
   if (flight != nullptr) {
     flight->set_plan_failed(true);
     flight->leg() = {};
+    if (goal != nullptr)
+      flight->add_failed_goal({ctx.now(), std::string(ctx.maneuver_path()), goal->position, why});
   }
   phase_ = Phase::Done;
   return ActionStatus::Failed;
@@ -56,7 +59,7 @@ void FlyAction::start(Context& ctx) {
               {"min_clearance", min_clearance(flight->space(), *leg_.direct)}});
     auto f = PathFollower::make(*leg_.direct, speed_, flight->limits());
     if (!f) {
-      fail(ctx, flight, f.error());
+      fail(ctx, flight, f.error(), &leg_.request.goal);
       return;
     }
     follower_ = std::move(*f);
@@ -86,7 +89,9 @@ void FlyAction::submit_plan(Context& ctx, Flight& flight, const YawPose& from) {
 }
 
 ActionStatus FlyAction::finish_plan(Context& ctx, Flight& flight) {
-  if (handle_->state() == mission::JobState::Failed) return fail(ctx, &flight, handle_->error());
+  const YawPose* goal = &job_->request.goal;
+  if (handle_->state() == mission::JobState::Failed)
+    return fail(ctx, &flight, handle_->error(), goal);
   const PlanResult& r = job_->result;
   const double seconds = static_cast<double>(ctx.now() - submitted_) / 1e6;
   ctx.emit("plan", r.status == PlanStatus::Solved ? "solved" : r.message,
@@ -96,9 +101,9 @@ ActionStatus FlyAction::finish_plan(Context& ctx, Flight& flight) {
             {"length", r.length},
             {"min_clearance", r.min_clearance},
             {"checks", static_cast<std::int64_t>(r.checks)}});
-  if (r.status != PlanStatus::Solved) return fail(ctx, &flight, r.message);
+  if (r.status != PlanStatus::Solved) return fail(ctx, &flight, r.message, goal);
   auto f = PathFollower::make(r.path, speed_, flight.limits());
-  if (!f) return fail(ctx, &flight, f.error());
+  if (!f) return fail(ctx, &flight, f.error(), goal);
   follower_ = std::move(*f);
   flight.add_planned({ctx.now(), std::string(ctx.maneuver_path()), r.path});
   flight.set_plan_failed(false);

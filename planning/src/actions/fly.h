@@ -45,7 +45,9 @@ class FlyAction : public mission::Action {
 
  private:
   struct Job;
-  mission::ActionStatus fail(mission::Context& ctx, Flight* flight, const std::string& why);
+  /// Ends the action failed; `goal`, when known, is marked on the run's picture with `why`.
+  mission::ActionStatus fail(mission::Context& ctx, Flight* flight, const std::string& why,
+                             const YawPose* goal = nullptr);
   void submit_plan(mission::Context& ctx, Flight& flight, const YawPose& from);
   mission::ActionStatus finish_plan(mission::Context& ctx, Flight& flight);
   mission::ActionStatus fly(mission::Context& ctx, Flight& flight);

@@ -184,4 +184,19 @@ void event_mark(cairo_t* cr, double x, double y) {
   cairo_stroke(cr);
 }
 
+void failed_mark(cairo_t* cr, double x, double y) {
+  for (const double width : {4.5, 2.5}) {
+    cairo_move_to(cr, x - 6, y - 6);
+    cairo_line_to(cr, x + 6, y + 6);
+    cairo_move_to(cr, x + 6, y - 6);
+    cairo_line_to(cr, x - 6, y + 6);
+    if (width > 3)
+      cairo_set_source_rgb(cr, 1, 1, 1);
+    else
+      cairo_set_source_rgb(cr, 0.8, 0.0, 0.0);
+    cairo_set_line_width(cr, width);
+    cairo_stroke(cr);
+  }
+}
+
 }  // namespace manobra::planning::picture

@@ -45,5 +45,7 @@ void start_mark(cairo_t* cr, double x, double y);
 void end_mark(cairo_t* cr, double x, double y);
 void point_mark(cairo_t* cr, double x, double y);
 void event_mark(cairo_t* cr, double x, double y);
+/// A red cross: a goal the run could not reach.
+void failed_mark(cairo_t* cr, double x, double y);
 
 }  // namespace manobra::planning::picture

@@ -231,6 +231,16 @@ class Drawing {
         picture::text(cr_, xy.x() + (right ? -8 : 8), xy.y() + 4, m.label, 11, right ? 1.0 : 0.0);
       }
     }
+    if (!along) {
+      for (const PictureMark& m : in_.failed) {
+        const Eigen::Vector2d xy = at(m.at);
+        picture::failed_mark(cr_, xy.x(), xy.y());
+        cairo_set_source_rgb(cr_, 0.7, 0.0, 0.0);
+        const bool right = xy.x() > p.left + p.width - 200;
+        picture::text(cr_, xy.x() + (right ? -10 : 10), xy.y() + 14, m.label, 11, right ? 1.0 : 0.0,
+                      true);
+      }
+    }
     if (along && spine_.points.empty()) return;
     for (const PictureMark& m : in_.events) {
       const Eigen::Vector2d xy = at(m.at);
@@ -331,6 +341,8 @@ class Drawing {
     row("named point");
     picture::event_mark(cr_, x + 13, y);
     row("vehicle at an event");
+    picture::failed_mark(cr_, x + 13, y);
+    row("goal not reached (why)");
     cairo_rectangle(cr_, x + 3, y - 7, 20, 14);
     cairo_set_source_rgba(cr_, 0.95, 0.45, 0.0, 0.35);
     cairo_fill(cr_);

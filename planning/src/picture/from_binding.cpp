@@ -31,6 +31,13 @@ std::vector<PicturePath> flown_paths(const std::vector<FlownSample>& flown) {
   return out;
 }
 
+/// "t=12 s: no path within the budget", cut to a label's length (the full reason is traced).
+std::string failed_label(const Flight::FailedGoal& g) {
+  constexpr std::size_t kMax = 48;
+  std::string why = g.why.size() > kMax ? g.why.substr(0, kMax) + "…" : g.why;
+  return "t=" + mission::format_seconds(g.t) + " s: " + why;
+}
+
 }  // namespace
 
 PictureInput Binding::picture(std::string title) const {
@@ -46,6 +53,8 @@ PictureInput Binding::picture(std::string title) const {
     in.planned.push_back(std::move(p));
   }
   for (const auto& [name, at] : flight_->points()) in.points.push_back({at, name});
+  for (const Flight::FailedGoal& g : flight_->failed_goals())
+    in.failed.push_back({g.goal, failed_label(g)});
   const mission::Micros last = flown.empty() ? 0 : flown.back().t;
   std::vector<WorldEvent> events = events_;
   std::stable_sort(events.begin(), events.end(),

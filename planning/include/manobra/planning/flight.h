@@ -108,6 +108,20 @@ class Flight {
   void add_planned(PlannedLeg leg) { planned_.push_back(std::move(leg)); }
   const std::vector<PlannedLeg>& planned() const { return planned_; }
 
+  /// A goal an action could not plan or fly to, and why, for the run's picture. The first
+  /// kMaxFailedGoals are kept (a mission that retries forever does not grow the list).
+  struct FailedGoal {
+    mission::Micros t = 0;
+    std::string maneuver;
+    Eigen::Vector3d goal = Eigen::Vector3d::Zero();
+    std::string why;
+  };
+  static constexpr std::size_t kMaxFailedGoals = 1000;
+  void add_failed_goal(FailedGoal g) {
+    if (failed_goals_.size() < kMaxFailedGoals) failed_goals_.push_back(std::move(g));
+  }
+  const std::vector<FailedGoal>& failed_goals() const { return failed_goals_; }
+
  private:
   world::World& world_;
   world::Vehicle vehicle_;
@@ -128,6 +142,7 @@ class Flight {
   std::uint64_t plans_ = 0;
   std::vector<FlownSample> flown_;
   std::vector<PlannedLeg> planned_;
+  std::vector<FailedGoal> failed_goals_;
 };
 
 }  // namespace manobra::planning

@@ -1,6 +1,7 @@
 // The picture a run leaves behind: a top-down and a side view of the map with the planned and
 // the flown paths coloured by maneuver, start and end, obstacles from events with their times,
-// named points, a legend, scale bars and axes in metres. PNG or SVG (by the file's extension),
+// named points, the goals that could not be reached (with why), a legend, scale bars and axes in
+// metres. PNG or SVG (by the file's extension),
 // drawn once with cairo for both.
 //
 // Top-down: for each column of the map, the highest occupied voxel in the band the vehicle flew
@@ -56,6 +57,7 @@ struct PictureInput {
   std::vector<PictureObstacle> obstacles;
   std::vector<PictureMark> points;  ///< named points
   std::vector<PictureMark> events;  ///< where the vehicle was when an event happened
+  std::vector<PictureMark> failed;  ///< goals not reached, labelled with why
   YawPose start;
 };
 
