@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <memory>
+#include <optional>
 
 #include "manobra/planning/binding.h"
 #include "manobra/planning/register.h"
@@ -36,8 +38,38 @@ class PictureTest : public ::testing::Test {
     return in;
   }
 
+  /// Flies `mission_text` from (2, 2, 1.5) over the room saved as a map file, `events` dropped
+  /// in on the way; returns the run's outcome and leaves the binding in `bound_`.
+  mission::RunOutcome fly_in_room(const std::string& mission_text,
+                                  std::vector<std::string> events = {}) {
+    EXPECT_TRUE(testing::room_map().save(dir_ / "room.bt"));
+    mission::Registry registry;
+    EXPECT_EQ(mission::register_builtins(registry), mission::RegisterStatus::Ok);
+    EXPECT_EQ(register_planning(registry), mission::RegisterStatus::Ok);
+    auto loaded = mission::load_mission_text(mission_text, registry);
+    EXPECT_TRUE(loaded.mission);
+    if (!loaded.mission) return mission::RunOutcome::Failed;
+    model_ = std::move(*loaded.mission);
+    BindingOptions o;
+    o.map = dir_ / "room.bt";
+    o.start = "2,2,1.5";
+    o.events = std::move(events);
+    auto b = Binding::create(o, *model_);
+    EXPECT_TRUE(b) << b.error();
+    if (!b) return mission::RunOutcome::Failed;
+    bound_ = std::move(*b);
+    mission::Services services;
+    bound_->provide(services);
+    mission::RunOptions run;
+    run.services = &services;
+    run.until = 60'000'000;
+    return testing::record_run(*model_, run).result.outcome;
+  }
+
   world::World world_ = testing::room();
   test::TempDir dir_{"picture"};
+  std::optional<mission::MissionModel> model_;
+  std::unique_ptr<Binding> bound_;
 };
 
 TEST_F(PictureTest, TopViewShowsWallsDarkAndTheFloorLightBelowTheRoof) {
@@ -154,33 +186,16 @@ TEST_F(PictureTest, BadExtensionAndUnwritablePathAreErrors) {
 }
 
 TEST_F(PictureTest, BoundRunLeavesPlannedFlownEventsAndPoints) {
-  ASSERT_TRUE(testing::room_map().save(dir_ / "room.bt"));
   dir_.write("room.points.json", R"({"points": {"far_corner": [9, 1, 1]}})");
-  mission::Registry registry;
-  ASSERT_EQ(mission::register_builtins(registry), mission::RegisterStatus::Ok);
-  ASSERT_EQ(register_planning(registry), mission::RegisterStatus::Ok);
-  const auto loaded = mission::load_mission_text(R"(<MMAN="go">
+  ASSERT_EQ(fly_in_room(R"(<MMAN="go">
   <MAC="goto" X="3.5" Y="4.5" Z="1.5" SPEED="2"></MAC>
   <TTRANS="failed" JPM="ABORT">
   <TTRANS="done" JPM="END">
 </MMAN>)",
-                                                 registry);
-  ASSERT_TRUE(loaded.mission);
-  BindingOptions o;
-  o.map = dir_ / "room.bt";
-  o.start = "2,2,1.5";
-  o.events = {"t=0.5 box=2,5,1.5,0.5,0.5,0.5", "t=1 remove box=2,5,1.5,0.5,0.5,0.5",
-              "t=500 box=2,5,1.5,0.5,0.5,0.5"};
-  auto b = Binding::create(o, *loaded.mission);
-  ASSERT_TRUE(b) << b.error();
-  mission::Services services;
-  (*b)->provide(services);
-  mission::RunOptions run;
-  run.services = &services;
-  run.until = 60'000'000;
-  ASSERT_EQ(testing::record_run(*loaded.mission, run).result.outcome,
+                        {"t=0.5 box=2,5,1.5,0.5,0.5,0.5", "t=1 remove box=2,5,1.5,0.5,0.5,0.5",
+                         "t=500 box=2,5,1.5,0.5,0.5,0.5"}),
             mission::RunOutcome::Completed);
-  const PictureInput in = (*b)->picture("room run");
+  const PictureInput in = bound_->picture("room run");
   EXPECT_EQ(in.title, "room run");
   ASSERT_TRUE(in.map);
   EXPECT_EQ(in.map->obstacle_count(), 0U);
@@ -207,12 +222,8 @@ TEST_F(PictureTest, BoundRunLeavesPlannedFlownEventsAndPoints) {
 }
 
 TEST_F(PictureTest, AGoalThatCouldNotBeReachedIsMarkedWithWhy) {
-  ASSERT_TRUE(testing::room_map().save(dir_ / "room.bt"));
-  mission::Registry registry;
-  ASSERT_EQ(mission::register_builtins(registry), mission::RegisterStatus::Ok);
-  ASSERT_EQ(register_planning(registry), mission::RegisterStatus::Ok);
   // The first goal lies inside the dividing wall; the second, on this side of it, is reached.
-  const auto loaded = mission::load_mission_text(R"(<MMAN="wall">
+  ASSERT_EQ(fly_in_room(R"(<MMAN="wall">
   <MAC="goto" X="5" Y="2" Z="1.5" SPEED="2"></MAC>
   <TTRANS="failed" JPM="door">
   <TTRANS="done" JPM="END">
@@ -221,22 +232,9 @@ TEST_F(PictureTest, AGoalThatCouldNotBeReachedIsMarkedWithWhy) {
   <MAC="goto" X="3.5" Y="4.5" Z="1.5" SPEED="2"></MAC>
   <TTRANS="failed" JPM="ABORT">
   <TTRANS="done" JPM="END">
-</MMAN>)",
-                                                 registry);
-  ASSERT_TRUE(loaded.mission);
-  BindingOptions o;
-  o.map = dir_ / "room.bt";
-  o.start = "2,2,1.5";
-  auto b = Binding::create(o, *loaded.mission);
-  ASSERT_TRUE(b) << b.error();
-  mission::Services services;
-  (*b)->provide(services);
-  mission::RunOptions run;
-  run.services = &services;
-  run.until = 60'000'000;
-  const auto rec = testing::record_run(*loaded.mission, run);
-  ASSERT_EQ(rec.result.outcome, mission::RunOutcome::CompletedWithFailures) << rec.jsonl;
-  const PictureInput in = (*b)->picture("room run");
+</MMAN>)"),
+            mission::RunOutcome::CompletedWithFailures);
+  const PictureInput in = bound_->picture("room run");
   ASSERT_EQ(in.failed.size(), 1U);
   EXPECT_TRUE(in.failed[0].at.isApprox(Eigen::Vector3d(5, 2, 1.5)));
   EXPECT_EQ(in.failed[0].label, "t=0.01 s: the goal pose is in collision or outside the pla…");
