@@ -175,6 +175,38 @@ void update(benchmark::State& state, Case* c) {
   state.SetItemsProcessed(2 * static_cast<std::int64_t>(state.iterations()));
 }
 
+// A scenario's worth of obstacles: 1 000 boxes of 0.2-0.8 m at seeded places inside the map's
+// bounds, added one after another to a fresh world (one run: the cost of the k-th must not grow
+// with k).
+void scenario(benchmark::State& state, Case* c) {
+  prepare(*c);
+  const mw::Aabb b = c->map->bounds();
+  for (auto _ : state) {
+    state.PauseTiming();
+    auto world = mw::World::create(c->map, sphere_vehicle());
+    if (!world) {
+      state.SkipWithError(world.error().c_str());
+      return;
+    }
+    std::mt19937_64 rng(7);
+    state.ResumeTiming();
+    for (int i = 0; i < 1000; ++i) {
+      const Eigen::Vector3d size(0.2 + 0.6 * uniform(rng), 0.2 + 0.6 * uniform(rng),
+                                 0.2 + 0.6 * uniform(rng));
+      const Eigen::Vector3d room = b.size() - size - Eigen::Vector3d::Constant(0.2);
+      const mw::Point centre =
+          b.min + Eigen::Vector3d::Constant(0.1) + size / 2.0 +
+          room.cwiseProduct(Eigen::Vector3d(uniform(rng), uniform(rng), uniform(rng)));
+      auto id = world->add_obstacle(mw::Obstacle::box(centre, size));
+      if (!id) {
+        state.SkipWithError(id.error().c_str());
+        return;
+      }
+    }
+    state.counters["obstacles"] = static_cast<double>(world->checker().obstacle_count());
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -200,6 +232,9 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark(("segment/fast/" + c.name).c_str(), segments, &c, true);
     benchmark::RegisterBenchmark(("segment/fcl/" + c.name).c_str(), segments, &c, false);
     benchmark::RegisterBenchmark(("update/box/" + c.name).c_str(), update, &c);
+    benchmark::RegisterBenchmark(("scenario/1000_boxes/" + c.name).c_str(), scenario, &c)
+        ->Unit(benchmark::kMillisecond)
+        ->Iterations(1);
     benchmark::RegisterBenchmark(("build/" + c.name).c_str(),
                                  [&c](benchmark::State& s) {
                                    prepare(c);

@@ -165,7 +165,10 @@ double CollisionChecker::resolution() const {
   return snap_->base->grid.res;
 }
 FieldStats CollisionChecker::field_stats() const {
-  return snap_->base->stats;
+  FieldStats s = snap_->base->stats;
+  s.updated_cells = snap_->updated_cells;
+  s.obstacle_tests = snap_->obstacle_tests;
+  return s;
 }
 std::size_t CollisionChecker::obstacle_count() const {
   return snap_->obstacles.size();

@@ -225,6 +225,9 @@ tl::expected<World, std::string> World::create(std::shared_ptr<const Map> map,
   auto snap = std::make_shared<CollisionChecker::Snapshot>();
   snap->base = base;
   snap->field = base->field;
+  auto cover = std::make_shared<detail::Cover>();
+  cover->blocks.resize(base->field->blocks.size());
+  snap->cover = std::move(cover);
   state->current = std::move(snap);
   return World(std::move(state));
 }
@@ -240,11 +243,49 @@ CollisionChecker World::checker() const {
 
 namespace {
 
+// `cover` with the cells `o` touches counted once more (`delta` 1) or once less (-1); counts the
+// cell-against-obstacle tests into `tests`.
+std::shared_ptr<const detail::Cover> recount(const Grid& g, const detail::Cover& cover,
+                                             const Obstacle& o, int delta, std::uint64_t& tests) {
+  auto out = std::make_shared<detail::Cover>(cover);
+  Eigen::Vector3i lo, hi;
+  detail::obstacle_cells(g, o, lo, hi);
+  if ((lo.array() > hi.array()).any()) return out;
+  constexpr int kSide = detail::kBlockSide;
+  for (int bz = lo.z() >> detail::kBlockBits; bz <= hi.z() >> detail::kBlockBits; ++bz)
+    for (int by = lo.y() >> detail::kBlockBits; by <= hi.y() >> detail::kBlockBits; ++by)
+      for (int bx = lo.x() >> detail::kBlockBits; bx <= hi.x() >> detail::kBlockBits; ++bx) {
+        auto& slot = out->blocks[static_cast<std::size_t>(g.block_index(bx, by, bz))];
+        auto block = slot ? std::make_shared<detail::CoverBlock>(*slot)
+                          : std::make_shared<detail::CoverBlock>();
+        for (int z = std::max(lo.z(), bz * kSide); z <= std::min(hi.z(), bz * kSide + kSide - 1);
+             ++z)
+          for (int y = std::max(lo.y(), by * kSide); y <= std::min(hi.y(), by * kSide + kSide - 1);
+               ++y)
+            for (int x = std::max(lo.x(), bx * kSide);
+                 x <= std::min(hi.x(), bx * kSide + kSide - 1); ++x) {
+              ++tests;
+              if (detail::obstacle_touches(g, o, x, y, z))
+                (*block)[static_cast<std::size_t>(detail::Grid::cell_in_block(x, y, z))] +=
+                    static_cast<std::uint32_t>(delta);
+            }
+        const bool empty = std::all_of(block->begin(), block->end(), [](auto n) { return n == 0; });
+        slot = empty ? nullptr : std::move(block);
+      }
+  return out;
+}
+
+// The snapshot after `changed` was added (`delta` 1) or removed (-1): the cover recounted over
+// the obstacle's cells, the field recomputed over the cells within its range of them (from a
+// window one range wider), every other block shared with `old`. The work is the obstacle's
+// footprint, whatever the number of obstacles.
 std::shared_ptr<CollisionChecker::Snapshot> rebuild_around(
     const CollisionChecker::Snapshot& old, std::vector<detail::ObstacleEntry> obstacles,
-    const Obstacle& changed) {
+    const Obstacle& changed, int delta) {
   const Base& base = *old.base;
   const Grid& g = base.grid;
+  std::uint64_t cells = 0, tests = 0;
+  auto cover = recount(g, *old.cover, changed, delta, tests);
   Eigen::Vector3i lo, hi;
   detail::obstacle_cells(g, changed, lo, hi);
   const int reach = base.clamp_units / detail::kUnitsPerCell + 2;
@@ -252,15 +293,16 @@ std::shared_ptr<CollisionChecker::Snapshot> rebuild_around(
   hi = hi.array() + reach;
   const detail::Field& map_field = *base.field;
   const auto occupied = [&](int x, int y, int z) {
-    if (map_field.at(g, x, y, z) == 0) return true;
-    for (const auto& e : obstacles)
-      if (detail::obstacle_touches(g, e.obstacle, x, y, z)) return true;
-    return false;
+    ++cells;
+    return map_field.at(g, x, y, z) == 0 || cover->covered(g, x, y, z);
   };
   auto snap = std::make_shared<CollisionChecker::Snapshot>();
   snap->base = old.base;
   snap->field = detail::update_field(g, *old.field, lo, hi, base.clamp_units, occupied);
   snap->obstacles = std::move(obstacles);
+  snap->cover = std::move(cover);
+  snap->updated_cells = old.updated_cells + cells;
+  snap->obstacle_tests = old.obstacle_tests + tests;
   return snap;
 }
 
@@ -285,7 +327,7 @@ tl::expected<ObstacleId, std::string> World::add_obstacle(const Obstacle& o) {
   const ObstacleId id = state_->next_id++;
   auto obstacles = old->obstacles;
   obstacles.push_back(detail::ObstacleEntry{id, o, make_obstacle_object(o)});
-  auto snap = rebuild_around(*old, std::move(obstacles), o);
+  auto snap = rebuild_around(*old, std::move(obstacles), o, 1);
   std::lock_guard publish(state_->publish);
   state_->current = std::move(snap);
   return id;
@@ -300,7 +342,7 @@ tl::expected<void, std::string> World::remove_obstacle(ObstacleId id) {
   if (it == obstacles.end()) return tl::unexpected(fmt::format("no obstacle with id {}", id));
   const Obstacle removed = it->obstacle;
   obstacles.erase(it);
-  auto snap = rebuild_around(*old, std::move(obstacles), removed);
+  auto snap = rebuild_around(*old, std::move(obstacles), removed, -1);
   std::lock_guard publish(state_->publish);
   state_->current = std::move(snap);
   return {};

@@ -89,6 +89,18 @@ struct Base {
   FieldStats stats;
 };
 
+/// How many dynamic obstacles touch each cell (Grid::cell_in_block order), per block; null for a
+/// block no obstacle touches. Copy-on-write like the field's blocks.
+using CoverBlock = std::array<std::uint32_t, kBlockCells>;
+struct Cover {
+  std::vector<std::shared_ptr<const CoverBlock>> blocks;
+  bool covered(const Grid& g, int x, int y, int z) const {
+    const auto& b = blocks[static_cast<std::size_t>(
+        g.block_index(x >> kBlockBits, y >> kBlockBits, z >> kBlockBits))];
+    return b && (*b)[static_cast<std::size_t>(Grid::cell_in_block(x, y, z))] > 0;
+  }
+};
+
 struct ObstacleEntry {
   ObstacleId id = 0;
   Obstacle obstacle;
@@ -102,6 +114,9 @@ struct CollisionChecker::Snapshot {
   std::shared_ptr<const detail::Base> base;
   std::shared_ptr<const detail::Field> field;
   std::vector<detail::ObstacleEntry> obstacles;
+  std::shared_ptr<const detail::Cover> cover;  // the obstacles' cells, counted
+  std::uint64_t updated_cells = 0;             // FieldStats::updated_cells
+  std::uint64_t obstacle_tests = 0;            // FieldStats::obstacle_tests
 };
 }  // namespace manobra::world
 

@@ -65,6 +65,10 @@ struct FieldStats {
   std::uint64_t tree_bytes = 0;     ///< bytes of the FCL-side octree (OctoMap's estimate)
   double max_distance = 0.0;        ///< distances beyond this read as this
   double build_seconds = 0.0;
+  /// Work of the obstacle updates that led to this snapshot, in all: field cells recomputed and
+  /// cell-against-obstacle tests made. Each update costs about its own obstacle's footprint.
+  std::uint64_t updated_cells = 0;
+  std::uint64_t obstacle_tests = 0;
 };
 
 /// An immutable view of the world for one vehicle. Cheap to copy (one shared pointer).
