@@ -43,6 +43,7 @@ Eigen::Quaterniond random_orientation(std::mt19937_64& rng, bool full) {
 
 struct Tally {
   int unsafe = 0, field = 0, voxel = 0, band = 0, agree_collision = 0, safe_disagree = 0;
+  int agree_free = 0;
   int segments = 0, segments_free = 0, segment_miss = 0, exact_miss = 0;
 };
 
@@ -92,6 +93,7 @@ void run(const CollisionChecker& c, int poses, std::uint64_t seed, Tally& t) {
     }
     if (n.exact > 0) {
       ++t.band;
+      if (fast == Validity::Free) ++t.agree_free;
       continue;  // decided by FCL itself
     }
     ++(n.voxel > 0 ? t.voxel : t.field);
@@ -102,6 +104,7 @@ void run(const CollisionChecker& c, int poses, std::uint64_t seed, Tally& t) {
     }
     if (fast == Validity::Collision && truth == Validity::Collision) ++t.agree_collision;
     if (fast == Validity::Collision && truth == Validity::Free) ++t.safe_disagree;
+    if (fast == Validity::Free && truth == Validity::Free) ++t.agree_free;
   }
 }
 
@@ -180,6 +183,40 @@ INSTANTIATE_TEST_SUITE_P(
       for (char& ch : n)
         if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
       return n;
+    });
+
+// Where the field saturates (a vehicle wider than the field's range at fine voxels) its value
+// means "at least this far": free poses are never refused, collisions never missed, at every
+// resolution from 5 mm up, for a 0.5 m vehicle (the multirotor: r 0.35 + 0.15 margin) and a box.
+class Saturation : public ::testing::TestWithParam<std::tuple<double, int>> {};
+
+TEST_P(Saturation, FreeAndCollisionAgreeWithFcl) {
+  const auto& [res, shape] = GetParam();
+  Vehicle v = Vehicle::defaults(VehicleKind::Multirotor);
+  if (shape == 1) v.shape = Shape::box(Eigen::Vector3d(0.8, 0.5, 0.3));
+  v.unknown = UnknownSpace::Free;
+  auto world = World::create(std::make_shared<Map>(test::blocks_map(res)), v);
+  ASSERT_TRUE(world) << world.error();
+  const CollisionChecker c = world->checker();
+  Tally t;
+  run(c, 3000, 3000 + static_cast<std::uint64_t>(shape), t);
+  EXPECT_EQ(t.unsafe, 0);
+  EXPECT_EQ(t.safe_disagree, 0) << "poses FCL calls free, refused by the fast path";
+  EXPECT_LE(t.segment_miss, t.exact_miss + 1);
+  // Both answers occur without FCL for the comparison to mean something.
+  EXPECT_GT(t.agree_free, 150);
+  EXPECT_GT(t.agree_collision, 30);
+  RecordProperty("field", t.field);
+  RecordProperty("voxel", t.voxel);
+  RecordProperty("band", t.band);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Resolutions, Saturation,
+    ::testing::Combine(::testing::Values(0.005, 0.02, 0.1, 0.2), ::testing::Range(0, 2)),
+    [](const auto& info) {
+      return std::to_string(static_cast<int>(std::lround(std::get<0>(info.param) * 1000))) + "mm_" +
+             std::to_string(std::get<1>(info.param));
     });
 
 }  // namespace

@@ -32,4 +32,13 @@ Map room_map(double resolution) {
   return map;
 }
 
+Map blocks_map(double resolution) {
+  Map map(resolution);
+  map.set_box(Aabb{Point(0.6, 0.6, 0.0), Point(0.8, 0.8, 1.2)}, Occupancy::Occupied);
+  map.set_box(Aabb{Point(0.0, 1.2, 0.4), Point(0.4, 1.6, 0.6)}, Occupancy::Occupied);
+  map.set_box(Aabb{Point(1.2, 0.0, 0.8), Point(1.6, 0.6, 1.2)}, Occupancy::Occupied);
+  map.prune();
+  return map;
+}
+
 }  // namespace manobra::world::test

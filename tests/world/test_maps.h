@@ -17,5 +17,8 @@ std::vector<std::filesystem::path> shipped_maps();
 std::vector<std::string> shared_map_names();
 /// A small map built in code: a 6 x 4 x 3 m room with a pillar, free inside, walls occupied.
 Map room_map(double resolution = 0.1);
+/// Three blocks in unobserved space over 1.6 x 1.6 x 1.2 m (a pillar, a slab, a bar), at any
+/// resolution that divides 0.2 m: small enough to build at 5 mm.
+Map blocks_map(double resolution);
 
 }  // namespace manobra::world::test

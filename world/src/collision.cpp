@@ -249,7 +249,8 @@ Validity CollisionChecker::check(const Pose& pose, CheckCounters* c) const {
     if (c != nullptr) ++c->fast_free;
     return Validity::Free;
   }
-  if (v == 0 || v <= hit_at_ - e * kUnitsPerCell) {
+  // A saturated value is "at least this far", never a distance: it proves no collision.
+  if (v == 0 || (v < snap_->base->clamp_units && v <= hit_at_ - e * kUnitsPerCell)) {
     if (c != nullptr) ++c->fast_collision;
     return Validity::Collision;
   }
@@ -314,7 +315,7 @@ SegmentResult CollisionChecker::check_segment(const Pose& a, const Pose& b,
         return SegmentResult{Validity::Collision, last_free, r.poses};
       }
       exact = true;
-    } else if (v == 0 || v <= hit_at_ - e * kUnitsPerCell) {
+    } else if (v == 0 || (v < snap_->base->clamp_units && v <= hit_at_ - e * kUnitsPerCell)) {
       if (c != nullptr) ++c->fast_collision;
       return SegmentResult{Validity::Collision, last_free, r.poses};
     } else {
