@@ -27,10 +27,10 @@ const fs::path kSource = MANOBRA_SOURCE_DIR;
 
 /// The trace identities of the shipped missions (see trace_id).
 const std::map<std::string, std::string> kPinned = {
-    {"warehouse", "c82915f694a77740"},       {"forest_events", "76cb32830c3d7fce"},
-    {"forest_scenario", "76cb32830c3d7fce"}, {"forest", "283f5998b763fcb0"},
-    {"urban", "2f6b8c39222d1284"},           {"geb079", "acb0a3e25d950934"},
-    {"tunnel", "31ade465998f7ec1"},
+    {"warehouse", "ab4c6f00a9526ac2"},       {"forest_events", "48c02def4fa9401e"},
+    {"forest_scenario", "48c02def4fa9401e"}, {"forest", "f5d0d44b163295e0"},
+    {"urban", "51010e1d15726632"},           {"geb079", "246c0ed25bb9b46c"},
+    {"tunnel", "976e07235b39454b"},
 };
 
 struct ShippedRun {

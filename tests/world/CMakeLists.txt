@@ -2,6 +2,7 @@
 add_executable(manobra_world_tests
   bad_file_test.cpp
   collision_test.cpp
+  distance_test.cpp
   dynamic_test.cpp
   exactness_test.cpp
   generator_test.cpp
@@ -9,7 +10,7 @@ add_executable(manobra_world_tests
   obstacle_updates_test.cpp
   test_maps.cpp
   vehicle_test.cpp)
-target_link_libraries(manobra_world_tests PRIVATE manobra_warnings manobra_world GTest::gtest_main fmt::fmt
+target_link_libraries(manobra_world_tests PRIVATE manobra_warnings manobra_world fcl GTest::gtest_main fmt::fmt
   manobra_test_common)
 target_compile_definitions(manobra_world_tests PRIVATE MANOBRA_SOURCE_DIR="${MANOBRA_SOURCE_DIR}")
 gtest_discover_tests(manobra_world_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)

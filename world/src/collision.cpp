@@ -391,9 +391,16 @@ double CollisionChecker::distance(const Point& p) const {
   const detail::Base& base = *snap_->base;
   int v = 0;
   double e = 0.0;
-  if (!fast_lookup(p, v, e))
-    return base.policy == UnknownSpace::Occupied ? 0.0 : base.stats.max_distance;
-  if (v >= base.clamp_units) return base.stats.max_distance;
+  if (!fast_lookup(p, v, e)) {
+    if (base.policy == UnknownSpace::Occupied || !p.allFinite()) return 0.0;
+    // Beside the grid under `unknown: free`: the distance to the grid's box bounds the distance
+    // to anything in it from below.
+    const detail::Grid& g = base.grid;
+    const Eigen::Vector3d hi = g.origin + g.n.cast<double>() * g.res;
+    const double gap = (g.origin - p).cwiseMax(p - hi).cwiseMax(0.0).norm();
+    return std::min(gap, base.stats.max_distance);
+  }
+  // A saturated value is "at least this far" from the cell's centre: as much less at `p`.
   return std::max(0.0, (static_cast<double>(v) / kUnitsPerCell - e) * resolution());
 }
 
