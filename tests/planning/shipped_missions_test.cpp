@@ -27,10 +27,10 @@ const fs::path kSource = MANOBRA_SOURCE_DIR;
 
 /// The trace identities of the shipped missions (see trace_id).
 const std::map<std::string, std::string> kPinned = {
-    {"warehouse", "c82915f694a77740"},       {"forest_events", "3bd0cb901dee54a4"},
-    {"forest_scenario", "3bd0cb901dee54a4"}, {"forest", "1988082348dca770"},
-    {"urban", "2f6b8c39222d1284"},           {"geb079", "acb0a3e25d950934"},
-    {"tunnel", "31ade465998f7ec1"},
+    {"warehouse", "ab4c6f00a9526ac2"},       {"forest_events", "15ba37dceff87daf"},
+    {"forest_scenario", "15ba37dceff87daf"}, {"forest", "8f8e6de5a63a3f18"},
+    {"urban", "51010e1d15726632"},           {"geb079", "246c0ed25bb9b46c"},
+    {"tunnel", "976e07235b39454b"},
 };
 
 struct ShippedRun {

@@ -165,7 +165,10 @@ double CollisionChecker::resolution() const {
   return snap_->base->grid.res;
 }
 FieldStats CollisionChecker::field_stats() const {
-  return snap_->base->stats;
+  FieldStats s = snap_->base->stats;
+  s.updated_cells = snap_->updated_cells;
+  s.obstacle_tests = snap_->obstacle_tests;
+  return s;
 }
 std::size_t CollisionChecker::obstacle_count() const {
   return snap_->obstacles.size();
@@ -246,7 +249,8 @@ Validity CollisionChecker::check(const Pose& pose, CheckCounters* c) const {
     if (c != nullptr) ++c->fast_free;
     return Validity::Free;
   }
-  if (v == 0 || v <= hit_at_ - e * kUnitsPerCell) {
+  // A saturated value is "at least this far", never a distance: it proves no collision.
+  if (v == 0 || (v < snap_->base->clamp_units && v <= hit_at_ - e * kUnitsPerCell)) {
     if (c != nullptr) ++c->fast_collision;
     return Validity::Collision;
   }
@@ -311,7 +315,7 @@ SegmentResult CollisionChecker::check_segment(const Pose& a, const Pose& b,
         return SegmentResult{Validity::Collision, last_free, r.poses};
       }
       exact = true;
-    } else if (v == 0 || v <= hit_at_ - e * kUnitsPerCell) {
+    } else if (v == 0 || (v < snap_->base->clamp_units && v <= hit_at_ - e * kUnitsPerCell)) {
       if (c != nullptr) ++c->fast_collision;
       return SegmentResult{Validity::Collision, last_free, r.poses};
     } else {
@@ -387,9 +391,16 @@ double CollisionChecker::distance(const Point& p) const {
   const detail::Base& base = *snap_->base;
   int v = 0;
   double e = 0.0;
-  if (!fast_lookup(p, v, e))
-    return base.policy == UnknownSpace::Occupied ? 0.0 : base.stats.max_distance;
-  if (v >= base.clamp_units) return base.stats.max_distance;
+  if (!fast_lookup(p, v, e)) {
+    if (base.policy == UnknownSpace::Occupied || !p.allFinite()) return 0.0;
+    // Beside the grid under `unknown: free`: the distance to the grid's box bounds the distance
+    // to anything in it from below.
+    const detail::Grid& g = base.grid;
+    const Eigen::Vector3d hi = g.origin + g.n.cast<double>() * g.res;
+    const double gap = (g.origin - p).cwiseMax(p - hi).cwiseMax(0.0).norm();
+    return std::min(gap, base.stats.max_distance);
+  }
+  // A saturated value is "at least this far" from the cell's centre: as much less at `p`.
   return std::max(0.0, (static_cast<double>(v) / kUnitsPerCell - e) * resolution());
 }
 
