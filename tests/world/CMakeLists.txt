@@ -6,6 +6,7 @@ add_executable(manobra_world_tests
   exactness_test.cpp
   generator_test.cpp
   map_test.cpp
+  query_test.cpp
   test_maps.cpp
   vehicle_test.cpp)
 target_link_libraries(manobra_world_tests PRIVATE manobra_warnings manobra_world GTest::gtest_main fmt::fmt

@@ -9,13 +9,7 @@
 namespace manobra::world {
 namespace {
 
-Vehicle sphere(double r, UnknownSpace unknown = UnknownSpace::Occupied) {
-  Vehicle v = Vehicle::defaults(VehicleKind::Multirotor);
-  v.shape = Shape::sphere(r);
-  v.safety_margin = 0.0;
-  v.unknown = unknown;
-  return v;
-}
+using test::sphere;
 
 World make(Map map, const Vehicle& v) {
   auto w = World::create(std::make_shared<Map>(std::move(map)), v);

@@ -32,4 +32,12 @@ Map room_map(double resolution) {
   return map;
 }
 
+Vehicle sphere(double r, UnknownSpace unknown) {
+  Vehicle v = Vehicle::defaults(VehicleKind::Multirotor);
+  v.shape = Shape::sphere(r);
+  v.safety_margin = 0.0;
+  v.unknown = unknown;
+  return v;
+}
+
 }  // namespace manobra::world::test

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <manobra/world/map.h>
+#include <manobra/world/vehicle.h>
 
 #include <filesystem>
 #include <string>
@@ -17,5 +18,7 @@ std::vector<std::filesystem::path> shipped_maps();
 std::vector<std::string> shared_map_names();
 /// A small map built in code: a 6 x 4 x 3 m room with a pillar, free inside, walls occupied.
 Map room_map(double resolution = 0.1);
+/// A multirotor that is a sphere of radius `r` with no safety margin.
+Vehicle sphere(double r, UnknownSpace unknown = UnknownSpace::Occupied);
 
 }  // namespace manobra::world::test

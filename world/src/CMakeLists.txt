@@ -5,6 +5,7 @@ target_sources(manobra_world PRIVATE
   generators.cpp
   map.cpp
   octree_reader.cpp
+  query.cpp
   vehicle.cpp
   voxels.cpp
   world.cpp)

@@ -292,4 +292,9 @@ tl::expected<Vehicle, support::LocatedErrors> load_vehicle(const std::filesystem
   return parse_vehicle(*text, file.string());
 }
 
+tl::expected<Vehicle, support::LocatedErrors> kind_or_file(std::string_view text) {
+  if (const auto kind = parse_vehicle_kind(text)) return Vehicle::defaults(*kind);
+  return load_vehicle(std::filesystem::path(std::string(text)));
+}
+
 }  // namespace manobra::world

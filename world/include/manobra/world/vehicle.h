@@ -66,6 +66,8 @@ struct Vehicle {
 std::string_view to_string(VehicleKind kind);
 std::string_view to_string(ShapeType type);
 std::optional<VehicleKind> parse_vehicle_kind(std::string_view text);
+/// `text` as a vehicle kind (its defaults) or else as a vehicle file (load_vehicle).
+tl::expected<Vehicle, support::LocatedErrors> kind_or_file(std::string_view text);
 
 /// A vehicle file problem at file:line:col (1-based; 0 when the position is unknown).
 /// Reads a vehicle file (YAML; format in docs/world.md). Keys not given keep the kind's defaults.
