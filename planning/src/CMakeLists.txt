@@ -45,8 +45,12 @@ if(TARGET manobra_world)
     world_space.cpp
     flight.cpp
     binding.cpp
+    feasibility/params.cpp
+    feasibility/checks.cpp
+    feasibility/walk.cpp
     register.cpp
     actions/fly.cpp
+    actions/legs.cpp
     ${planning_actions}
     ${planning_transitions})
   # the run picture (cairo: PNG and SVG from one drawing)

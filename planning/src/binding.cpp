@@ -9,6 +9,7 @@
 #include "manobra/mission/trace.h"
 #include "manobra/mission/value.h"
 #include "manobra/support/files.h"
+#include "manobra/world/query.h"
 
 namespace manobra::planning {
 namespace {
@@ -129,14 +130,9 @@ tl::expected<std::unique_ptr<Binding>, std::string> Binding::create(
   auto map = world::Map::load(options.map);
   if (!map) return tl::unexpected(map.error().text());
   if (options.stop.stop_requested()) return tl::unexpected(std::string(world::kStopped));
-  world::Vehicle vehicle;
-  if (auto kind = world::parse_vehicle_kind(options.vehicle)) {
-    vehicle = world::Vehicle::defaults(*kind);
-  } else {
-    auto loaded = world::load_vehicle(options.vehicle);
-    if (!loaded) return tl::unexpected(support::format_error(loaded.error().front()));
-    vehicle = *loaded;
-  }
+  auto loaded = world::kind_or_file(options.vehicle);
+  if (!loaded) return tl::unexpected(support::format_error(loaded.error().front()));
+  const world::Vehicle vehicle = *loaded;
   auto points = read_points(options.map, options.points);
   if (!points) return tl::unexpected(points.error());
   std::vector<WorldEvent> events;
@@ -176,16 +172,22 @@ tl::expected<std::unique_ptr<Binding>, std::string> Binding::create(
   }
   world::WorldOptions world_options;
   world_options.stop = options.stop;
-  auto w =
-      world::World::create(std::make_shared<world::Map>(std::move(*map)), vehicle, world_options);
+  auto shared_map = std::make_shared<const world::Map>(std::move(*map));
+  auto w = world::World::create(shared_map, vehicle, world_options);
   if (!w) return tl::unexpected(options.map.string() + ": " + w.error());
   std::unique_ptr<Binding> b(new Binding());
+  b->map_ = std::move(shared_map);
   b->world_ = std::make_unique<world::World>(std::move(*w));
-  if (!WorldSpace(b->world_->checker()).pose_free(start)) {
-    const auto& p = start.position;
-    return tl::unexpected("the start pose (" + std::to_string(p.x()) + ", " +
-                          std::to_string(p.y()) + ", " + std::to_string(p.z()) +
-                          ") is in collision for this vehicle");
+  if (options.check_start) {
+    world::ProbeOptions probe_options;
+    probe_options.yaw = start.yaw;
+    const world::Probe at =
+        world::probe(*b->map_, b->world_->checker(), start.position, probe_options);
+    if (at.state != world::PlaceState::Fits) {
+      return tl::unexpected("the start pose " + world::format_point(start.position) + " is " +
+                            world::describe_state(at) + " for this vehicle; " +
+                            world::describe_fix(at));
+    }
   }
   b->initial_ = b->world_->checker();
   b->events_ = events;

@@ -96,8 +96,12 @@ bool Flight::dark() const {
 }
 
 std::uint32_t Flight::next_plan_seed(std::uint64_t run_seed) {
-  // SplitMix64 of (run seed, plan number): independent streams per plan, same order same seeds.
-  std::uint64_t z = run_seed + 0x9E3779B97F4A7C15ull * (++plans_);
+  return plan_seed(run_seed, ++plans_);
+}
+
+std::uint32_t plan_seed(std::uint64_t run_seed, std::uint64_t plan) {
+  // Independent streams per plan, same order same seeds.
+  std::uint64_t z = run_seed + 0x9E3779B97F4A7C15ull * plan;
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
   z ^= z >> 31;

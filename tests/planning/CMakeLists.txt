@@ -9,7 +9,7 @@ if(TARGET manobra_world)
     waypoints_test.cpp shipped_missions_test.cpp)
   target_sources(manobra_planning_tests PRIVATE picture_test.cpp scenario_test.cpp
     maps_actions_test.cpp realtime_test.cpp tunnel_clearance_test.cpp)
-  target_sources(manobra_planning_tests PRIVATE faults_test.cpp bounds_test.cpp)
+  target_sources(manobra_planning_tests PRIVATE faults_test.cpp bounds_test.cpp feasibility_test.cpp)
 endif()
 target_link_libraries(manobra_planning_tests PRIVATE manobra_planning manobra_warnings GTest::gtest_main
   manobra_test_common)

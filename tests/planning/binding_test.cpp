@@ -148,7 +148,19 @@ TEST_F(BindingFiles, Errors) {
   wall.start = "-0.2,2,1";
   auto c = Binding::create(wall, with_start_);
   ASSERT_FALSE(c);
-  EXPECT_NE(c.error().find("collision"), std::string::npos);
+  // Which it is and where the vehicle could be instead.
+  EXPECT_EQ(c.error().rfind("the start pose (-0.20, 2.00, 1.00) is occupied for this vehicle; "
+                            "nearest free place for the vehicle: (",
+                            0),
+            0U)
+      << c.error();
+  BindingOptions near = options();
+  near.start = "0.3,2,1";  // 0.3 m from the wall; the multirotor needs 0.5 m
+  auto n = Binding::create(near, with_start_);
+  ASSERT_FALSE(n);
+  EXPECT_NE(n.error().find("is too close to an obstacle: clearance 0.30 m, needs 0.50 m"),
+            std::string::npos)
+      << n.error();
   BindingOptions vehicle = options();
   vehicle.vehicle = (dir_ / "no_such_vehicle.yaml").string();
   EXPECT_FALSE(Binding::create(vehicle, with_start_));

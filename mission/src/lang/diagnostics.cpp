@@ -19,6 +19,8 @@ std::string_view code_tag(Code code) {
       return "<AV>";
     case Code::TJPM:
       return "<TJPM>";
+    case Code::MAP:
+      return "<MAP>";
   }
   return "<?>";
 }

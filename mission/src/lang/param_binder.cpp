@@ -44,13 +44,16 @@ std::string describe(const ParamSpec& s) {
 }
 
 }  // namespace
+}  // namespace manobra::mission::lang
+
+namespace manobra::mission {
 
 std::string suggestion(std::string_view name, const std::vector<std::string_view>& candidates) {
   std::string_view best;
   std::size_t best_d = name.size() <= 3 ? 1 : 2;
   for (const auto c : candidates) {
-    if (same_ignoring_case(name, c)) return std::string(c);
-    const std::size_t d = edit_distance(name, c);
+    if (lang::same_ignoring_case(name, c)) return std::string(c);
+    const std::size_t d = lang::edit_distance(name, c);
     if (d <= best_d && (best.empty() || d < best_d)) best = c, best_d = d;
   }
   return std::string(best);
@@ -60,6 +63,10 @@ std::string did_you_mean(std::string_view name, const std::vector<std::string_vi
   const auto s = suggestion(name, candidates);
   return s.empty() ? std::string() : fmt::format(" (did you mean \"{}\"?)", s);
 }
+
+}  // namespace manobra::mission
+
+namespace manobra::mission::lang {
 
 void ParamBinder::report(const BindSite& site, Code code, syntax::Pos p, std::string message) {
   sink_.report(site.origin.ordinal, site.included_from, code, {site.file_name, p.line, p.column},

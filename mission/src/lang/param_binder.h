@@ -38,10 +38,8 @@ struct fmt::formatter<manobra::mission::lang::Owner> : fmt::formatter<std::strin
 
 namespace manobra::mission::lang {
 
-/// Closest of `candidates` to `name` (small edit distance or other case), for "did you mean".
-std::string suggestion(std::string_view name, const std::vector<std::string_view>& candidates);
-/// ` (did you mean "x"?)`, or empty when no candidate is close.
-std::string did_you_mean(std::string_view name, const std::vector<std::string_view>& candidates);
+using mission::did_you_mean;  // diagnostics.h
+using mission::suggestion;
 
 /// A registry entry looked up by the name as written, with what the model keeps of it: its
 /// kind (added once per canonical name) and its names in the model's text store.

@@ -46,9 +46,7 @@ void FlyAction::start(Context& ctx) {
   leg_ = std::move(*leg);
   leg_.request.planner = ctx.param_text("PLANNER").value_or(default_planner());
   const double limit = ctx.param_number("TIME_LIMIT").value_or(1.0);
-  leg_.request.budget.max_checks = static_cast<std::uint64_t>(std::ceil(limit * kChecksPerSecond));
-  leg_.request.budget.max_iterations =
-      static_cast<std::uint64_t>(std::ceil(limit * kIterationsPerSecond));
+  leg_.request.budget = budget_for(limit);
   if (leg_.direct && path_free(flight->space(), *leg_.direct)) {
     ctx.emit("plan", "direct path is free",
              {{"planner", std::string("direct")},
@@ -194,11 +192,7 @@ tl::expected<Eigen::Vector3d, std::string> goal_point(Context& ctx, const Flight
 }
 
 PlanRequest request_to(const Flight& flight, const YawPose& goal) {
-  PlanRequest r;
-  r.bounds = flight.space().bounds();
-  r.start = flight.pose();
-  r.goal = goal;
-  return r;
+  return request_between(flight.space().bounds(), flight.pose(), goal);
 }
 
 }  // namespace manobra::planning::actions

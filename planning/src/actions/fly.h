@@ -9,6 +9,7 @@
 #include <tl/expected.hpp>
 #include <vector>
 
+#include "actions/legs.h"
 #include "actions/registration.h"
 #include "manobra/mission/limits.h"
 #include "manobra/mission/registry.h"
@@ -20,16 +21,6 @@ namespace manobra::planning::actions {
 
 namespace param = mission::param;
 namespace limits = mission::limits;
-
-/// Planning work per second of TIME_LIMIT: the budget that makes simulated runs deterministic.
-constexpr double kChecksPerSecond = 100'000;
-constexpr double kIterationsPerSecond = 5'000;
-
-/// What an action wants flown from the current pose.
-struct LegSpec {
-  PlanRequest request;  ///< start, goal, space … (planner and budget filled in by FlyAction)
-  std::optional<Path> direct;  ///< a path to fly as is when it is free (straight, curve arcs)
-};
 
 class FlyAction : public mission::Action {
  public:

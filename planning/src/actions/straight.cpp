@@ -10,15 +10,9 @@ namespace {
 
 class StraightAction final : public FlyAction {
   tl::expected<LegSpec, std::string> make_leg(mission::Context& ctx, Flight& flight) override {
-    const YawPose& from = flight.pose();
-    const double length = ctx.param_number("LENGTH").value_or(0.0);
-    const double climb = ctx.param_number("CLIMB").value_or(0.0);
-    YawPose goal = from;
-    goal.position += Eigen::Vector3d(std::cos(from.yaw), std::sin(from.yaw), 0.0) * length;
-    goal.position.z() += climb;
-    LegSpec leg{request_to(flight, goal), Path{from, goal}};
-    leg.request.max_deviation = ctx.param_number("MAX_DEVIATION").value_or(2.0);
-    return leg;
+    return straight_leg(
+        flight.space().bounds(), flight.pose(), ctx.param_number("LENGTH").value_or(0.0),
+        ctx.param_number("CLIMB").value_or(0.0), ctx.param_number("MAX_DEVIATION").value_or(2.0));
   }
 };
 

@@ -14,18 +14,16 @@ class TunnelAction final : public FlyAction {
   std::string default_planner() const override { return std::string(kDefaultOptimizingPlanner); }
   tl::expected<LegSpec, std::string> make_leg(mission::Context& ctx, Flight& flight) override {
     const YawPose& from = flight.pose();
-    YawPose goal = from;
+    Eigen::Vector3d goal = from.position;
     if (auto length = ctx.param_number("LENGTH")) {
-      goal.position += Eigen::Vector3d(std::cos(from.yaw), std::sin(from.yaw), 0.0) * *length;
+      goal += Eigen::Vector3d(std::cos(from.yaw), std::sin(from.yaw), 0.0) * *length;
     } else {
       auto p = goal_point(ctx, flight, from.position);
       if (!p) return tl::unexpected(std::string("give LENGTH, X, Y, Z or TARGET"));
-      goal.position = *p;
+      goal = *p;
     }
-    LegSpec leg{request_to(flight, goal), std::nullopt};
-    leg.request.objective = Objective::ClearanceAndLength;
-    leg.request.clearance_weight = ctx.param_number("CLEARANCE_WEIGHT").value_or(1.0);
-    return leg;
+    return tunnel_leg(flight.space().bounds(), from, goal,
+                      ctx.param_number("CLEARANCE_WEIGHT").value_or(1.0));
   }
 };
 

@@ -39,9 +39,10 @@ std::optional<double> number(std::string_view s) {
   return v;
 }
 
-/// The points of POINTS, or why an item is bad ("item 2 \"8,2\": …").
-tl::expected<std::vector<Eigen::Vector3d>, std::string> parse_points(std::string_view text,
-                                                                     const Flight& flight) {
+}  // namespace
+
+tl::expected<std::vector<Eigen::Vector3d>, std::string> parse_waypoints(
+    std::string_view text, const std::map<std::string, Eigen::Vector3d>& named) {
   std::vector<Eigen::Vector3d> out;
   int index = 0;
   while (true) {
@@ -59,9 +60,9 @@ tl::expected<std::vector<Eigen::Vector3d>, std::string> parse_points(std::string
     }
     if (item.find(',') == std::string_view::npos) {
       if (!is_name(item)) return tl::unexpected(where + ": not x,y,z nor a point name");
-      auto p = flight.point(item);
-      if (!p) return tl::unexpected(where + ": unknown named point");
-      out.push_back(*p);
+      const auto p = named.find(std::string(item));
+      if (p == named.end()) return tl::unexpected(where + ": unknown named point");
+      out.push_back(p->second);
     } else {
       Eigen::Vector3d p;
       std::string_view rest = item;
@@ -84,6 +85,8 @@ tl::expected<std::vector<Eigen::Vector3d>, std::string> parse_points(std::string
   }
   return out;
 }
+
+namespace {
 
 /// One leg: goto a fixed point, keeping the current heading.
 class Leg final : public FlyAction {
@@ -110,7 +113,7 @@ class WaypointsAction final : public mission::Action {
       failed_ = true;
       return;
     }
-    auto points = parse_points(ctx.param_text("POINTS").value_or(""), *flight);
+    auto points = parse_waypoints(ctx.param_text("POINTS").value_or(""), flight->points());
     if (!points) {
       ctx.note("plan_failed", points.error());
       flight->set_plan_failed(true);

@@ -21,6 +21,7 @@ enum class WarningKind {
   NoAction,        ///< done/failed/ended on a maneuver with no action
   Shadowed,        ///< a transition that repeats an earlier one of its maneuver (never fires)
   ExecEveryCheck,  ///< EXEC without a jump or a TIME: the function may run at every engine step
+  VehicleLimit,    ///< an action asks more of the vehicle than it can do (planning's feasibility)
 };
 
 struct Warning {

@@ -9,16 +9,19 @@
 
 namespace manobra::mission {
 
-/// The seed's five error codes.
+/// The seed's five error codes, and MAP for what a mission asks of its world (the feasibility
+/// check of planning: places outside the map or not free for the vehicle, vehicle limits, legs
+/// that cannot be planned, a planning action without a map). MAP is never one of the seed's.
 enum class Code {
   LF,    ///< reading: invalid characters, malformed or misplaced elements, bad LFILE
   CM,    ///< creation in memory: duplicates in a scope, resource limits
   R,     ///< missing registration: unknown action/transition/parameter, EXEC without function
   AV,    ///< variables and values: bad TYPE/VAL, VAR after maneuvers, wrong parameter values
   TJPM,  ///< invalid maneuver to jump to
+  MAP,   ///< the mission against its world (map, vehicle, named points)
 };
 
-/// "<LF>", "<CM>", "<R>", "<AV>", "<TJPM>".
+/// "<LF>", "<CM>", "<R>", "<AV>", "<TJPM>", "<MAP>".
 std::string_view code_tag(Code code);
 
 /// A place in a mission file. Lines and columns count from 1; columns count UTF-8 code points.
@@ -40,5 +43,11 @@ using Diagnostics = std::vector<Diagnostic>;
 
 /// The .log line: `<CODE> file:line:col: message` plus ` (included from f:l:c, …)` when included.
 std::string format_diagnostic(const Diagnostic& d);
+
+/// The closest of `candidates` to `name` (the same but for case, or a small edit distance), or
+/// empty when none is close.
+std::string suggestion(std::string_view name, const std::vector<std::string_view>& candidates);
+/// ` (did you mean "x"?)` with suggestion(), or empty when no candidate is close.
+std::string did_you_mean(std::string_view name, const std::vector<std::string_view>& candidates);
 
 }  // namespace manobra::mission

@@ -36,6 +36,9 @@ struct BindingOptions {
   std::vector<std::string> events;     ///< "t=12 box=x,y,z,sx,sy,sz" or "t=20 remove box=…"
   std::optional<std::filesystem::path> scenario;  ///< a scenario file, added to `events`
   std::optional<std::filesystem::path> points;    ///< named points instead of the map's sidecar
+  /// create() refuses a start pose the vehicle cannot occupy (saying why and where it could
+  /// be); false leaves it to the feasibility check (feasibility.h), which reports it as a finding.
+  bool check_start = true;
   /// A stop request (a signal): create() gives up between its stages and within the distance
   /// field's build, and the flight applies no more world events once it is requested.
   std::stop_token stop = {};
@@ -79,7 +82,10 @@ class Binding {
   /// Makes the Flight available to the run's actions and transitions.
   void provide(mission::Services& services);
   Flight& flight() { return *flight_; }
+  const Flight& flight() const { return *flight_; }
   const world::World& world() const { return *world_; }
+  /// The map as loaded (before any event).
+  const world::Map& map() const { return *map_; }
 
   /// What the run's picture shows: the map before any event, the planned and flown paths by
   /// maneuver, the events that happened by the last flown sample, the named points.
@@ -91,6 +97,7 @@ class Binding {
 
  private:
   Binding() = default;
+  std::shared_ptr<const world::Map> map_;
   std::unique_ptr<world::World> world_;
   std::optional<world::CollisionChecker> initial_;  ///< the world before any event
   std::vector<WorldEvent> events_;

@@ -42,6 +42,9 @@ struct FlownSample {
   std::string maneuver;
 };
 
+/// The seed of a run's `plan`-th plan (from 1): SplitMix64 of (run seed, plan number), never 0.
+std::uint32_t plan_seed(std::uint64_t run_seed, std::uint64_t plan);
+
 class Flight {
  public:
   static constexpr std::string_view kServiceName = "manobra.planning.flight";
