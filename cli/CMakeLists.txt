@@ -13,6 +13,7 @@ add_executable(manobra
   map.cpp
   plugins.cpp
   run.cpp
+  world_options.cpp
 )
 target_link_libraries(manobra PRIVATE manobra_warnings manobra_mission manobra_world CLI11::CLI11 fmt::fmt
                                       nlohmann_json::nlohmann_json)

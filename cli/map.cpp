@@ -1,7 +1,10 @@
-// manobra map: `info FILE [--json]` and `generate KIND --out FILE [--seed N] [size options]`.
+// manobra map: `info FILE [--json]`, `generate KIND --out FILE [--seed N] [size options]` and
+// `probe FILE x,y,z[,yaw] [--vehicle V] [--json]` (world/query.h).
 #include <fmt/format.h>
 #include <manobra/world/generate.h>
 #include <manobra/world/map.h>
+#include <manobra/world/query.h>
+#include <manobra/world/world.h>
 
 #include <cmath>
 #include <filesystem>
@@ -11,7 +14,9 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "manobra/planning/binding.h"
 #include "manobra/support/json.h"
+#include "manobra/support/located.h"
 #include "output.h"
 
 namespace manobra::cli {
@@ -28,6 +33,8 @@ struct MapOptions {
   std::uint64_t seed = 1;
   double resolution = 0.0;
   std::vector<double> size;
+  std::string point;                   ///< probe: x,y,z[,yaw]
+  std::string vehicle = "multirotor";  ///< probe: a kind or a vehicle file
 };
 
 double round3(double v) {
@@ -127,6 +134,74 @@ int generate(const MapOptions& o) {
   return 0;
 }
 
+nlohmann::ordered_json probe_json(const MapOptions& o, const mw::Vehicle& v, const mw::Probe& p) {
+  const auto xyz = [](const Eigen::Vector3d& q) {
+    return nlohmann::ordered_json::array({q.x(), q.y(), q.z()});
+  };
+  nlohmann::ordered_json j;
+  j["file"] = o.file;
+  j["point"] = xyz(p.point);
+  j["vehicle"] = v.name;
+  j["map"] = p.occupancy == mw::Occupancy::Free       ? "free"
+             : p.occupancy == mw::Occupancy::Occupied ? "occupied"
+                                                      : "unknown";
+  j["inside"] = p.outside_distance == 0.0;
+  j["outside_by"] = xyz(p.outside_by);
+  j["outside_distance"] = p.outside_distance;
+  j["clearance"] = p.clearance;
+  j["needed"] = p.needed;
+  j["state"] = std::string(mw::to_string(p.state));
+  j["message"] = mw::describe_state(p);
+  j["nearest"] = p.nearest ? xyz(*p.nearest) : nlohmann::ordered_json();
+  j["nearest_distance"] =
+      p.nearest ? nlohmann::ordered_json(p.nearest_distance) : nlohmann::ordered_json();
+  j["searched_radius"] = p.searched_radius;
+  j["cells_searched"] = p.cells_searched;
+  j["unknown_free_would_help"] = p.unknown_free_would_help;
+  j["fix"] = mw::describe_fix(p);
+  return j;
+}
+
+int probe(const MapOptions& o) {
+  const auto at = planning::parse_pose(o.point);
+  if (!at) {
+    std::cerr << "error: " << at.error() << "\n";
+    return 2;
+  }
+  const auto vehicle = mw::kind_or_file(o.vehicle);
+  if (!vehicle) {
+    std::cerr << "error: " << support::format_errors(vehicle.error()) << "\n";
+    return 1;
+  }
+  auto map = mw::Map::load(o.file);
+  if (!map) {
+    std::cerr << "error: " << map.error().text() << "\n";
+    return 1;
+  }
+  auto shared = std::make_shared<const mw::Map>(std::move(*map));
+  auto world = mw::World::create(shared, *vehicle);
+  if (!world) {
+    std::cerr << "error: " << o.file << ": " << world.error() << "\n";
+    return 1;
+  }
+  mw::ProbeOptions options;
+  options.yaw = at->yaw;
+  const mw::Probe p = mw::probe(*shared, world->checker(), at->position, options);
+  if (o.json) {
+    std::cout << support::dump_json(probe_json(o, *vehicle, p), 2) << "\n";
+    return 0;
+  }
+  fmt::print("point       {}\n", mw::format_point(p.point));
+  fmt::print("map         {}\n", p.occupancy == mw::Occupancy::Free       ? "free"
+                                 : p.occupancy == mw::Occupancy::Occupied ? "occupied"
+                                                                          : "unknown");
+  fmt::print("clearance   {:.2f} m (the {} needs {:.2f} m)\n", p.clearance, vehicle->name,
+             p.needed);
+  fmt::print("vehicle     {}\n", mw::describe_state(p));
+  if (p.state != mw::PlaceState::Fits) fmt::print("fix         {}\n", mw::describe_fix(p));
+  return 0;
+}
+
 }  // namespace
 
 Runner setup_map(CLI::App& map) {
@@ -146,9 +221,20 @@ Runner setup_map(CLI::App& map) {
       ->delimiter(',')
       ->expected(3);
   gen->add_option("--points", o->points, "Named points file (default: OUT with .points.json)");
-  return [o, info_cmd, gen]() {
+  CLI::App* probe_cmd = map.add_subcommand(
+      "probe",
+      "Say what a place is for a vehicle: free, occupied, unknown or outside the bounds, "
+      "its clearance and the nearest free place");
+  probe_cmd->add_option("FILE", o->file, "OctoMap file (.bt or .ot)")->required();
+  probe_cmd->add_option("POINT", o->point, "x,y,z[,yaw degrees]")->required();
+  probe_cmd->add_option("--vehicle", o->vehicle, "vehicle kind or vehicle file")
+      ->type_name("KIND|FILE")
+      ->capture_default_str();
+  probe_cmd->add_flag("--json", o->json, "Print JSON");
+  return [o, info_cmd, gen, probe_cmd]() {
     if (info_cmd->parsed()) return info(*o);
     if (gen->parsed()) return generate(*o);
+    if (probe_cmd->parsed()) return probe(*o);
     return 2;
   };
 }

@@ -15,10 +15,12 @@
 #include "manobra/mission/loader.h"
 #include "manobra/mission/trace_file.h"
 #include "manobra/planning/binding.h"
+#include "manobra/planning/feasibility.h"
 #include "manobra/support/files.h"
 #include "mission_log.h"
 #include "output.h"
 #include "plugins.h"
+#include "world_options.h"
 
 namespace manobra::cli {
 
@@ -27,7 +29,8 @@ namespace {
 namespace fs = std::filesystem;
 using namespace manobra::mission;
 
-struct RunArgs {
+/// The world's options (--map, --vehicle, --start, --points) are WorldArgs', shared with check.
+struct RunArgs : WorldArgs {
   std::string mission;
   bool realtime = false;
   double until = 3600;
@@ -40,10 +43,7 @@ struct RunArgs {
   std::vector<std::string> plugins;
   bool quiet = false;
   bool verbose = false;
-  planning::BindingOptions world;  ///< used when --map is given
-  std::string start;
   std::string scenario;
-  std::string points;
   std::string picture;  ///< .png or .svg; default beside the trace (PNG) when --trace is given
 };
 
@@ -156,11 +156,9 @@ std::optional<RunOptions> run_options(const RunArgs& a) {
 tl::expected<std::unique_ptr<planning::Binding>, std::string> bind_world(
     const RunArgs& a, const MissionModel& mission, std::stop_token stop) {
   if (a.world.map.empty()) return std::unique_ptr<planning::Binding>();
-  planning::BindingOptions world = a.world;
+  planning::BindingOptions world = a.binding();
   world.stop = std::move(stop);
-  if (!a.start.empty()) world.start = a.start;
   if (!a.scenario.empty()) world.scenario = fs::path(a.scenario);
-  if (!a.points.empty()) world.points = fs::path(a.points);
   return planning::Binding::create(world, mission);
 }
 
@@ -275,6 +273,21 @@ int fly(const RunArgs& a, const MissionModel& mission, planning::Binding* bindin
   return exit_code(result.outcome);
 }
 
+/// The feasibility check (without planning) before the first step: its findings join the .log;
+/// false (after the errors on stderr) when the mission cannot start.
+bool feasible(const RunArgs& a, const LoadResult& loaded, const planning::Binding* world,
+              const fs::path& log_path) {
+  const planning::Feasibility f = planning::check_feasibility(*loaded.mission, world);
+  if (f.ok() && f.warnings.empty()) return true;
+  const std::string lines = mission_log(loaded).lines + feasibility_lines(f);
+  if (!write_mission_log(log_path, lines, !f.ok()) && !f.ok()) return false;
+  if (f.ok()) return true;
+  for (const auto& d : f.errors) std::cerr << format_diagnostic(d) << '\n';
+  std::cerr << fmt::format("manobra: {} has {} error(s) (see {}); not running\n", a.mission,
+                           f.errors.size(), log_path.string());
+  return false;
+}
+
 int run_mission(const RunArgs& a) {
   // From here on a stop request (SIGINT, SIGTERM, SIGHUP) is taken by a watcher thread: one
   // that comes while the mission or its world loads still ends the run with mission_end. A
@@ -310,6 +323,7 @@ int run_mission(const RunArgs& a) {
   }
   // Stopped while the world was loading: the run starts and ends at once, as aborted.
   planning::Binding* world = binding ? binding->get() : nullptr;
+  if (!stop.stop_requested() && !feasible(a, loaded, world, log_path)) return 1;
   return fly(a, *loaded.mission, world, *options);
 }
 
@@ -344,14 +358,7 @@ Runner setup_run(CLI::App& app) {
   sub->add_flag("--quiet,-q", args->quiet, "no live timeline");
   sub->add_flag("--verbose,-v", args->verbose, "every event on the live timeline");
   add_plugin_option(sub, args->plugins);
-  sub->add_option("--map", args->world.map, "bind the mission to this OctoMap (.bt/.ot)")
-      ->type_name("FILE")
-      ->check(CLI::ExistingFile);
-  sub->add_option("--vehicle", args->world.vehicle, "vehicle kind or vehicle file (with --map)")
-      ->type_name("KIND|FILE")
-      ->capture_default_str();
-  sub->add_option("--start", args->start, "start pose x,y,z[,yaw degrees] (with --map)")
-      ->type_name("X,Y,Z[,YAW]");
+  add_world_options(*sub, *args);
   sub->add_option("--event", args->world.events,
                   "obstacle event \"t=12 box=x,y,z,sx,sy,sz\" (repeatable; with --map)");
   sub->add_option(
@@ -359,10 +366,6 @@ Runner setup_run(CLI::App& app) {
          "scenario file (YAML): obstacles appearing/vanishing at mission times (with --map)")
       ->type_name("FILE")
       ->check(CLI::ExistingFile);
-  sub->add_option("--points", args->points,
-                  "named points file (JSON {\"points\": {NAME: [x, y, z]}}) instead of the map's "
-                  "FILE.points.json (with --map)")
-      ->type_name("FILE");
   sub->add_option("--picture", args->picture,
                   "write the run's picture (top-down and side views) to PATH.png or PATH.svg "
                   "(with --map; default: beside the trace as .png)")

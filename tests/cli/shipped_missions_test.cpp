@@ -34,5 +34,34 @@ TEST_F(ShippedMissions, EveryOneChecksClean) {
   }
 }
 
+/// Every shipped planning mission with the map its header names passes the feasibility check
+/// with every leg planned: no error (the warnings it has are listed in docs/language.md).
+TEST_F(ShippedMissions, EveryPlanningMissionChecksCleanAgainstItsMapWithPlan) {
+  const fs::path source = MANOBRA_SOURCE_DIR;
+  const std::vector<std::pair<std::string, std::string>> missions = {
+      {"forest_transit.mis", "--map '" + (source / "maps/forest.bt").string() + "'"},
+      {"tunnel_inspection.mis", "--map '" + (source / "maps/tunnel.bt").string() + "'"},
+      {"urban_survey.mis", "--map '" + (source / "maps/urban.bt").string() + "'"},
+      {"warehouse_patrol.mis", "--map '" + (source / "maps/warehouse.bt").string() + "'"},
+      {"geb079_corridor.mis",
+       "--map '" + (source.parent_path() / "shared/maps/geb079.bt").string() + "' --vehicle '" +
+           (source / "missions/planning/geb079_drone.yaml").string() + "' --points '" +
+           (source / "maps/geb079.points.json").string() + "'"}};
+  std::size_t checked = 0;
+  for (const auto& [mission, world] : missions) {
+    if (mission == "geb079_corridor.mis" &&
+        !fs::exists(source.parent_path() / "shared/maps/geb079.bt"))
+      continue;  // the real corridor map is not shipped
+    const fs::path file = source / "missions/planning" / mission;
+    const auto r = run("check '" + file.string() + "' --plan " + world + " --log '" +
+                       (dir_ / "m.log").string() + "'");
+    EXPECT_EQ(r.exit, 0) << mission << "\n" << r.err;
+    EXPECT_EQ(slurp(dir_ / "m.log").find('<'), std::string::npos) << mission << "\n" << r.err;
+    EXPECT_NE(r.out.find(" planned)"), std::string::npos) << mission << "\n" << r.out;
+    ++checked;
+  }
+  EXPECT_GE(checked, 4U);
+}
+
 }  // namespace
 }  // namespace manobra::cli::test

@@ -1,0 +1,34 @@
+#include "world_options.h"
+
+namespace manobra::cli {
+
+planning::BindingOptions WorldArgs::binding() const {
+  planning::BindingOptions b = world;
+  if (!start.empty()) b.start = start;
+  if (!points.empty()) b.points = std::filesystem::path(points);
+  return b;
+}
+
+void add_world_options(CLI::App& sub, WorldArgs& args) {
+  sub.add_option("--map", args.world.map, "bind the mission to this OctoMap (.bt/.ot)")
+      ->type_name("FILE")
+      ->check(CLI::ExistingFile);
+  sub.add_option("--vehicle", args.world.vehicle, "vehicle kind or vehicle file (with --map)")
+      ->type_name("KIND|FILE")
+      ->capture_default_str();
+  sub.add_option("--start", args.start, "start pose x,y,z[,yaw degrees] (with --map)")
+      ->type_name("X,Y,Z[,YAW]");
+  sub.add_option("--points", args.points,
+                 "named points file (JSON {\"points\": {NAME: [x, y, z]}}) instead of the map's "
+                 "FILE.points.json (with --map)")
+      ->type_name("FILE");
+}
+
+std::string feasibility_lines(const planning::Feasibility& f) {
+  std::string lines;
+  for (const auto& d : f.errors) lines += mission::format_diagnostic(d) + '\n';
+  for (const auto& w : f.warnings) lines += mission::format_warning(w) + '\n';
+  return lines;
+}
+
+}  // namespace manobra::cli
