@@ -1,5 +1,6 @@
 // manobra map: `info FILE [--json]`, `generate KIND --out FILE [--seed N] [size options]` and
-// `probe FILE x,y,z[,yaw] [--vehicle V] [--json]` (world/query.h).
+// `probe FILE x,y,z[,yaw] [--vehicle V] [--json]` and `sample FILE --free N [--vehicle V]
+// [--seed S] [--min-separation M] [--json|--points OUT]` (world/query.h).
 #include <fmt/format.h>
 #include <manobra/world/generate.h>
 #include <manobra/world/map.h>
@@ -12,6 +13,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "commands.h"
 #include "manobra/planning/binding.h"
@@ -34,7 +36,9 @@ struct MapOptions {
   double resolution = 0.0;
   std::vector<double> size;
   std::string point;                   ///< probe: x,y,z[,yaw]
-  std::string vehicle = "multirotor";  ///< probe: a kind or a vehicle file
+  std::string vehicle = "multirotor";  ///< probe, sample: a kind or a vehicle file
+  std::size_t free = 0;                ///< sample: how many places
+  double separation = 0.0;             ///< sample: --min-separation
 };
 
 double round3(double v) {
@@ -162,31 +166,44 @@ nlohmann::ordered_json probe_json(const MapOptions& o, const mw::Vehicle& v, con
   return j;
 }
 
+/// The map and its world for --vehicle; nullopt after the error on stderr.
+struct Loaded {
+  mw::Vehicle vehicle;
+  std::shared_ptr<const mw::Map> map;
+  mw::World world;
+};
+std::optional<Loaded> load_world(const MapOptions& o) {
+  const auto vehicle = mw::kind_or_file(o.vehicle);
+  if (!vehicle) {
+    std::cerr << "error: " << support::format_errors(vehicle.error()) << "\n";
+    return std::nullopt;
+  }
+  auto map = mw::Map::load(o.file);
+  if (!map) {
+    std::cerr << "error: " << map.error().text() << "\n";
+    return std::nullopt;
+  }
+  auto shared = std::make_shared<const mw::Map>(std::move(*map));
+  auto world = mw::World::create(shared, *vehicle);
+  if (!world) {
+    std::cerr << "error: " << o.file << ": " << world.error() << "\n";
+    return std::nullopt;
+  }
+  return Loaded{*vehicle, shared, std::move(*world)};
+}
+
 int probe(const MapOptions& o) {
   const auto at = planning::parse_pose(o.point);
   if (!at) {
     std::cerr << "error: " << at.error() << "\n";
     return 2;
   }
-  const auto vehicle = mw::kind_or_file(o.vehicle);
-  if (!vehicle) {
-    std::cerr << "error: " << support::format_errors(vehicle.error()) << "\n";
-    return 1;
-  }
-  auto map = mw::Map::load(o.file);
-  if (!map) {
-    std::cerr << "error: " << map.error().text() << "\n";
-    return 1;
-  }
-  auto shared = std::make_shared<const mw::Map>(std::move(*map));
-  auto world = mw::World::create(shared, *vehicle);
-  if (!world) {
-    std::cerr << "error: " << o.file << ": " << world.error() << "\n";
-    return 1;
-  }
+  const auto loaded = load_world(o);
+  if (!loaded) return 1;
+  const mw::Vehicle* vehicle = &loaded->vehicle;
   mw::ProbeOptions options;
   options.yaw = at->yaw;
-  const mw::Probe p = mw::probe(*shared, world->checker(), at->position, options);
+  const mw::Probe p = mw::probe(*loaded->map, loaded->world.checker(), at->position, options);
   if (o.json) {
     std::cout << support::dump_json(probe_json(o, *vehicle, p), 2) << "\n";
     return 0;
@@ -199,6 +216,43 @@ int probe(const MapOptions& o) {
              p.needed);
   fmt::print("vehicle     {}\n", mw::describe_state(p));
   if (p.state != mw::PlaceState::Fits) fmt::print("fix         {}\n", mw::describe_fix(p));
+  return 0;
+}
+
+int sample(const MapOptions& o) {
+  if (o.free == 0 || o.free > mw::kMaxSamples) {
+    std::cerr << fmt::format("error: --free takes 1 to {} places\n", mw::kMaxSamples);
+    return 2;
+  }
+  if (!o.points.empty() && o.json) {
+    std::cerr << "error: give --json or --points, not both\n";
+    return 2;
+  }
+  const auto loaded = load_world(o);
+  if (!loaded) return 1;
+  const auto places = mw::sample_free(loaded->world.checker(), o.free, o.seed, o.separation);
+  nlohmann::ordered_json j;
+  j["map"] = std::filesystem::path(o.file).filename().string();
+  j["vehicle"] = loaded->vehicle.name;
+  j["seed"] = o.seed;
+  j["min_separation"] = o.separation;
+  j["points"] = nlohmann::ordered_json::object();
+  for (std::size_t i = 0; i < places.size(); ++i)
+    j["points"][fmt::format("free_{}", i + 1)] = {places[i].x(), places[i].y(), places[i].z()};
+  if (o.json) {
+    std::cout << support::dump_json(j, 2) << "\n";
+  } else if (!o.points.empty()) {
+    if (!write_output(o.points, support::dump_json(j, 2) + "\n")) return 1;
+    fmt::print("{}: {} free places for the {}\n", o.points, places.size(), loaded->vehicle.name);
+  } else {
+    for (std::size_t i = 0; i < places.size(); ++i)
+      fmt::print("free_{}  {}\n", i + 1, mw::format_point(places[i]));
+  }
+  if (places.size() < o.free) {
+    std::cerr << fmt::format("error: only {} of {} free places found ({} tries)\n", places.size(),
+                             o.free, o.free * mw::kTriesPerSample);
+    return 1;
+  }
   return 0;
 }
 
@@ -231,10 +285,24 @@ Runner setup_map(CLI::App& map) {
       ->type_name("KIND|FILE")
       ->capture_default_str();
   probe_cmd->add_flag("--json", o->json, "Print JSON");
-  return [o, info_cmd, gen, probe_cmd]() {
+  CLI::App* sample_cmd = map.add_subcommand(
+      "sample", "N free places for a vehicle, spread out, as a named points file (free_1, ...)");
+  sample_cmd->add_option("FILE", o->file, "OctoMap file (.bt or .ot)")->required();
+  sample_cmd->add_option("--free", o->free, "how many places")->required();
+  sample_cmd->add_option("--vehicle", o->vehicle, "vehicle kind or vehicle file")
+      ->type_name("KIND|FILE")
+      ->capture_default_str();
+  sample_cmd->add_option("--seed", o->seed, "random seed (same seed, same places)")
+      ->capture_default_str();
+  sample_cmd->add_option("--min-separation", o->separation, "metres between any two places")
+      ->check(CLI::Range(0.0, 1e6));
+  sample_cmd->add_flag("--json", o->json, "Print the points file's JSON");
+  sample_cmd->add_option("--points", o->points, "Write the points file here")->type_name("OUT");
+  return [o, info_cmd, gen, probe_cmd, sample_cmd]() {
     if (info_cmd->parsed()) return info(*o);
     if (gen->parsed()) return generate(*o);
     if (probe_cmd->parsed()) return probe(*o);
+    if (sample_cmd->parsed()) return sample(*o);
     return 2;
   };
 }

@@ -132,5 +132,25 @@ TEST_F(FeasibilityCli, MapProbeSaysWhatAPlaceIs) {
   EXPECT_EQ(run("map probe nowhere.bt 2,2,1").exit, 1);
 }
 
+TEST_F(FeasibilityCli, MapSampleWritesPointsThatCheckUses) {
+  const auto r =
+      run("map sample '" + kMaps + "warehouse.bt' --free 3 --min-separation 5 --points p.json");
+  ASSERT_EQ(r.exit, 0) << r.err;
+  EXPECT_EQ(r.out, "p.json: 3 free places for the multirotor\n");
+  const auto doc = nlohmann::json::parse(slurp(dir_ / "p.json"));
+  ASSERT_EQ(doc.at("points").size(), 3U);
+  EXPECT_EQ(run("map sample '" + kMaps + "warehouse.bt' --free 3 --min-separation 5 --json").out,
+            slurp(dir_ / "p.json"));
+  // The sampled places are TARGETs at once (the start from --start: the file has no home).
+  write("m.mis", mission_to("free_2"));
+  const auto c = run("check m.mis --plan --points p.json --start 30,9,1.5 " + map_args());
+  EXPECT_EQ(c.exit, 0) << c.err;
+  EXPECT_EQ(run("map sample '" + kMaps + "warehouse.bt' --free 0").exit, 2);
+  EXPECT_EQ(run("map sample '" + kMaps + "warehouse.bt' --free 2 --json --points q.json").exit, 2);
+  const auto few = run("map sample '" + kMaps + "warehouse.bt' --free 50 --min-separation 1000");
+  EXPECT_EQ(few.exit, 1);
+  EXPECT_NE(few.err.find("only 1 of 50 free places found"), std::string::npos) << few.err;
+}
+
 }  // namespace
 }  // namespace manobra::cli::test

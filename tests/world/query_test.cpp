@@ -142,5 +142,21 @@ TEST(Query, NotFiniteIsOutside) {
   EXPECT_FALSE(p.nearest);
 }
 
+TEST(Query, SampledPlacesFitAreApartAndRepeatForASeed) {
+  const Probed w = make(test::room_map(), sphere(0.3));
+  const auto places = sample_free(w.world.checker(), 20, 7, 0.8);
+  ASSERT_EQ(places.size(), 20U);
+  for (std::size_t i = 0; i < places.size(); ++i) {
+    EXPECT_EQ(w.at(places[i]).state, PlaceState::Fits) << places[i].transpose();
+    EXPECT_EQ(places[i], (places[i] * 1000).array().round().matrix() / 1000);  // millimetres
+    for (std::size_t k = 0; k < i; ++k) EXPECT_GE((places[i] - places[k]).norm(), 0.8);
+  }
+  EXPECT_EQ(sample_free(w.world.checker(), 20, 7, 0.8), places);
+  EXPECT_NE(sample_free(w.world.checker(), 20, 8, 0.8), places);
+  // The room holds no 1000 places 3 m apart: the tries run out, bounded.
+  EXPECT_LT(sample_free(w.world.checker(), 1000, 7, 3.0).size(), 10U);
+  EXPECT_EQ(sample_free(w.world.checker(), kMaxSamples + 1, 7, 1e9).size(), 1U);
+}
+
 }  // namespace
 }  // namespace manobra::world

@@ -135,6 +135,34 @@ Probe probe(const Map& map, const CollisionChecker& checker, const Point& p,
   return out;
 }
 
+std::vector<Point> sample_free(const CollisionChecker& checker, std::size_t n, std::uint64_t seed,
+                               double min_separation) {
+  n = std::min(n, kMaxSamples);
+  const Aabb bounds = checker.bounds();
+  std::vector<Point> out;
+  if (bounds.empty() || n == 0) return out;
+  std::uint64_t state = seed;
+  const auto unit = [&state] {  // SplitMix64: the same numbers on every platform
+    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+  };
+  const double separation = std::isfinite(min_separation) ? std::max(0.0, min_separation) : 0.0;
+  for (std::size_t tries = 0; tries < n * kTriesPerSample && out.size() < n; ++tries) {
+    Point q;
+    for (int i = 0; i < 3; ++i) {  // to the millimetre, as the points file keeps it
+      q[i] = bounds.min[i] + unit() * (bounds.max[i] - bounds.min[i]);
+      q[i] = std::round(q[i] * 1000.0) / 1000.0;
+    }
+    if (!fits(checker, bounds, q, 0.0)) continue;
+    const bool apart = std::all_of(out.begin(), out.end(),
+                                   [&](const Point& o) { return (o - q).norm() >= separation; });
+    if (apart) out.push_back(q);
+  }
+  return out;
+}
+
 std::string format_point(const Point& p) {
   return fmt::format("({:.2f}, {:.2f}, {:.2f})", p.x(), p.y(), p.z());
 }

@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "manobra/world/collision.h"
 #include "manobra/world/map.h"
@@ -80,6 +81,17 @@ std::string describe_state(const Probe& probe);
 /// place for the vehicle within 10.00 m" (and, when it would help, "; the map has no free voxels
 /// around: a vehicle with `unknown: free` may use its unknown space"). Empty when it fits.
 std::string describe_fix(const Probe& probe);
+
+/// The most places sample_free() gives, and the most tries it makes per place asked for.
+constexpr std::size_t kMaxSamples = 10'000;
+constexpr std::size_t kTriesPerSample = 1'000;
+
+/// Up to `n` (at most kMaxSamples) places inside the bounds where the vehicle fits (heading 0),
+/// to the millimetre, each at least `min_separation` m from the others: uniform tries,
+/// deterministic for a seed,
+/// at most kTriesPerSample x n of them (fewer places when they run out).
+std::vector<Point> sample_free(const CollisionChecker& checker, std::size_t n, std::uint64_t seed,
+                               double min_separation = 0.0);
 
 /// "(x, y, z)" with two decimals.
 std::string format_point(const Point& p);
