@@ -1,7 +1,11 @@
-// manobra map: `info FILE [--json]` and `generate KIND --out FILE [--seed N] [size options]`.
+// manobra map: `info FILE [--json]`, `generate KIND --out FILE [--seed N] [size options]` and
+// `probe FILE x,y,z[,yaw] [--vehicle V] [--json]` and `sample FILE --free N [--vehicle V]
+// [--seed S] [--min-separation M] [--json|--points OUT]` (world/query.h).
 #include <fmt/format.h>
 #include <manobra/world/generate.h>
 #include <manobra/world/map.h>
+#include <manobra/world/query.h>
+#include <manobra/world/world.h>
 
 #include <cmath>
 #include <filesystem>
@@ -9,9 +13,12 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "commands.h"
+#include "manobra/planning/binding.h"
 #include "manobra/support/json.h"
+#include "manobra/support/located.h"
 #include "output.h"
 
 namespace manobra::cli {
@@ -28,6 +35,10 @@ struct MapOptions {
   std::uint64_t seed = 1;
   double resolution = 0.0;
   std::vector<double> size;
+  std::string point;                   ///< probe: x,y,z[,yaw]
+  std::string vehicle = "multirotor";  ///< probe, sample: a kind or a vehicle file
+  std::size_t free = 0;                ///< sample: how many places
+  double separation = 0.0;             ///< sample: --min-separation
 };
 
 double round3(double v) {
@@ -127,6 +138,124 @@ int generate(const MapOptions& o) {
   return 0;
 }
 
+nlohmann::ordered_json probe_json(const MapOptions& o, const mw::Vehicle& v, const mw::Probe& p) {
+  const auto xyz = [](const Eigen::Vector3d& q) {
+    return nlohmann::ordered_json::array({q.x(), q.y(), q.z()});
+  };
+  nlohmann::ordered_json j;
+  j["file"] = o.file;
+  j["point"] = xyz(p.point);
+  j["vehicle"] = v.name;
+  j["map"] = p.occupancy == mw::Occupancy::Free       ? "free"
+             : p.occupancy == mw::Occupancy::Occupied ? "occupied"
+                                                      : "unknown";
+  j["inside"] = p.outside_distance == 0.0;
+  j["outside_by"] = xyz(p.outside_by);
+  j["outside_distance"] = p.outside_distance;
+  j["clearance"] = p.clearance;
+  j["needed"] = p.needed;
+  j["state"] = std::string(mw::to_string(p.state));
+  j["message"] = mw::describe_state(p);
+  j["nearest"] = p.nearest ? xyz(*p.nearest) : nlohmann::ordered_json();
+  j["nearest_distance"] =
+      p.nearest ? nlohmann::ordered_json(p.nearest_distance) : nlohmann::ordered_json();
+  j["searched_radius"] = p.searched_radius;
+  j["cells_searched"] = p.cells_searched;
+  j["unknown_free_would_help"] = p.unknown_free_would_help;
+  j["fix"] = mw::describe_fix(p);
+  return j;
+}
+
+/// The map and its world for --vehicle; nullopt after the error on stderr.
+struct Loaded {
+  mw::Vehicle vehicle;
+  std::shared_ptr<const mw::Map> map;
+  mw::World world;
+};
+std::optional<Loaded> load_world(const MapOptions& o) {
+  const auto vehicle = mw::kind_or_file(o.vehicle);
+  if (!vehicle) {
+    std::cerr << "error: " << support::format_errors(vehicle.error()) << "\n";
+    return std::nullopt;
+  }
+  auto map = mw::Map::load(o.file);
+  if (!map) {
+    std::cerr << "error: " << map.error().text() << "\n";
+    return std::nullopt;
+  }
+  auto shared = std::make_shared<const mw::Map>(std::move(*map));
+  auto world = mw::World::create(shared, *vehicle);
+  if (!world) {
+    std::cerr << "error: " << o.file << ": " << world.error() << "\n";
+    return std::nullopt;
+  }
+  return Loaded{*vehicle, shared, std::move(*world)};
+}
+
+int probe(const MapOptions& o) {
+  const auto at = planning::parse_pose(o.point);
+  if (!at) {
+    std::cerr << "error: " << at.error() << "\n";
+    return 2;
+  }
+  const auto loaded = load_world(o);
+  if (!loaded) return 1;
+  const mw::Vehicle* vehicle = &loaded->vehicle;
+  mw::ProbeOptions options;
+  options.yaw = at->yaw;
+  const mw::Probe p = mw::probe(*loaded->map, loaded->world.checker(), at->position, options);
+  if (o.json) {
+    std::cout << support::dump_json(probe_json(o, *vehicle, p), 2) << "\n";
+    return 0;
+  }
+  fmt::print("point       {}\n", mw::format_point(p.point));
+  fmt::print("map         {}\n", p.occupancy == mw::Occupancy::Free       ? "free"
+                                 : p.occupancy == mw::Occupancy::Occupied ? "occupied"
+                                                                          : "unknown");
+  fmt::print("clearance   {:.2f} m (the {} needs {:.2f} m)\n", p.clearance, vehicle->name,
+             p.needed);
+  fmt::print("vehicle     {}\n", mw::describe_state(p));
+  if (p.state != mw::PlaceState::Fits) fmt::print("fix         {}\n", mw::describe_fix(p));
+  return 0;
+}
+
+int sample(const MapOptions& o) {
+  if (o.free == 0 || o.free > mw::kMaxSamples) {
+    std::cerr << fmt::format("error: --free takes 1 to {} places\n", mw::kMaxSamples);
+    return 2;
+  }
+  if (!o.points.empty() && o.json) {
+    std::cerr << "error: give --json or --points, not both\n";
+    return 2;
+  }
+  const auto loaded = load_world(o);
+  if (!loaded) return 1;
+  const auto places = mw::sample_free(loaded->world.checker(), o.free, o.seed, o.separation);
+  nlohmann::ordered_json j;
+  j["map"] = std::filesystem::path(o.file).filename().string();
+  j["vehicle"] = loaded->vehicle.name;
+  j["seed"] = o.seed;
+  j["min_separation"] = o.separation;
+  j["points"] = nlohmann::ordered_json::object();
+  for (std::size_t i = 0; i < places.size(); ++i)
+    j["points"][fmt::format("free_{}", i + 1)] = {places[i].x(), places[i].y(), places[i].z()};
+  if (o.json) {
+    std::cout << support::dump_json(j, 2) << "\n";
+  } else if (!o.points.empty()) {
+    if (!write_output(o.points, support::dump_json(j, 2) + "\n")) return 1;
+    fmt::print("{}: {} free places for the {}\n", o.points, places.size(), loaded->vehicle.name);
+  } else {
+    for (std::size_t i = 0; i < places.size(); ++i)
+      fmt::print("free_{}  {}\n", i + 1, mw::format_point(places[i]));
+  }
+  if (places.size() < o.free) {
+    std::cerr << fmt::format("error: only {} of {} free places found ({} tries)\n", places.size(),
+                             o.free, o.free * mw::kTriesPerSample);
+    return 1;
+  }
+  return 0;
+}
+
 }  // namespace
 
 Runner setup_map(CLI::App& map) {
@@ -146,9 +275,34 @@ Runner setup_map(CLI::App& map) {
       ->delimiter(',')
       ->expected(3);
   gen->add_option("--points", o->points, "Named points file (default: OUT with .points.json)");
-  return [o, info_cmd, gen]() {
+  CLI::App* probe_cmd = map.add_subcommand(
+      "probe",
+      "Say what a place is for a vehicle: free, occupied, unknown or outside the bounds, "
+      "its clearance and the nearest free place");
+  probe_cmd->add_option("FILE", o->file, "OctoMap file (.bt or .ot)")->required();
+  probe_cmd->add_option("POINT", o->point, "x,y,z[,yaw degrees]")->required();
+  probe_cmd->add_option("--vehicle", o->vehicle, "vehicle kind or vehicle file")
+      ->type_name("KIND|FILE")
+      ->capture_default_str();
+  probe_cmd->add_flag("--json", o->json, "Print JSON");
+  CLI::App* sample_cmd = map.add_subcommand(
+      "sample", "N free places for a vehicle, spread out, as a named points file (free_1, ...)");
+  sample_cmd->add_option("FILE", o->file, "OctoMap file (.bt or .ot)")->required();
+  sample_cmd->add_option("--free", o->free, "how many places")->required();
+  sample_cmd->add_option("--vehicle", o->vehicle, "vehicle kind or vehicle file")
+      ->type_name("KIND|FILE")
+      ->capture_default_str();
+  sample_cmd->add_option("--seed", o->seed, "random seed (same seed, same places)")
+      ->capture_default_str();
+  sample_cmd->add_option("--min-separation", o->separation, "metres between any two places")
+      ->check(CLI::Range(0.0, 1e6));
+  sample_cmd->add_flag("--json", o->json, "Print the points file's JSON");
+  sample_cmd->add_option("--points", o->points, "Write the points file here")->type_name("OUT");
+  return [o, info_cmd, gen, probe_cmd, sample_cmd]() {
     if (info_cmd->parsed()) return info(*o);
     if (gen->parsed()) return generate(*o);
+    if (probe_cmd->parsed()) return probe(*o);
+    if (sample_cmd->parsed()) return sample(*o);
     return 2;
   };
 }

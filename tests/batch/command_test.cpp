@@ -270,9 +270,8 @@ TEST_F(Command, ARunThatCannotStartSaysWhyOnTheProgressLine) {
   const auto r = manobra("batch s.yaml");
   EXPECT_EQ(r.exit, 1);
   EXPECT_NE(r.err.find("error c seed=0"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("exited 2 (the trace has no mission_end) | manobra: vehicle \"quadrotor\" "
-                       "is neither a vehicle kind (multirotor, auv, fixed-wing, ground) nor a "
-                       "vehicle file"),
+  EXPECT_NE(r.err.find("exited 2 (the trace has no mission_end) | manobra: quadrotor: neither a "
+                       "vehicle kind (multirotor, auv, fixed-wing, ground) nor a vehicle file"),
             std::string::npos)
       << r.out << r.err;
 }

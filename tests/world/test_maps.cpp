@@ -41,4 +41,12 @@ Map blocks_map(double resolution) {
   return map;
 }
 
+Vehicle sphere(double r, UnknownSpace unknown) {
+  Vehicle v = Vehicle::defaults(VehicleKind::Multirotor);
+  v.shape = Shape::sphere(r);
+  v.safety_margin = 0.0;
+  v.unknown = unknown;
+  return v;
+}
+
 }  // namespace manobra::world::test

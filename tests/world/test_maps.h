@@ -2,6 +2,7 @@
 #pragma once
 
 #include <manobra/world/map.h>
+#include <manobra/world/vehicle.h>
 
 #include <filesystem>
 #include <string>
@@ -20,5 +21,7 @@ Map room_map(double resolution = 0.1);
 /// Three blocks in unobserved space over 1.6 x 1.6 x 1.2 m (a pillar, a slab, a bar), at any
 /// resolution that divides 0.2 m: small enough to build at 5 mm.
 Map blocks_map(double resolution);
+/// A multirotor that is a sphere of radius `r` with no safety margin.
+Vehicle sphere(double r, UnknownSpace unknown = UnknownSpace::Occupied);
 
 }  // namespace manobra::world::test

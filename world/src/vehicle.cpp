@@ -9,6 +9,7 @@
 
 #include "manobra/support/files.h"
 #include "manobra/support/reader.h"
+#include "manobra/support/text.h"
 
 namespace manobra::world {
 
@@ -290,6 +291,18 @@ tl::expected<Vehicle, support::LocatedErrors> load_vehicle(const std::filesystem
     return tl::unexpected(support::LocatedErrors{
         {file.string(), 0, 0, "cannot open the vehicle file: " + text.error().message}});
   return parse_vehicle(*text, file.string());
+}
+
+tl::expected<Vehicle, support::LocatedErrors> kind_or_file(std::string_view text) {
+  if (const auto kind = parse_vehicle_kind(text)) return Vehicle::defaults(*kind);
+  // A bare word that names no file is a kind misspelt, not a file missing: say which kinds exist.
+  const std::filesystem::path file{std::string(text)};
+  if (std::error_code ec; !std::filesystem::exists(file, ec) &&
+                          text.find('/') == std::string_view::npos && !text.ends_with(".yaml"))
+    return tl::unexpected(support::LocatedErrors{
+        {support::escape_non_utf8(text), 0, 0,
+         "neither a vehicle kind (multirotor, auv, fixed-wing, ground) nor a vehicle file"}});
+  return load_vehicle(file);
 }
 
 }  // namespace manobra::world
