@@ -35,8 +35,7 @@ void Builder::report(Code code, Location where, std::string message) {
 }
 
 void Builder::report_at(Origin origin, Code code, Location where, std::string message) {
-  diagnostics_.report(origin.ordinal, includes_.chain(origin.chain), code, std::move(where),
-                      std::move(message));
+  diagnostics_.report(origin, code, std::move(where), std::move(message));
 }
 
 void Builder::open(const syntax::Element& e, std::span<const syntax::Attribute> attrs) {

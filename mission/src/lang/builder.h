@@ -133,9 +133,7 @@ class Builder final : public ElementSink {
   void report_at(Origin origin, Code code, Location where, std::string message);
   Origin origin() const { return {ordinal_, includes_.chain_id()}; }
   /// The element being walked, for the ParamBinder.
-  BindSite site(const Item& it) const {
-    return {origin(), includes_.chain(includes_.chain_id()), file_, *file_name_, it.e, it.attrs};
-  }
+  BindSite site(const Item& it) const { return {origin(), file_, *file_name_, it.e, it.attrs}; }
   LoadResult finish();
 
   const Registry& registry_;

@@ -1,8 +1,10 @@
 // Internal: the diagnostics of one load, collected as the walk finds them and handed over in
-// file order. The builder and its parts report into one sink.
+// file order. The builder and its parts report into one sink. An element's include chain is an
+// index, made into locations only for what is handed over.
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -20,23 +22,26 @@ class DiagnosticSink {
  public:
   explicit DiagnosticSink(std::size_t max_diagnostics) : max_(max_diagnostics) {}
 
-  /// Keeps a diagnostic found at the element numbered `ordinal`. Past the limit, the first one
-  /// over says so (CM) and the rest are dropped.
-  void report(std::uint64_t ordinal, const std::vector<Location>& included_from, Code code,
-              Location where, std::string message);
+  /// Keeps a diagnostic found at the element `origin`. Past the limit, the first one over says
+  /// so (CM) and the rest are dropped.
+  void report(Origin origin, Code code, Location where, std::string message);
 
   std::size_t size() const { return diags_.size(); }
   bool empty() const { return diags_.empty(); }
   /// The limit was reached: nothing more is kept.
   bool capped() const { return capped_; }
 
-  /// The diagnostics by the ordinal of their element (stable: as reported within one).
-  Diagnostics take_in_order();
+  /// The diagnostics by the ordinal of their element (stable: as reported within one). `chain`
+  /// makes an include chain's locations.
+  Diagnostics take_in_order(const std::function<std::vector<Location>(std::uint32_t)>& chain);
 
  private:
+  struct Kept {
+    Diagnostic d;  ///< included_from still empty
+    Origin origin;
+  };
   std::size_t max_;
-  Diagnostics diags_;
-  std::vector<std::uint64_t> order_;  ///< per diagnostic, its element's ordinal
+  std::vector<Kept> diags_;
   bool capped_ = false;
 };
 

@@ -7,32 +7,6 @@
 #include "builder.h"
 
 namespace manobra::mission::lang {
-namespace {
-
-struct TagCounts {
-  std::size_t maneuvers = 0, actions = 0, transitions = 0, entries = 0, values = 0;
-};
-
-/// Upper bounds of what a file holds, from its opening tags (values: a guess, room for four
-/// parameters a node; more only make the array grow).
-TagCounts count_tags(std::string_view text) {
-  TagCounts n;
-  for (auto at = text.find('{'); at != std::string_view::npos; at = text.find('{', at + 1))
-    ++n.entries;
-  for (auto at = text.find('<'); at != std::string_view::npos; at = text.find('<', at + 1)) {
-    const char c1 = at + 2 < text.size() ? text[at + 1] : '\0';
-    if (c1 == 'M' && text[at + 2] == 'M')
-      ++n.maneuvers;
-    else if (c1 == 'M' && text[at + 2] == 'A')
-      ++n.actions;
-    else if (c1 == 'T')
-      ++n.transitions;
-  }
-  n.values = 4 * (n.actions + n.transitions);
-  return n;
-}
-
-}  // namespace
 
 void Builder::take_parse_diagnostics() {
   FileState& fs = *walking_.back();
@@ -92,20 +66,9 @@ LoadResult Builder::run(std::string_view top, std::string display_name) {
   if (!top_file.file) {
     report(top_file.refusal.code, top_file.refusal.where, top_file.refusal.message);
   } else {
-    SourceFile* loaded = top_file.file;
-    // Room for the top file's elements up front, counted from its tags: the model's vectors do
-    // not grow element by element (included files still may). Room that is never written
-    // costs no memory, so the bounds are generous.
-    const TagCounts n = count_tags(loaded->view);
-    model_.variables.reserve(n.entries);
-    model_.maneuvers.reserve(n.maneuvers);
-    maneuver_origin_.reserve(n.maneuvers);
-    model_.actions.reserve(n.actions);
-    model_.transitions.reserve(n.transitions);
-    jumps_.reserve(n.transitions);
-    model_.params.reserve(n.values);
-    model_.lists.reserve(n.maneuvers + n.actions + n.transitions);
-    walk_file(*loaded, {});
+    // The model's arrays grow with what is kept: nothing is reserved from the text, whose
+    // comments and included files say nothing of what it holds.
+    walk_file(*top_file.file, {});
     resolve();
   }
   return finish();
@@ -113,7 +76,8 @@ LoadResult Builder::run(std::string_view top, std::string display_name) {
 
 LoadResult Builder::finish() {
   LoadResult r;
-  r.diagnostics = diagnostics_.take_in_order();
+  r.diagnostics =
+      diagnostics_.take_in_order([this](std::uint32_t id) { return includes_.chain(id); });
   if (r.diagnostics.empty()) {
     r.status = LoadStatus::Ok;
     model_.texts = std::move(texts_);

@@ -90,7 +90,9 @@ Opened IncludeExpander::read(const std::string& path, const std::string& name,
 
 Opened IncludeExpander::open_top(const std::string& path, const std::string& name) {
   open_files_.push_back(path);
-  return read(path, name, nullptr);
+  Opened opened = read(path, name, nullptr);
+  open_indices_.push_back(opened.file ? opened.file->index : 0);
+  return opened;
 }
 
 Opened IncludeExpander::enter(std::string_view rel, const Location& here) {
@@ -118,19 +120,26 @@ Opened IncludeExpander::enter(std::string_view rel, const Location& here) {
   }
   Opened opened = read(*path, *path, &here);
   if (!opened.file) return opened;
-  open_chain_.push_back(here);
+  inclusions_.push_back({chain_id_, open_indices_.back(), here.line, here.column});
+  chain_id_ = static_cast<std::uint32_t>(inclusions_.size() - 1);
   open_files_.push_back(*path);
-  chain_id_stack_.push_back(chain_id_);
-  chain_id_ = static_cast<std::uint32_t>(chains_.size());
-  chains_.emplace_back(open_chain_.rbegin(), open_chain_.rend());
+  open_indices_.push_back(opened.file->index);
   return opened;
 }
 
 void IncludeExpander::leave() {
-  chain_id_ = chain_id_stack_.back();
-  chain_id_stack_.pop_back();
+  chain_id_ = inclusions_[chain_id_].parent;
   open_files_.pop_back();
-  open_chain_.pop_back();
+  open_indices_.pop_back();
+}
+
+std::vector<Location> IncludeExpander::chain(std::uint32_t id) const {
+  std::vector<Location> out;
+  for (; id != 0; id = inclusions_[id].parent) {
+    const Inclusion& at = inclusions_[id];
+    out.push_back({file_names_[at.file], at.line, at.column});
+  }
+  return out;
 }
 
 }  // namespace manobra::mission::lang

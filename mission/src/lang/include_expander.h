@@ -1,7 +1,7 @@
 // Internal: the files of a load and LFILE. Reads each file once (confined to the mission root
 // by the FileSource, within the byte limits), checks an LFILE's path (relative, inside the root,
-// no cycle, not nested too deep) and keeps the include chain of the file being walked: the
-// chain every diagnostic of that file carries.
+// no cycle, not nested too deep) and keeps the inclusions as a tree: an element's include chain
+// is one index into it, the path from its inclusion up to the top file.
 #pragma once
 
 #include <cstdint>
@@ -54,8 +54,8 @@ class IncludeExpander {
 
   /// The include chain of the file being walked (an index for chain()).
   std::uint32_t chain_id() const { return chain_id_; }
-  /// included_from of a diagnostic: innermost first; empty for the top file.
-  const std::vector<Location>& chain(std::uint32_t id) const { return chains_[id]; }
+  /// included_from of a diagnostic, made from the tree: innermost first; empty for the top file.
+  std::vector<Location> chain(std::uint32_t id) const;
 
  private:
   Opened read(const std::string& path, const std::string& name, const Location* included_at);
@@ -63,11 +63,17 @@ class IncludeExpander {
   const FileSource& files_;
   const LoadLimits& limits_;
   std::vector<std::string>& file_names_;
-  std::vector<Location> open_chain_;  ///< LFILE elements being expanded, outermost first
-  std::vector<std::vector<Location>> chains_{{}};  ///< included_from lists seen, innermost first
-  std::uint32_t chain_id_ = 0;                     ///< chains_ entry of open_chain_
-  std::vector<std::uint32_t> chain_id_stack_;      ///< chain_id_ of each enclosing file
-  std::vector<std::string> open_files_;            ///< root-relative paths being read, top first
+  /// One inclusion: the LFILE element (file, line, column) in the file its parent walks. Node 0
+  /// is the top file. 16 bytes an inclusion, whatever the depth and the names.
+  struct Inclusion {
+    std::uint32_t parent;
+    Index file;
+    std::uint32_t line, column;
+  };
+  std::vector<Inclusion> inclusions_{{0, 0, 0, 0}};
+  std::uint32_t chain_id_ = 0;           ///< inclusions_ entry of the file being walked
+  std::vector<std::string> open_files_;  ///< root-relative paths being read, top first
+  std::vector<Index> open_indices_;      ///< their model's files entries
   std::map<std::string, std::unique_ptr<SourceFile>, std::less<>> parsed_;
   std::size_t total_bytes_ = 0;
 };

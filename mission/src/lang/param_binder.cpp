@@ -62,8 +62,7 @@ std::string did_you_mean(std::string_view name, const std::vector<std::string_vi
 }
 
 void ParamBinder::report(const BindSite& site, Code code, syntax::Pos p, std::string message) {
-  sink_.report(site.origin.ordinal, site.included_from, code, {site.file_name, p.line, p.column},
-               std::move(message));
+  sink_.report(site.origin, code, {site.file_name, p.line, p.column}, std::move(message));
 }
 
 template <class Entry, class Kind>

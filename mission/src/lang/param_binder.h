@@ -58,8 +58,7 @@ struct Looked {
 
 /// The element being bound: where its findings are reported and its bindings stand.
 struct BindSite {
-  Origin origin;
-  const std::vector<Location>& included_from;
+  Origin origin;                 ///< its ordinal and include chain
   Index file;                    ///< the model's files entry of the file being walked
   const std::string& file_name;  ///< its name in diagnostics
   const syntax::Element& element;

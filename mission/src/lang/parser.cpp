@@ -264,11 +264,7 @@ std::string_view kind_tag(Kind kind) {
 File parse(std::string_view text, std::string name, const ParseLimits& limits, Diagnostics& out) {
   File file;
   file.name = std::move(name);
-  // Every element starts with '<' or '{': reserve once instead of growing.
-  const auto marks = static_cast<std::size_t>(std::count(text.begin(), text.end(), '<') +
-                                              std::count(text.begin(), text.end(), '{'));
-  file.elements.reserve(std::min(marks, limits.max_elements));
-  file.attributes.reserve(std::min(marks, limits.max_elements) * 2);
+  // The arrays grow with the elements read: a count of '<' would count comments too.
   TreeSink sink(file);
   lang::stream(text, file.name, limits, out, sink);
   return file;

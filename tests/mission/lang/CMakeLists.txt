@@ -9,6 +9,7 @@ add_executable(manobra_mission_lang_tests
   graph_test.cpp
   lfile_test.cpp
   limits_test.cpp
+  memory_test.cpp
   missions_test.cpp
   params_test.cpp
   reader_test.cpp
