@@ -62,6 +62,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     FUZZ_CHECK(r.diagnostics.size() <= options.limits.max_diagnostics + 8);
     for (const auto& d : r.diagnostics) {
       FUZZ_CHECK(!d.message.empty() && d.message.find('\n') == std::string::npos);
+      FUZZ_CHECK(d.message.size() <= 1024);  // long quoted texts are cut
       FUZZ_CHECK(!format_diagnostic(d).empty());
     }
   }

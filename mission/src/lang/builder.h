@@ -35,7 +35,7 @@ class Builder final : public ElementSink {
       : registry_(registry),
         limits_(limits),
         texts_(std::make_shared<TextStore>()),
-        diagnostics_(limits.max_diagnostics),
+        diagnostics_(limits.max_diagnostics, limits.max_file_diagnostics),
         includes_(files, limits, model_.files),
         params_(registry, model_, *texts_, variable_index_, diagnostics_) {}
 

@@ -1,5 +1,6 @@
 // The loader's memory is bounded by what it keeps: not by tags counted in comments, not by the
-// length of include chains times the number of inclusions.
+// length of include chains times the number of inclusions, not by a long value quoted at every
+// inclusion of its file.
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -130,6 +131,27 @@ TEST(Memory, IncludeChainsOfDiagnosticsNameEveryFile) {
   EXPECT_EQ(d.included_from.back().file, "top.mis");
   for (std::size_t i = 0; i + 1 < d.included_from.size(); ++i)
     EXPECT_EQ(place(d.included_from[i].file) + 1 + i, place(d.where.file)) << format_diagnostic(d);
+}
+
+TEST(Memory, ALongValueIncludedManyTimesGivesAShortLog) {
+  // One 256 KiB value, wrong, in a file included 400 times.
+  MemorySource src;
+  std::string top;
+  for (int i = 0; i < 400; ++i) top += "<LFILE=\"v.mis\">\n";
+  src.add("top.mis", "<MMAN=\"m\">\n" + top + "<TTRANS=\"always\" JPM=\"END\"></MMAN>\n");
+  src.add("v.mis", "<MAC=\"wait\" DURATION=\"" + std::string(256 * 1024, '9') + "x\"></MAC>\n");
+  const auto r = load_mission(src, "top.mis", builtins());
+  ASSERT_EQ(r.status, LoadStatus::Failed);
+  const std::string log = all_lines(r);
+  ASSERT_LT(log.size(), 64u * 1024) << log.substr(0, 2000);
+  ASSERT_FALSE(r.diagnostics.empty());
+  const Diagnostic& last = r.diagnostics.back();
+  EXPECT_EQ(last.code, Code::CM);
+  EXPECT_EQ(last.where.file, "v.mis");
+  EXPECT_NE(last.message.find("more errors in v.mis not shown"), std::string::npos) << log;
+  // The first error quotes the start of the value, cut.
+  EXPECT_NE(r.diagnostics[0].message.find("\"999"), std::string::npos) << r.diagnostics[0].message;
+  EXPECT_NE(r.diagnostics[0].message.find("…\""), std::string::npos) << r.diagnostics[0].message;
 }
 
 }  // namespace

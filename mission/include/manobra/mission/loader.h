@@ -71,6 +71,7 @@ struct LoadLimits {
   std::uint32_t max_include_depth = 16;      ///< LFILE within LFILE
   std::uint32_t max_attributes = 256;        ///< per tag
   std::size_t max_diagnostics = 1000;        ///< loading stops reporting beyond this
+  std::size_t max_file_diagnostics = 100;    ///< one file's, then a line counting the rest
 };
 
 struct LoadOptions {
