@@ -62,7 +62,7 @@ if(MANOBRA_SANITIZE MATCHES "thread")
     runtime_test.cpp schedule_test.cpp structure_test.cpp stuck_test.cpp timeline_test.cpp
     workers_test.cpp)
   target_link_libraries(manobra_mission_engine_thread_tests PRIVATE manobra_warnings manobra_mission
-                                                            GTest::gtest_main)
+                                                            manobra_test_common GTest::gtest_main)
   target_compile_definitions(manobra_mission_engine_thread_tests PRIVATE
     MANOBRA_SOURCE_DIR="${MANOBRA_SOURCE_DIR}")
   gtest_discover_tests(manobra_mission_engine_thread_tests TEST_PREFIX "threads." DISCOVERY_TIMEOUT 60)
