@@ -1,13 +1,18 @@
 // manobra run MISSION: load, refuse on load errors (after writing the .log), run, summarise.
 #include <fmt/format.h>
+#include <unistd.h>
 
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
+#include <mutex>
 #include <stop_token>
+#include <thread>
 
 #include "commands.h"
 #include "interrupt.h"
@@ -162,10 +167,59 @@ tl::expected<std::unique_ptr<planning::Binding>, std::string> bind_world(
   return planning::Binding::create(world, mission);
 }
 
-void print_summary(const RunArgs& a, const RunResult& result) {
-  std::cout << fmt::format("result: {}\nmission time: {} s\nwall time: {:.3f} s\n",
-                           outcome_name(result.outcome), format_seconds(result.mission_time),
-                           static_cast<double>(result.wall_time) / 1e6);
+using SteadyTime = std::chrono::steady_clock::time_point;
+
+double seconds_since(SteadyTime from) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - from).count();
+}
+
+/// Where the process's wall time went before the mission's first step.
+struct LoadTimes {
+  SteadyTime process_start = std::chrono::steady_clock::now();
+  double mission = 0;  ///< reading and building the mission, seconds
+  double world = 0;    ///< loading the map and preparing it (0 without --map), seconds
+};
+
+/// On a terminal, a load that takes over a second says what it is doing, and then how long it
+/// took; off a terminal (a log, a batch child) it says nothing.
+class LoadNotice {
+ public:
+  explicit LoadNotice(std::string what)
+      : what_(std::move(what)), start_(std::chrono::steady_clock::now()) {
+    if (::isatty(2) != 1) return;
+    waiter_ = std::jthread([this](const std::stop_token& stop) {
+      std::unique_lock lock(mutex_);
+      wake_.wait_for(lock, stop, std::chrono::seconds(1), [] { return false; });
+      if (stop.stop_requested()) return;
+      std::cerr << "manobra: " << what_ << " ..." << std::flush;
+      shown_ = true;
+    });
+  }
+  LoadNotice(const LoadNotice&) = delete;
+  LoadNotice& operator=(const LoadNotice&) = delete;
+  ~LoadNotice() {
+    if (!waiter_.joinable()) return;
+    waiter_.request_stop();
+    waiter_.join();
+    if (shown_) std::cerr << fmt::format(" {:.1f} s\n", seconds_since(start_));
+  }
+
+ private:
+  std::string what_;
+  SteadyTime start_;
+  std::mutex mutex_;
+  std::condition_variable_any wake_;
+  bool shown_ = false;
+  std::jthread waiter_;
+};
+
+void print_summary(const RunArgs& a, const RunResult& result, const LoadTimes& load) {
+  std::cout << fmt::format(
+      "result: {}\nmission time: {} s\nload time: {:.3f} s (mission {:.3f} s, world {:.3f} s)\n"
+      "wall time: {:.3f} s of mission run, {:.3f} s since start\n",
+      outcome_name(result.outcome), format_seconds(result.mission_time), load.mission + load.world,
+      load.mission, load.world, static_cast<double>(result.wall_time) / 1e6,
+      seconds_since(load.process_start));
   std::cout << fmt::format("maneuvers visited ({}):", result.visited.size());
   for (const auto& m : result.visited) std::cout << ' ' << m;
   if (result.failed_actions > 0)
@@ -236,7 +290,7 @@ class WatchedTimeline final : public EventSink {
 
 /// Runs the loaded mission over its world (nullptr: none), writes its outputs; the exit code.
 int fly(const RunArgs& a, const MissionModel& mission, planning::Binding* binding,
-        RunOptions options) {
+        RunOptions options, const LoadTimes& load) {
   Services services;
   if (binding) {
     binding->provide(services);
@@ -267,7 +321,7 @@ int fly(const RunArgs& a, const MissionModel& mission, planning::Binding* bindin
     std::cerr << "manobra: " << trace->error() << '\n';
     result.outcome = RunOutcome::Failed;
   }
-  print_summary(a, result);
+  print_summary(a, result, load);
   if (binding && !write_world_outputs(a, *binding, result)) return 1;
   leave_if_calls_stuck(run, exit_code(result.outcome));
   return exit_code(result.outcome);
@@ -293,6 +347,7 @@ int run_mission(const RunArgs& a) {
   // that comes while the mission or its world loads still ends the run with mission_end. A
   // closed standard output is an error on the write, not a signal that kills the run.
   std::signal(SIGPIPE, SIG_IGN);
+  LoadTimes load;
   std::stop_source stop;
   StopOnSignal on_signal([&stop] { stop.request_stop(); });
   if (!outputs_apart(a)) return 2;
@@ -301,7 +356,9 @@ int run_mission(const RunArgs& a) {
   const fs::path file = a.mission;
   std::optional<fs::path> root;
   if (!a.root.empty()) root = fs::path(a.root);
+  SteadyTime mark = std::chrono::steady_clock::now();
   const auto loaded = load_mission_file(file, registry, root);
+  load.mission = seconds_since(mark);
   const fs::path log_path = log_path_of(a);
   if (!write_load_log(log_path, loaded)) return 1;
   if (loaded.status != LoadStatus::Ok || !loaded.mission) {
@@ -316,7 +373,12 @@ int run_mission(const RunArgs& a) {
   RealTimeClock realtime;
   if (a.realtime) options->clock = &realtime;
   if (const int bad = check_world_options(a); bad != 0) return bad;
-  auto binding = bind_world(a, *loaded.mission, stop.get_token());
+  mark = std::chrono::steady_clock::now();
+  auto binding = [&] {
+    const LoadNotice notice(fmt::format("loading the world of {}", a.world.map.string()));
+    return bind_world(a, *loaded.mission, stop.get_token());
+  }();
+  load.world = seconds_since(mark);
   if (!binding && !stop.stop_requested()) {
     std::cerr << "manobra: " << binding.error() << '\n';
     return 2;
@@ -324,7 +386,7 @@ int run_mission(const RunArgs& a) {
   // Stopped while the world was loading: the run starts and ends at once, as aborted.
   planning::Binding* world = binding ? binding->get() : nullptr;
   if (!stop.stop_requested() && !feasible(a, loaded, world, log_path)) return 1;
-  return fly(a, *loaded.mission, world, *options);
+  return fly(a, *loaded.mission, world, *options, load);
 }
 
 }  // namespace

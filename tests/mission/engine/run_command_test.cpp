@@ -55,6 +55,12 @@ TEST_F(RunCommand, RunsPrintsTimelineAndSummaryAndWritesTheTrace) {
   EXPECT_NE(r.text.find("0.5  [main] a --done--> b"), std::string::npos) << r.text;
   EXPECT_NE(r.text.find("result: completed"), std::string::npos) << r.text;
   EXPECT_NE(r.text.find("mission time: 0.75 s"), std::string::npos) << r.text;
+  // Where the process's time went: loading (mission, world) apart from the mission's run.
+  EXPECT_NE(r.text.find("load time: "), std::string::npos) << r.text;
+  EXPECT_NE(r.text.find(" s (mission "), std::string::npos) << r.text;
+  EXPECT_NE(r.text.find(" s, world 0.000 s)\n"), std::string::npos) << r.text;
+  EXPECT_NE(r.text.find(" s of mission run, "), std::string::npos) << r.text;
+  EXPECT_NE(r.text.find(" s since start\n"), std::string::npos) << r.text;
   EXPECT_NE(r.text.find("maneuvers visited (2): a b"), std::string::npos) << r.text;
   const auto trace = slurp(path("t.jsonl"));
   EXPECT_EQ(trace.rfind("{\"t\":0,\"event\":\"mission_start\"", 0), 0u) << trace;
