@@ -1,7 +1,9 @@
-// manobra map: `info FILE [--json]`, `generate KIND --out FILE [--seed N] [size options]` and
-// `probe FILE x,y,z[,yaw] [--vehicle V] [--json]` and `sample FILE --free N [--vehicle V]
+// manobra map: `info FILE [--vehicle V] [--no-connectivity] [--json]`, `generate KIND --out FILE
+// [--seed N] [size options]` and `probe FILE x,y,z[,yaw] [--vehicle V] [--json]` and `sample FILE
+// --free N [--vehicle V]
 // [--seed S] [--min-separation M] [--json|--points OUT]` (world/query.h).
 #include <fmt/format.h>
+#include <manobra/world/connectivity.h>
 #include <manobra/world/generate.h>
 #include <manobra/world/map.h>
 #include <manobra/world/query.h>
@@ -39,51 +41,11 @@ struct MapOptions {
   std::string vehicle = "multirotor";  ///< probe, sample: a kind or a vehicle file
   std::size_t free = 0;                ///< sample: how many places
   double separation = 0.0;             ///< sample: --min-separation
+  bool connectivity = true;            ///< info: free-space connectivity for --vehicle
 };
 
 double round3(double v) {
   return std::round(v * 1000.0) / 1000.0;
-}
-
-int info(const MapOptions& o) {
-  auto map = mw::Map::load(o.file);
-  if (!map) {
-    std::cerr << "error: " << map.error().text() << "\n";
-    return 1;
-  }
-  const mw::MapStats s = map->stats();
-  const Eigen::Vector3d ext = s.bounds.size();
-  if (o.json) {
-    nlohmann::ordered_json j;
-    j["file"] = o.file;
-    j["resolution"] = s.resolution;
-    const auto r6 = [](double v) { return std::round(v * 1e6) / 1e6; };
-    j["bounds"] = {{"min", {r6(s.bounds.min.x()), r6(s.bounds.min.y()), r6(s.bounds.min.z())}},
-                   {"max", {r6(s.bounds.max.x()), r6(s.bounds.max.y()), r6(s.bounds.max.z())}}};
-    j["size"] = {r6(ext.x()), r6(ext.y()), r6(ext.z())};
-    j["leaves"] = {{"occupied", s.occupied_leaves}, {"free", s.free_leaves}};
-    j["voxels"] = {{"total", s.total_voxels}, {"unknown", s.unknown_voxels}};
-    j["nodes"] = s.nodes;
-    j["depth"] = s.depth;
-    j["memory_bytes"] = s.memory_bytes;
-    std::cout << support::dump_json(j, 2) << "\n";
-    return 0;
-  }
-  fmt::print("file        {}\n", o.file);
-  fmt::print("resolution  {} m\n", s.resolution);
-  fmt::print("bounds      [{:.3f}, {:.3f}, {:.3f}] .. [{:.3f}, {:.3f}, {:.3f}] m\n",
-             s.bounds.min.x(), s.bounds.min.y(), s.bounds.min.z(), s.bounds.max.x(),
-             s.bounds.max.y(), s.bounds.max.z());
-  fmt::print("size        {:.3f} x {:.3f} x {:.3f} m\n", ext.x(), ext.y(), ext.z());
-  fmt::print("leaves      {} occupied, {} free\n", s.occupied_leaves, s.free_leaves);
-  fmt::print(
-      "voxels      {} in the bounds, {} unknown ({:.1f} %)\n", s.total_voxels, s.unknown_voxels,
-      s.total_voxels
-          ? 100.0 * static_cast<double>(s.unknown_voxels) / static_cast<double>(s.total_voxels)
-          : 0.0);
-  fmt::print("nodes       {} (depth {})\n", s.nodes, s.depth);
-  fmt::print("memory      {:.2f} MB\n", static_cast<double>(s.memory_bytes) / 1e6);
-  return 0;
 }
 
 int generate(const MapOptions& o) {
@@ -192,6 +154,91 @@ std::optional<Loaded> load_world(const MapOptions& o) {
   return Loaded{*vehicle, shared, std::move(*world)};
 }
 
+/// The connectivity lines of `map info` (and its JSON object).
+nlohmann::ordered_json connectivity_json(const mw::Vehicle& v, const mw::Connectivity& c) {
+  const auto r3 = [](double x) { return std::round(x * 1000.0) / 1000.0; };
+  nlohmann::ordered_json j;
+  j["vehicle"] = v.name;
+  j["step"] = r3(c.step);
+  j["points"] = c.checked;
+  j["free"] = c.free;
+  j["components"] = c.components;
+  j["largest"] = c.largest;
+  const Eigen::Vector3d e = c.largest_extent.size();
+  j["largest_extent"] = {r3(e.x()), r3(e.y()), r3(e.z())};
+  j["fine"] = c.fine;
+  return j;
+}
+
+void print_connectivity(const mw::Vehicle& v, const mw::Connectivity& c) {
+  const Eigen::Vector3d e = c.largest_extent.size();
+  fmt::print("free space  for the {} vehicle: {} of {} points on a {:.3f} m lattice{}\n", v.name,
+             c.free, c.checked, c.step, c.fine ? "" : " (coarse: thin walls may be stepped over)");
+  if (c.components == 0) {
+    fmt::print("components  none: the vehicle fits nowhere in the map\n");
+    return;
+  }
+  fmt::print(
+      "components  {} connected; the largest has {} points ({:.1f} %), {:.1f} x {:.1f} x "
+      "{:.1f} m\n",
+      c.components, c.largest, 100.0 * static_cast<double>(c.largest) / static_cast<double>(c.free),
+      e.x(), e.y(), e.z());
+}
+
+int info(const MapOptions& o) {
+  std::optional<Loaded> loaded;
+  std::shared_ptr<const mw::Map> map;
+  if (o.connectivity) {
+    loaded = load_world(o);
+    if (!loaded) return 1;
+    map = loaded->map;
+  } else {
+    auto read = mw::Map::load(o.file);
+    if (!read) {
+      std::cerr << "error: " << read.error().text() << "\n";
+      return 1;
+    }
+    map = std::make_shared<const mw::Map>(std::move(*read));
+  }
+  std::optional<mw::Connectivity> c;
+  if (loaded) c = mw::free_connectivity(loaded->world.checker());
+  const mw::MapStats s = map->stats();
+  const Eigen::Vector3d ext = s.bounds.size();
+  if (o.json) {
+    nlohmann::ordered_json j;
+    j["file"] = o.file;
+    j["resolution"] = s.resolution;
+    const auto r6 = [](double v) { return std::round(v * 1e6) / 1e6; };
+    j["bounds"] = {{"min", {r6(s.bounds.min.x()), r6(s.bounds.min.y()), r6(s.bounds.min.z())}},
+                   {"max", {r6(s.bounds.max.x()), r6(s.bounds.max.y()), r6(s.bounds.max.z())}}};
+    j["size"] = {r6(ext.x()), r6(ext.y()), r6(ext.z())};
+    j["leaves"] = {{"occupied", s.occupied_leaves}, {"free", s.free_leaves}};
+    j["voxels"] = {{"total", s.total_voxels}, {"unknown", s.unknown_voxels}};
+    j["nodes"] = s.nodes;
+    j["depth"] = s.depth;
+    j["memory_bytes"] = s.memory_bytes;
+    if (c) j["connectivity"] = connectivity_json(loaded->vehicle, *c);
+    std::cout << support::dump_json(j, 2) << "\n";
+    return 0;
+  }
+  fmt::print("file        {}\n", o.file);
+  fmt::print("resolution  {} m\n", s.resolution);
+  fmt::print("bounds      [{:.3f}, {:.3f}, {:.3f}] .. [{:.3f}, {:.3f}, {:.3f}] m\n",
+             s.bounds.min.x(), s.bounds.min.y(), s.bounds.min.z(), s.bounds.max.x(),
+             s.bounds.max.y(), s.bounds.max.z());
+  fmt::print("size        {:.3f} x {:.3f} x {:.3f} m\n", ext.x(), ext.y(), ext.z());
+  fmt::print("leaves      {} occupied, {} free\n", s.occupied_leaves, s.free_leaves);
+  fmt::print(
+      "voxels      {} in the bounds, {} unknown ({:.1f} %)\n", s.total_voxels, s.unknown_voxels,
+      s.total_voxels
+          ? 100.0 * static_cast<double>(s.unknown_voxels) / static_cast<double>(s.total_voxels)
+          : 0.0);
+  fmt::print("nodes       {} (depth {})\n", s.nodes, s.depth);
+  fmt::print("memory      {:.2f} MB\n", static_cast<double>(s.memory_bytes) / 1e6);
+  if (c) print_connectivity(loaded->vehicle, *c);
+  return 0;
+}
+
 int probe(const MapOptions& o) {
   const auto at = planning::parse_pose(o.point);
   if (!at) {
@@ -262,9 +309,16 @@ Runner setup_map(CLI::App& map) {
   auto o = std::make_shared<MapOptions>();
   map.require_subcommand(1);
   CLI::App* info_cmd =
-      map.add_subcommand("info", "Print a map's resolution, bounds, leaf counts and memory");
+      map.add_subcommand("info",
+                         "Print a map's resolution, bounds, leaf counts, memory and how its free "
+                         "space for a vehicle falls into connected parts");
   info_cmd->add_option("FILE", o->file, "OctoMap file (.bt or .ot)")->required();
   info_cmd->add_flag("--json", o->json, "Print JSON");
+  info_cmd->add_option("--vehicle", o->vehicle, "vehicle kind or file the connectivity is for")
+      ->type_name("KIND|FILE")
+      ->capture_default_str();
+  info_cmd->add_flag("!--no-connectivity", o->connectivity,
+                     "Do not build the vehicle's world to count its connected free space");
   CLI::App* gen = map.add_subcommand(
       "generate", "Generate a deterministic world (writes FILE and FILE's .points.json)");
   gen->add_option("KIND", o->kind, "tunnel, warehouse, forest, urban, cave or maze")->required();

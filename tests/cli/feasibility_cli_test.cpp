@@ -105,8 +105,12 @@ TEST_F(FeasibilityCli, RunRefusesToStartOnAnError) {
   EXPECT_NE(no_map.err.find("<MAP> m.mis:2:1: goto needs a map: give --map FILE"),
             std::string::npos);
   write("ok.mis", mission_to("dock_1"));
-  EXPECT_EQ(run("run ok.mis -q " + map_args()).exit, 0);
+  const auto ok = run("run ok.mis -q " + map_args());
+  EXPECT_EQ(ok.exit, 0) << ok.err;
   EXPECT_EQ(slurp(dir_ / "ok.log"), "");
+  // The summary gives the world's load apart: reading the map and building its field take time.
+  EXPECT_NE(ok.out.find("load time: "), std::string::npos) << ok.out;
+  EXPECT_EQ(ok.out.find(", world 0.000 s)"), std::string::npos) << ok.out;
 }
 
 TEST_F(FeasibilityCli, MapProbeSaysWhatAPlaceIs) {
@@ -150,6 +154,36 @@ TEST_F(FeasibilityCli, MapSampleWritesPointsThatCheckUses) {
   const auto few = run("map sample '" + kMaps + "warehouse.bt' --free 50 --min-separation 1000");
   EXPECT_EQ(few.exit, 1);
   EXPECT_NE(few.err.find("only 1 of 50 free places found"), std::string::npos) << few.err;
+}
+
+}  // namespace
+}  // namespace manobra::cli::test
+
+namespace manobra::cli::test {
+namespace {
+
+TEST_F(FeasibilityCli, MapInfoCountsTheConnectedFreeSpace) {
+  const std::string maze = "map info '" + kMaps + "maze.bt'";
+  const auto j = run(maze + " --json");
+  ASSERT_EQ(j.exit, 0) << j.err;
+  const auto c = nlohmann::json::parse(j.out).at("connectivity");
+  EXPECT_EQ(c.at("vehicle"), "multirotor");
+  EXPECT_GE(c.at("components").get<int>(), 1);
+  EXPECT_GT(c.at("free").get<long>(), 0);
+  EXPECT_LE(c.at("largest").get<long>(), c.at("free").get<long>());
+  EXPECT_TRUE(c.at("fine").get<bool>());
+  const auto text = run(maze);
+  ASSERT_EQ(text.exit, 0) << text.err;
+  EXPECT_NE(text.out.find("free space  for the multirotor vehicle: "), std::string::npos)
+      << text.out;
+  EXPECT_NE(text.out.find(" connected; the largest has "), std::string::npos) << text.out;
+  // Without it no world is built; a vehicle that is neither kind nor file is an error.
+  const auto bare = run(maze + " --no-connectivity --json");
+  ASSERT_EQ(bare.exit, 0) << bare.err;
+  EXPECT_FALSE(nlohmann::json::parse(bare.out).contains("connectivity"));
+  const auto bad = run(maze + " --vehicle submarine");
+  EXPECT_EQ(bad.exit, 1);
+  EXPECT_NE(bad.err.find("submarine: neither a vehicle kind"), std::string::npos) << bad.err;
 }
 
 }  // namespace

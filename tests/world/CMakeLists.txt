@@ -9,6 +9,7 @@ add_executable(manobra_world_tests
   map_test.cpp
   obstacle_updates_test.cpp
   query_test.cpp
+  connectivity_test.cpp
   test_maps.cpp
   vehicle_test.cpp)
 target_link_libraries(manobra_world_tests PRIVATE manobra_warnings manobra_world fcl GTest::gtest_main fmt::fmt
