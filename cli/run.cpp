@@ -163,6 +163,7 @@ tl::expected<std::unique_ptr<planning::Binding>, std::string> bind_world(
   if (a.world.map.empty()) return std::unique_ptr<planning::Binding>();
   planning::BindingOptions world = a.binding();
   world.stop = std::move(stop);
+  world.realtime = a.realtime;
   if (!a.scenario.empty()) world.scenario = fs::path(a.scenario);
   return planning::Binding::create(world, mission);
 }

@@ -194,6 +194,7 @@ tl::expected<std::unique_ptr<Binding>, std::string> Binding::create(
   b->events_ = events;
   b->flight_ = std::make_unique<Flight>(*b->world_, start, std::move(*points), std::move(events));
   b->flight_->set_stop(options.stop);
+  b->flight_->set_wall_bounded(options.realtime);
   return b;
 }
 

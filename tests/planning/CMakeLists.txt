@@ -10,6 +10,9 @@ if(TARGET manobra_world)
   target_sources(manobra_planning_tests PRIVATE picture_test.cpp scenario_test.cpp
     maps_actions_test.cpp realtime_test.cpp tunnel_clearance_test.cpp)
   target_sources(manobra_planning_tests PRIVATE faults_test.cpp bounds_test.cpp feasibility_test.cpp)
+  # budget_test.cpp: the actions' budget rules (planning/src/actions/legs.h), beside their runs
+  target_sources(manobra_planning_tests PRIVATE budget_test.cpp)
+  target_include_directories(manobra_planning_tests PRIVATE ${MANOBRA_SOURCE_DIR}/planning/src)
 endif()
 target_link_libraries(manobra_planning_tests PRIVATE manobra_planning manobra_warnings GTest::gtest_main
   manobra_test_common)

@@ -29,6 +29,7 @@ T field(const mission::Event& e, std::string_view key) {
   return T{};
 }
 
+/// One plan (ATTEMPTS 1), so that its budget is the one measured.
 Outcome unreachable(const std::string& planner, double time_limit) {
   testing::FlyOptions o;
   // The door (x 4.8–5.2, y 4–5.2) shut from the start: (8, 2, 1.5) is free and unreachable.
@@ -36,7 +37,7 @@ Outcome unreachable(const std::string& planner, double time_limit) {
   return testing::fly_in_room(R"(<MMAN="go">
   <MAC="goto" X="8" Y="2" Z="1.5" PLANNER=")" +
                                   planner + R"(" TIME_LIMIT=")" + std::to_string(time_limit) +
-                                  R"("></MAC>
+                                  R"(" ATTEMPTS="1"></MAC>
   <TTRANS="plan_failed" JPM="hold">
   <TTRANS="done" JPM="ABORT">
 </MMAN>

@@ -208,8 +208,9 @@ TEST_F(Feasible, PlanningEachLegReportsWhatFails) {
   ASSERT_EQ(g.errors.size(), 1U) << all(g);
   EXPECT_EQ(g.errors[0].code, Code::MAP);
   EXPECT_NE(g.errors[0].message.find("goto: the leg from (2.00, 2.00, 1.50) to (8.00, 2.00, 1.50) "
-                                     "cannot be planned: budget exhausted (TIME_LIMIT 0.05 s: "
-                                     "5000 checks, 250 iterations)"),
+                                     "cannot be planned: budget exhausted (TIME_LIMIT 0.1 s: "
+                                     "10000 checks, 500 iterations, after 2 attempts from 0.05 "
+                                     "s) without reaching the goal"),
             std::string::npos)
       << g.errors[0].message;
   // Without --plan the same mission passes: both places are free.

@@ -78,11 +78,12 @@ struct FlyOptions {
   YawPose start{{2, 2, 1.5}, 0};
   std::map<std::string, Eigen::Vector3d> points{{"far_corner", {9, 1, 1}}};
   std::uint64_t seed = 42;
+  double vehicle_radius = 0.2;  ///< room()'s sphere
 };
 
 /// Loads `text` with the built-ins and planning registered, and runs it over room().
 inline Outcome fly_in_room(const std::string& text, FlyOptions o = {}) {
-  world::World w = room();
+  world::World w = room(o.vehicle_radius);
   Flight flight(w, o.start, std::move(o.points), std::move(o.events));
   mission::Registry registry;
   EXPECT_EQ(mission::register_builtins(registry), mission::RegisterStatus::Ok);

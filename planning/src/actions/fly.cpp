@@ -1,5 +1,8 @@
 #include "actions/fly.h"
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <cmath>
 
 #include "manobra/planning/planners.h"
@@ -48,8 +51,12 @@ void FlyAction::start(Context& ctx) {
   }
   leg_ = std::move(*leg);
   leg_.request.planner = ctx.param_text("PLANNER").value_or(default_planner());
-  const double limit = ctx.param_number("TIME_LIMIT").value_or(1.0);
-  leg_.request.budget = budget_for(limit);
+  time_limit_ = ctx.param_number("TIME_LIMIT")
+                    .value_or(default_time_limit(base_time_limit(), leg_.request,
+                                                 flight->space().checker().resolution()));
+  attempts_ = static_cast<int>(
+      std::clamp(ctx.param_number("ATTEMPTS").value_or(2.0), 1.0, double{kMaxAttempts}));
+  leg_.request.budget = budget_for(time_limit_);
   if (leg_.direct && path_free(flight->space(), *leg_.direct)) {
     ctx.emit("plan", "direct path is free",
              {{"planner", std::string("direct")},
@@ -66,17 +73,20 @@ void FlyAction::start(Context& ctx) {
     phase_ = Phase::Flying;
     return;
   }
-  submit_plan(ctx, *flight, flight->pose());
+  submit_plan(ctx, *flight, flight->pose(), 1);
 }
 
-void FlyAction::submit_plan(Context& ctx, Flight& flight, const YawPose& from) {
+void FlyAction::submit_plan(Context& ctx, Flight& flight, const YawPose& from, int attempt) {
   auto job = std::make_shared<Job>(Job{leg_.request, flight.space(), {}});
   job->request.start = from;
   job->request.seed = flight.next_plan_seed(ctx.seed());
+  attempt_ = attempt;
+  const double limit = attempt_time_limit(time_limit_, attempt);
+  job->request.budget = budget_for(limit);
+  if (flight.wall_bounded()) job->request.budget.wall_seconds = limit;
   const PlannerInfo* info = find_planner(job->request.planner);
   // Optimising planners spend their whole budget: TIME_LIMIT of virtual time. Others finish
   // when they find a path: one engine step.
-  const double limit = ctx.param_number("TIME_LIMIT").value_or(1.0);
   const Micros cost =
       info != nullptr && info->optimizing ? limits::to_micros(limit) : ctx.step_period();
   job_ = job;
@@ -86,20 +96,47 @@ void FlyAction::submit_plan(Context& ctx, Flight& flight, const YawPose& from) {
   phase_ = Phase::Planning;
 }
 
+std::string FlyAction::budget_failure(const std::string& why, int attempt, bool retry) const {
+  const double limit = attempt_time_limit(time_limit_, attempt);
+  if (retry)
+    return fmt::format("{} at TIME_LIMIT {:g} s; attempt {} of {} follows with {:g} s", why, limit,
+                       attempt, attempts_, attempt_time_limit(time_limit_, attempt + 1));
+  if (attempt > 1)
+    return fmt::format(
+        "{} at TIME_LIMIT {:g} s, after {} attempts from {:g} s: the goal may lie where the "
+        "start cannot reach (`manobra map info --vehicle V` counts the map's connected free "
+        "parts), or give a larger TIME_LIMIT or ATTEMPTS",
+        why, limit, attempt, time_limit_);
+  return fmt::format(
+      "{} at TIME_LIMIT {:g} s: give a larger TIME_LIMIT, or ATTEMPTS above 1 to retry with "
+      "twice the budget",
+      why, limit);
+}
+
 ActionStatus FlyAction::finish_plan(Context& ctx, Flight& flight) {
   const YawPose* goal = &job_->request.goal;
   if (handle_->state() == mission::JobState::Failed)
     return fail(ctx, &flight, handle_->error(), goal);
   const PlanResult& r = job_->result;
   const double seconds = static_cast<double>(ctx.now() - submitted_) / 1e6;
-  ctx.emit("plan", r.status == PlanStatus::Solved ? "solved" : r.message,
-           {{"planner", job_->request.planner},
-            {"status", std::string(plan_status_name(r.status))},
-            {"planning_time", seconds},
-            {"length", r.length},
-            {"min_clearance", r.min_clearance},
-            {"checks", static_cast<std::int64_t>(r.checks)}});
-  if (r.status != PlanStatus::Solved) return fail(ctx, &flight, r.message, goal);
+  // Only a plan that spent its budget is tried again: a bad start or goal stays bad.
+  const bool retry = r.status == PlanStatus::NoSolution && attempt_ < attempts_;
+  std::vector<mission::EventField> fields{
+      {"planner", job_->request.planner}, {"status", std::string(plan_status_name(r.status))},
+      {"planning_time", seconds},         {"length", r.length},
+      {"min_clearance", r.min_clearance}, {"checks", static_cast<std::int64_t>(r.checks)}};
+  if (attempt_ > 1 || retry) {  // a first plan that needs no second reads as it always did
+    fields.push_back({"attempt", std::int64_t{attempt_}});
+    fields.push_back({"time_limit", attempt_time_limit(time_limit_, attempt_)});
+  }
+  const std::string message =
+      r.status == PlanStatus::NoSolution ? budget_failure(r.message, attempt_, retry) : r.message;
+  ctx.emit("plan", r.status == PlanStatus::Solved ? "solved" : message, std::move(fields));
+  if (retry) {
+    submit_plan(ctx, flight, job_->request.start, attempt_ + 1);
+    return ActionStatus::Running;
+  }
+  if (r.status != PlanStatus::Solved) return fail(ctx, &flight, message, goal);
   auto f = PathFollower::make(r.path, speed_, flight.limits());
   if (!f) return fail(ctx, &flight, f.error(), goal);
   follower_ = std::move(*f);
@@ -132,7 +169,7 @@ ActionStatus FlyAction::fly(Context& ctx, Flight& flight) {
   if (replan_ && !path_free(space, follower_->remaining())) {
     ctx.note("replan", "the remaining path is blocked");
     leg_.direct.reset();
-    submit_plan(ctx, flight, follower_->pose());
+    submit_plan(ctx, flight, follower_->pose(), 1);
   }
   return ActionStatus::Running;
 }
@@ -154,13 +191,18 @@ void FlyAction::halt(Context& ctx) {
   phase_ = Phase::Done;
 }
 
-std::vector<mission::ParamSpec> fly_params(double default_time_limit) {
+std::vector<mission::ParamSpec> fly_params(double base_time_limit) {
   namespace param = mission::param;
-  // TIME_LIMIT's default keeps the text form it has always had ("1.000000").
   return {param::choice("PLANNER", planner_names(), std::nullopt, "OMPL geometric planner"),
           param::number("TIME_LIMIT", "s", std::nullopt,
-                        "planning budget (work, not wall time, in simulated runs)", 0.01, 600)
-              .with_default(std::to_string(default_time_limit)),
+                        fmt::format("planning work: {:g} checks and {:g} iterations a second "
+                                    "(default {:g} s per {:g} voxels of the leg, {:g} to {:g} s)",
+                                    kChecksPerSecond, kIterationsPerSecond, base_time_limit,
+                                    kVoxelsPerSecond, base_time_limit, kMaxDefaultTimeLimit),
+                        0.01, 600),
+          param::integer("ATTEMPTS", "", 2,
+                         "plans tried while they spend their budget, each with twice the budget", 1,
+                         kMaxAttempts),
           param::number("SPEED", "m/s", 1, "flying speed (clamped to the vehicle's)",
                         limits::kMinSpeed, limits::kMaxSpeed),
           param::boolean("REPLAN", false, "replan when the remaining path becomes blocked")};

@@ -19,6 +19,18 @@ Budget budget_for(double time_limit) {
   return b;
 }
 
+double default_time_limit(double base, const PlanRequest& request, double resolution) {
+  const double distance = (request.goal.position - request.start.position).norm();
+  if (!(resolution > 0.0) || !std::isfinite(distance)) return base;
+  const double voxels = distance / resolution;
+  return std::clamp(base * voxels / kVoxelsPerSecond, base, kMaxDefaultTimeLimit);
+}
+
+double attempt_time_limit(double time_limit, int attempt) {
+  const int doublings = std::clamp(attempt, 1, kMaxAttempts) - 1;
+  return std::min(time_limit * std::ldexp(1.0, doublings), 600.0);
+}
+
 PlanRequest request_between(const world::Aabb& bounds, const YawPose& from, const YawPose& goal) {
   PlanRequest r;
   r.bounds = bounds;

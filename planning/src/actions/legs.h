@@ -29,6 +29,25 @@ struct LegSpec {
 /// The planning work TIME_LIMIT seconds allow (its checks and iterations).
 Budget budget_for(double time_limit);
 
+/// TIME_LIMIT's base when a mission gives none: 1 s, 2 s for tunnel's optimising plan.
+constexpr double kBaseTimeLimit = 1.0;
+constexpr double kBaseTunnelTimeLimit = 2.0;
+/// Straight-line voxels one second of default budget is sized for, and the most seconds a
+/// default reaches (TIME_LIMIT itself may be set up to 600).
+constexpr double kVoxelsPerSecond = 100.0;
+constexpr double kMaxDefaultTimeLimit = 60.0;
+/// The most plans ATTEMPTS may ask for; each doubles the one before's budget.
+constexpr int kMaxAttempts = 8;
+
+/// TIME_LIMIT when the mission gives none: `base` seconds per kVoxelsPerSecond voxels of the
+/// leg's straight-line length (at least `base`, at most kMaxDefaultTimeLimit). A sampling
+/// planner needs iterations in proportion to how far it must reach: a goto across a 200 m floor
+/// at 0.2 m gets 10 s of work where a 20 m one gets 1 s.
+double default_time_limit(double base, const PlanRequest& request, double resolution);
+
+/// The TIME_LIMIT of attempt `attempt` (1 for the first): doubled each time, at most 600 s.
+double attempt_time_limit(double time_limit, int attempt);
+
 /// The request skeleton from `from` to `goal` within `bounds`.
 PlanRequest request_between(const world::Aabb& bounds, const YawPose& from, const YawPose& goal);
 

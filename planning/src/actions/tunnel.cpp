@@ -12,6 +12,7 @@ namespace {
 
 class TunnelAction final : public FlyAction {
   std::string default_planner() const override { return std::string(kDefaultOptimizingPlanner); }
+  double base_time_limit() const override { return kBaseTunnelTimeLimit; }
   tl::expected<LegSpec, std::string> make_leg(mission::Context& ctx, Flight& flight) override {
     const YawPose& from = flight.pose();
     Eigen::Vector3d goal = from.position;
@@ -34,7 +35,7 @@ MANOBRA_PLANNING_ACTION(tunnel) {
   e.name = "tunnel";
   e.aliases = {"túnel", "tunel"};
   e.description = "traverse a passage maximising clearance (optimising planner)";
-  e.params = fly_params(2.0);
+  e.params = fly_params(kBaseTunnelTimeLimit);
   e.params.push_back(
       param::number("LENGTH", "m", std::nullopt, "distance ahead", 0.0, limits::kMaxDistance));
   for (auto& p : point_params("goal")) e.params.push_back(std::move(p));

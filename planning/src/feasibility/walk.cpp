@@ -18,10 +18,11 @@ using mission::Index;
 
 namespace {
 
-std::string budget_text(const Params& p, const actions::LegSpec& leg) {
-  return fmt::format("TIME_LIMIT {} s: {} checks, {} iterations",
-                     p.number("TIME_LIMIT").value_or(1.0), leg.request.budget.max_checks,
-                     leg.request.budget.max_iterations);
+std::string budget_text(double first, double last, int attempts, const actions::LegSpec& leg) {
+  return fmt::format(
+      "TIME_LIMIT {:g} s: {} checks, {} iterations{}", last, leg.request.budget.max_checks,
+      leg.request.budget.max_iterations,
+      attempts > 1 ? fmt::format(", after {} attempts from {:g} s", attempts, first) : "");
 }
 
 }  // namespace
@@ -187,9 +188,25 @@ void Pass::plan_leg(const mission::ActionNode& a, Kind kind, const Params& p, ac
   PlanRequest& r = leg.request;
   const std::string fallback(kind == Kind::Tunnel ? kDefaultOptimizingPlanner : kDefaultPlanner);
   r.planner = std::string(p.text("PLANNER").value_or(fallback));
-  r.budget = actions::budget_for(p.number("TIME_LIMIT").value_or(1.0));
-  r.seed = plan_seed(options_.seed, ++plans_);
-  const PlanResult result = plan(r, space, options_.stop);
+  // The run's own budget: TIME_LIMIT (or its default for this leg), doubled per attempt while
+  // the plans spend it.
+  const double limit =
+      p.number("TIME_LIMIT")
+          .value_or(actions::default_time_limit(
+              kind == Kind::Tunnel ? actions::kBaseTunnelTimeLimit : actions::kBaseTimeLimit, r,
+              space.checker().resolution()));
+  const int attempts = static_cast<int>(
+      std::clamp(p.number("ATTEMPTS").value_or(2.0), 1.0, double{actions::kMaxAttempts}));
+  PlanResult result;
+  int attempt = 0;
+  double spent = limit;
+  while (attempt < attempts) {
+    spent = actions::attempt_time_limit(limit, ++attempt);
+    r.budget = actions::budget_for(spent);
+    r.seed = plan_seed(options_.seed, ++plans_);
+    result = plan(r, space, options_.stop);
+    if (result.status != PlanStatus::NoSolution) break;
+  }
   check.status = result.status;
   check.length = result.length;
   check.checks = result.checks;
@@ -209,8 +226,9 @@ void Pass::plan_leg(const mission::ActionNode& a, Kind kind, const Params& p, ac
     case PlanStatus::NoSolution:
       why = fmt::format(
           "budget exhausted ({}) without reaching the goal; it may be unreachable "
-          "within the map's free space",
-          budget_text(p, leg));
+          "within the map's free space (`manobra map info --vehicle V` counts its connected "
+          "parts), or give a larger TIME_LIMIT or ATTEMPTS",
+          budget_text(limit, spent, attempt, leg));
       break;
     case PlanStatus::InvalidStart:
       why = "start invalid: " + probe_text(r.start);

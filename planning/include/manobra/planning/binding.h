@@ -42,6 +42,8 @@ struct BindingOptions {
   /// A stop request (a signal): create() gives up between its stages and within the distance
   /// field's build, and the flight applies no more world events once it is requested.
   std::stop_token stop = {};
+  /// A real-time run (`--realtime`): TIME_LIMIT bounds each plan's wall time as well as its work.
+  bool realtime = false;
 };
 
 /// A scenario file (YAML) lists obstacles appearing, and optionally vanishing, at mission times:

@@ -62,6 +62,9 @@ class Flight {
   void sync(mission::Context& ctx);
   /// A stop request (a signal) that ends sync() between two events.
   void set_stop(std::stop_token stop) { stop_ = std::move(stop); }
+  /// In a real-time run, each plan's TIME_LIMIT is also a wall-clock bound on its search.
+  void set_wall_bounded(bool on) { wall_bounded_ = on; }
+  bool wall_bounded() const { return wall_bounded_; }
   /// The events applied so far, with their error text when the world refused one.
   const std::vector<std::string>& event_log() const { return event_log_; }
 
@@ -142,6 +145,7 @@ class Flight {
   bool lights_ = false;
   Leg leg_;
   bool plan_failed_ = false;
+  bool wall_bounded_ = false;
   std::uint64_t plans_ = 0;
   std::vector<FlownSample> flown_;
   std::vector<PlannedLeg> planned_;
