@@ -37,7 +37,8 @@ TEST(Budget, TheDefaultTimeLimitScalesWithTheLegInVoxels) {
   EXPECT_DOUBLE_EQ(default_time_limit(1.0, leg(5), 0.2), 1.0);
   EXPECT_DOUBLE_EQ(default_time_limit(2.0, leg(200), 0.2), 20.0);  // tunnel's base
   EXPECT_DOUBLE_EQ(default_time_limit(1.0, leg(1e5), 0.2), actions::kMaxDefaultTimeLimit);
-  EXPECT_DOUBLE_EQ(default_time_limit(1.0, leg(200), 0.0), 1.0);  // no resolution: the base
+  EXPECT_DOUBLE_EQ(default_time_limit(1.0, leg(200), 0.0), 1.0);       // no resolution: the base
+  EXPECT_DOUBLE_EQ(default_time_limit(1.0, leg(68.4231), 0.2), 3.43);  // to 0.01 s, up
   EXPECT_DOUBLE_EQ(actions::attempt_time_limit(1.5, 1), 1.5);
   EXPECT_DOUBLE_EQ(actions::attempt_time_limit(1.5, 3), 6.0);
   EXPECT_DOUBLE_EQ(actions::attempt_time_limit(400, 2), 600.0);  // TIME_LIMIT's own bound

@@ -23,7 +23,9 @@ double default_time_limit(double base, const PlanRequest& request, double resolu
   const double distance = (request.goal.position - request.start.position).norm();
   if (!(resolution > 0.0) || !std::isfinite(distance)) return base;
   const double voxels = distance / resolution;
-  return std::clamp(base * voxels / kVoxelsPerSecond, base, kMaxDefaultTimeLimit);
+  // To the hundredth of a second, so that messages and traces read as a mission would write it.
+  const double scaled = std::ceil(base * voxels / kVoxelsPerSecond * 100.0 - 1e-9) / 100.0;
+  return std::clamp(scaled, base, kMaxDefaultTimeLimit);
 }
 
 double attempt_time_limit(double time_limit, int attempt) {

@@ -40,7 +40,8 @@ constexpr double kMaxDefaultTimeLimit = 60.0;
 constexpr int kMaxAttempts = 8;
 
 /// TIME_LIMIT when the mission gives none: `base` seconds per kVoxelsPerSecond voxels of the
-/// leg's straight-line length (at least `base`, at most kMaxDefaultTimeLimit). A sampling
+/// leg's straight-line length, rounded up to 0.01 s (at least `base`, at most
+/// kMaxDefaultTimeLimit). A sampling
 /// planner needs iterations in proportion to how far it must reach: a goto across a 200 m floor
 /// at 0.2 m gets 10 s of work where a 20 m one gets 1 s.
 double default_time_limit(double base, const PlanRequest& request, double resolution);
