@@ -113,13 +113,6 @@ void write_all(int fd, const std::string& text) {
   }
 }
 
-Path poses_of(const og::PathGeometric& path, SpaceKind kind) {
-  Path out;
-  for (std::size_t i = 0; i < path.getStateCount(); ++i)
-    out.push_back(planning::detail::from_state(kind, path.getState(i)));
-  return out;
-}
-
 }  // namespace
 
 RunSetup::RunSetup(const Prepared& p, const PlannerSource& src, const PlannerConfig& c)
@@ -190,9 +183,12 @@ nlohmann::json run_one(const Spec& spec, const Prepared& p, const PlannerSource&
     run["solve page faults INTEGER"] = std::to_string(setup.page_faults());
     run["solve preemptions INTEGER"] = std::to_string(setup.preemptions());
     if (ss.haveExactSolutionPath()) {
-      const Path path = poses_of(ss.getSolutionPath(), req.space);
-      run["min clearance REAL"] = std::to_string(min_clearance(*p.space, path));
-      const bool exact = path_free_exact(p.space->checker(), path, p.space->resolution());
+      // The path as flown, not its bare states: along its own motions (the Dubins curves of a
+      // curve problem), at most the space's resolution (a quarter voxel) apart.
+      const double step = p.space->resolution();
+      const Path path = planning::detail::to_poses(ss.getSolutionPath(), req.space, step);
+      run["min clearance REAL"] = std::to_string(min_clearance(*p.space, path, step));
+      const bool exact = path_free_exact(p.space->checker(), path, step);
       run["fcl verified BOOLEAN"] = std::to_string(exact ? 1 : 0);
     }
   });

@@ -365,4 +365,28 @@ ob::OptimizationObjectivePtr make_objective(const ob::SpaceInformationPtr& si, O
   return multi;
 }
 
+Path to_poses(const ompl::geometric::PathGeometric& path, SpaceKind kind, double max_step) {
+  Path out;
+  const auto& si = path.getSpaceInformation();
+  if (path.getStateCount() == 0) return out;
+  out.push_back(from_state(kind, path.getState(0)));
+  ob::State* tmp = si->allocState();
+  for (std::size_t i = 1; i < path.getStateCount(); ++i) {
+    const ob::State* a = path.getState(i - 1);
+    const ob::State* b = path.getState(i);
+    std::size_t n = 1;
+    if (kind == SpaceKind::DubinsAltitude) {
+      n = std::max<std::size_t>(1,
+                                static_cast<std::size_t>(std::ceil(si->distance(a, b) / max_step)));
+    }
+    for (std::size_t k = 1; k < n; ++k) {
+      si->getStateSpace()->interpolate(a, b, static_cast<double>(k) / static_cast<double>(n), tmp);
+      out.push_back(from_state(kind, tmp));
+    }
+    out.push_back(from_state(kind, b));
+  }
+  si->freeState(tmp);
+  return out;
+}
+
 }  // namespace manobra::planning::detail

@@ -90,31 +90,6 @@ std::string check_request(const PlanRequest& r, const SpaceQuery& query) {
   return {};
 }
 
-/// Densifies a Dubins path so that following it by straight segments stays on the curves.
-Path to_poses(const og::PathGeometric& path, SpaceKind kind, double max_step) {
-  Path out;
-  const auto& si = path.getSpaceInformation();
-  if (path.getStateCount() == 0) return out;
-  out.push_back(detail::from_state(kind, path.getState(0)));
-  ob::State* tmp = si->allocState();
-  for (std::size_t i = 1; i < path.getStateCount(); ++i) {
-    const ob::State* a = path.getState(i - 1);
-    const ob::State* b = path.getState(i);
-    std::size_t n = 1;
-    if (kind == SpaceKind::DubinsAltitude) {
-      n = std::max<std::size_t>(1,
-                                static_cast<std::size_t>(std::ceil(si->distance(a, b) / max_step)));
-    }
-    for (std::size_t k = 1; k < n; ++k) {
-      si->getStateSpace()->interpolate(a, b, static_cast<double>(k) / static_cast<double>(n), tmp);
-      out.push_back(detail::from_state(kind, tmp));
-    }
-    out.push_back(detail::from_state(kind, b));
-  }
-  si->freeState(tmp);
-  return out;
-}
-
 PlanResult solve(const PlanRequest& req, const SpaceQuery& query, detail::Counters& counters,
                  const std::stop_token& stop) {
   PlanResult result;
@@ -190,7 +165,7 @@ PlanResult solve(const PlanRequest& req, const SpaceQuery& query, detail::Counte
     path.append(goal.get());
   }
   result.status = PlanStatus::Solved;
-  result.path = to_poses(path, req.space, 0.1);
+  result.path = detail::to_poses(path, req.space, 0.1);
   result.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;

@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 
 #include "bench_test_util.h"
+#include "manobra/world/map.h"
 
 namespace manobra::benchmark::test {
 namespace {
@@ -117,6 +118,35 @@ TEST_F(RunTest, OmplsOwnMotionValidatorWithFclIsABaseline) {
     // Every state OMPL's validator samples is a counted FCL check.
     EXPECT_GT(std::stoull(run.at("validity checks INTEGER")),
               std::stoull(run.at("segment checks INTEGER")));
+  }
+}
+
+TEST_F(RunTest, ACurveIsReCheckedAlongItsArcNotItsChord) {
+  // An open hall with a wall across the chord of a half turn: start (8, 8) facing +x, a 180°
+  // left curve of radius 1.5 ends at (8, 11) facing -x. The arc swings out to x = 9.5, round the
+  // wall's end at x = 8.6; the straight chord x = 8 runs through the wall.
+  using world::Aabb;
+  using world::Occupancy;
+  using world::Point;
+  world::Map map(0.1);
+  map.set_box(Aabb{Point(-0.5, -0.5, -0.5), Point(20.5, 20.5, 4.5)}, Occupancy::Occupied);
+  map.set_box(Aabb{Point(0, 0, 0), Point(20, 20, 4)}, Occupancy::Free);
+  map.set_box(Aabb{Point(0, 9.3, 0), Point(8.6, 9.7, 4)}, Occupancy::Occupied);
+  map.prune();
+  ASSERT_TRUE(map.save(dir_ / "wall.bt"));
+  const auto r =
+      run("name: arc\nseed: 3\nruns: 3\ntime_limit: 2\nbudget: {checks: 100000, iterations: 5000}\n"
+          "problems:\n"
+          "  - {name: round_the_wall, map: wall.bt, start: [8, 8, 2, 0], action: curve,\n"
+          "     params: {ANGLE: 180, RADIUS: 1.5}}\n"
+          "planners: [RRTConnect]\n");
+  ASSERT_EQ(r.experiments.size(), 1u);
+  for (const auto& run : r.experiments[0].planners[0].runs) {
+    ASSERT_EQ(run.at("solved BOOLEAN"), "1");
+    // The flown path clears the wall by about 0.5 m (the vehicle's radius off the 0.87 m
+    // between the arc and the wall's corner).
+    EXPECT_EQ(run.at("fcl verified BOOLEAN"), "1");
+    EXPECT_GT(std::stod(run.at("min clearance REAL")), 0.2);
   }
 }
 

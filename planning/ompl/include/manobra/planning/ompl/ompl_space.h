@@ -6,6 +6,7 @@
 #include <ompl/base/OptimizationObjective.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateValidityChecker.h>
+#include <ompl/geometric/PathGeometric.h>
 
 #include <atomic>
 #include <cstdint>
@@ -30,6 +31,11 @@ ob::StateSpacePtr make_space(const PlanRequest& request);
 
 void to_state(SpaceKind kind, const YawPose& pose, ob::State* state);
 YawPose from_state(SpaceKind kind, const ob::State* state);
+
+/// The path as flown: its states, and over a Dubins space the points of its curves at most
+/// `max_step` apart (along the space's own interpolation), so that following the result by
+/// straight segments stays on the curves. Straight motions are left as one segment.
+Path to_poses(const ompl::geometric::PathGeometric& path, SpaceKind kind, double max_step);
 
 /// Optional corridor around the segment a→b (straight's MAX_DEVIATION).
 struct Corridor {
