@@ -107,10 +107,7 @@ int run_batch(const BatchArgs& a) {
                              spec.error().size());
     return 2;
   }
-  const auto shard = resolve_shard(a.shard_index, a.shard_count, [](const std::string& name) {
-    const char* v = std::getenv(name.c_str());
-    return v ? std::optional<std::string>(v) : std::nullopt;
-  });
+  const auto shard = resolve_shard(a.shard_index, a.shard_count, support::process_environment());
   if (!shard) {
     std::cerr << "manobra batch: " << shard.error() << '\n';
     return 2;

@@ -9,6 +9,7 @@ add_library(manobra_support
   src/files.cpp
   src/text.cpp
   src/process.cpp
+  src/shard.cpp
 )
 add_library(manobra::support ALIAS manobra_support)
 set_target_properties(manobra_support PROPERTIES EXPORT_NAME support POSITION_INDEPENDENT_CODE ON)
