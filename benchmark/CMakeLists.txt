@@ -10,6 +10,7 @@ add_library(manobra_benchmark
   src/runner.cpp
   src/log.cpp
   src/db.cpp
+  src/merge.cpp
   src/plot.cpp
   src/report.cpp
 )

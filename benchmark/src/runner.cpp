@@ -229,7 +229,16 @@ tl::expected<BenchResults, support::LocatedErrors> run_bench(const Spec& spec,
 
   const std::string cpu_info = prepared.empty() ? std::string() : ompl::machine::getCPUInfo();
   RunEvent ev;
-  ev.total = prepared.size() * spec.planners.size() * spec.runs;
+  // A run's place in the spec's full list (problems, skipped ones included, then planners, then
+  // run indices) decides its shard.
+  const auto place = [&](const detail::Prepared& p, std::size_t planner, unsigned run) {
+    const auto problem = static_cast<std::size_t>(p.problem - spec.problems.data());
+    return (problem * spec.planners.size() + planner) * spec.runs + run;
+  };
+  for (const auto& p : prepared)
+    for (std::size_t i = 0; i < spec.planners.size(); ++i)
+      for (unsigned run = 0; run < spec.runs; ++run)
+        if (support::in_shard(place(p, i, run), options.shard)) ++ev.total;
   for (std::size_t k = 0; k < prepared.size() && !results.interrupted; ++k) {
     const detail::Prepared& p = prepared[k];
     Experiment e;
@@ -252,6 +261,7 @@ tl::expected<BenchResults, support::LocatedErrors> run_bench(const Spec& spec,
       pr.name = "geometric_" + c.name;
       pr.common = commons[k][i];
       for (unsigned run = 0; run < spec.runs; ++run) {
+        if (!support::in_shard(place(p, i, run), options.shard)) continue;
         if (options.stop && options.stop->load()) {
           results.interrupted = true;
           break;
@@ -269,6 +279,7 @@ tl::expected<BenchResults, support::LocatedErrors> run_bench(const Spec& spec,
                          {"action STRING", p.problem->action},
                          {"seed INTEGER", std::to_string(seed)}};
         ev.solved = detail::record_run(cr, extra, pr, results);
+        pr.runs.back()["run index INTEGER"] = std::to_string(run);
         ev.done++;
         ev.problem = p.problem->name;
         ev.planner = c.name;

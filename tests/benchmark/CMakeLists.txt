@@ -11,6 +11,7 @@ add_executable(manobra_benchmark_tests
   run_test.cpp
   crash_test.cpp
   output_test.cpp
+  shard_test.cpp
 )
 target_link_libraries(manobra_benchmark_tests PRIVATE manobra_warnings manobra_benchmark GTest::gmock
                                                   GTest::gtest_main SQLite::SQLite3)

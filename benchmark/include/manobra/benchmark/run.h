@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "manobra/benchmark/spec.h"
+#include "manobra/support/shard.h"
 
 namespace manobra::benchmark {
 
@@ -57,7 +58,7 @@ enum class RunOutcome { Completed, Crashed, OutOfMemory, WallLimit };
 std::string_view run_outcome_name(RunOutcome o);
 
 struct RunEvent {
-  std::size_t done = 0, total = 0;
+  std::size_t done = 0, total = 0;  ///< of this shard's runs
   std::string problem, planner;
   unsigned run = 0;
   RunOutcome outcome = RunOutcome::Completed;
@@ -69,6 +70,10 @@ struct BenchOptions {
   std::function<void(const RunEvent&)> progress;  ///< after each run
   const std::atomic<bool>* stop = nullptr;        ///< when true: no more runs start
   double grace = 2.0;  ///< s beyond OMPL's own 1.25 × time limit before the child is killed
+  /// The slice of the runs this process runs: round-robin over every run of the spec (problems
+  /// in spec order, then planners, then run indices), so that the union of the shards is the
+  /// single run, run for run. Every experiment and planner is listed in every shard.
+  support::Shard shard;
 };
 
 struct BenchResults {
