@@ -22,3 +22,10 @@ target_compile_definitions(manobra_benchmark_tests PRIVATE
   MANOBRA_SOURCE_DIR="${MANOBRA_SOURCE_DIR}")
 gtest_discover_tests(manobra_benchmark_tests TEST_PREFIX "benchmark." DISCOVERY_TIMEOUT 60)
 target_link_libraries(manobra_benchmark_tests PRIVATE manobra_test_common)
+
+# The bench's shards as a Slurm job array and the dependent merge, on a real single-node cluster
+# (skipped, and says so, when it cannot start; see tests/common/slurm_cluster.sh).
+add_test(NAME benchmark.slurm
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh $<TARGET_FILE:manobra>
+          ${MANOBRA_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slurm_work)
+set_tests_properties(benchmark.slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 RUN_SERIAL TRUE)
