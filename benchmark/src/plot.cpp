@@ -1,4 +1,4 @@
-// Box plots and bar charts with cairo: one drawing, SVG and PNG surfaces.
+// Box plots, bar charts and lines over time with cairo: one drawing, SVG and PNG surfaces.
 #include "plot.h"
 
 #include <cairo-svg.h>
@@ -50,51 +50,141 @@ double quantile(const std::vector<double>& sorted, double q) {
   return i + 1 < sorted.size() ? sorted[i] * (1 - f) + sorted[i + 1] * f : sorted[i];
 }
 
+/// A value axis from `lo` to `hi` rounded out to ticks of a nice step.
+struct Axis {
+  double bottom, top, step;
+  Axis(double lo, double hi) {
+    if (!(hi > lo)) hi = lo + 1;
+    step = nice_step(hi - lo);
+    top = std::ceil(hi / step - 1e-9) * step;
+    bottom = std::floor(lo / step + 1e-9) * step;
+  }
+};
+
+constexpr double kX0 = kLeft, kX1 = kChartWidth - kRight, kY0 = kChartHeight - kBottom, kY1 = kTop;
+
+/// The background, title, horizontal grid with its ticks, y label and the axes' lines.
+void frame(cairo_t* cr, const Chart& c, const Axis& y) {
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_rectangle(cr, 0, 0, kChartWidth, kChartHeight);
+  cairo_fill(cr);
+  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+  text_at(cr, c.title, kChartWidth / 2, 14, 0.5, 0, 16, true);
+  const auto ymap = [&](double v) {
+    return kY0 - ((v - y.bottom) / (y.top - y.bottom)) * (kY0 - kY1);
+  };
+  cairo_set_line_width(cr, 1);
+  for (double t = y.bottom; t <= y.top + y.step * 1e-6; t += y.step) {
+    const double py = std::round(ymap(t)) + 0.5;
+    cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);
+    cairo_move_to(cr, kX0, py);
+    cairo_line_to(cr, kX1, py);
+    cairo_stroke(cr);
+    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+    text_at(cr, tick_text(std::abs(t) < y.step * 1e-6 ? 0.0 : t, y.step), kX0 - 8, py, 1, 0.5, 12);
+  }
+  cairo_save(cr);
+  cairo_translate(cr, 22, (kY0 + kY1) / 2);
+  cairo_rotate(cr, -M_PI / 2);
+  text_at(cr, c.y_label, 0, 0, 0.5, 0.5, 14);
+  cairo_restore(cr);
+  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+  cairo_set_line_width(cr, 1.5);
+  cairo_move_to(cr, kX0, kY1);
+  cairo_line_to(cr, kX0, kY0);
+  cairo_line_to(cr, kX1, kY0);
+  cairo_stroke(cr);
+}
+
+/// A colour per line (Planner Arena's palette order of hues).
+void colour(cairo_t* cr, std::size_t i, double alpha) {
+  static constexpr double kRgb[][3] = {{0.12, 0.47, 0.71}, {0.85, 0.33, 0.10}, {0.17, 0.63, 0.17},
+                                       {0.58, 0.40, 0.74}, {0.55, 0.34, 0.29}, {0.89, 0.47, 0.76},
+                                       {0.50, 0.50, 0.50}, {0.74, 0.74, 0.13}};
+  const auto& c = kRgb[i % (sizeof kRgb / sizeof kRgb[0])];
+  cairo_set_source_rgba(cr, c[0], c[1], c[2], alpha);
+}
+
+/// Lines over time: each series' mean and its band, a legend at the top right.
+void draw_lines(cairo_t* cr, const Chart& c) {
+  double lo = 0, hi = 0, t_max = 0;
+  bool any = false;
+  for (const Series& s : c.series)
+    for (std::size_t k = 0; k < s.t.size(); ++k) {
+      lo = any ? std::min(lo, s.lo[k]) : s.lo[k];
+      hi = any ? std::max(hi, s.hi[k]) : s.hi[k];
+      t_max = std::max(t_max, s.t[k]);
+      any = true;
+    }
+  // The axis spans the values (a cost far from 0 would otherwise be a flat line at the top).
+  const double pad = hi > lo ? 0.05 * (hi - lo) : std::max(0.5, 0.05 * std::abs(hi));
+  const Axis y(lo - pad, hi + pad);
+  const Axis x(0, t_max);
+  frame(cr, c, y);
+  const auto ymap = [&](double v) {
+    return kY0 - ((v - y.bottom) / (y.top - y.bottom)) * (kY0 - kY1);
+  };
+  const auto xmap = [&](double v) { return kX0 + (v / x.top) * (kX1 - kX0); };
+  cairo_set_line_width(cr, 1);
+  for (double t = 0; t <= x.top + x.step * 1e-6; t += x.step) {
+    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+    cairo_move_to(cr, std::round(xmap(t)) + 0.5, kY0);
+    cairo_line_to(cr, std::round(xmap(t)) + 0.5, kY0 + 5);
+    cairo_stroke(cr);
+    text_at(cr, tick_text(t, x.step), xmap(t), kY0 + 8, 0.5, 0, 12);
+  }
+  text_at(cr, c.x_label, (kX0 + kX1) / 2, kChartHeight - 8, 0.5, 1, 13);
+  if (!any) {
+    cairo_set_source_rgb(cr, 0.45, 0.45, 0.45);
+    text_at(cr, "no data", (kX0 + kX1) / 2, (kY0 + kY1) / 2, 0.5, 0.5, 12);
+  }
+  for (std::size_t i = 0; i < c.series.size(); ++i) {
+    const Series& s = c.series[i];
+    if (s.t.empty()) continue;
+    // the band: along the upper edge and back along the lower one
+    for (std::size_t k = 0; k < s.t.size(); ++k) cairo_line_to(cr, xmap(s.t[k]), ymap(s.hi[k]));
+    for (std::size_t k = s.t.size(); k-- > 0;) cairo_line_to(cr, xmap(s.t[k]), ymap(s.lo[k]));
+    cairo_close_path(cr);
+    colour(cr, i, 0.2);
+    cairo_fill(cr);
+    for (std::size_t k = 0; k < s.t.size(); ++k) cairo_line_to(cr, xmap(s.t[k]), ymap(s.mean[k]));
+    colour(cr, i, 1);
+    cairo_set_line_width(cr, 2);
+    cairo_stroke(cr);
+  }
+  // the legend under the axis, three names a row
+  for (std::size_t i = 0; i < c.names.size(); ++i) {
+    const double lx = kX0 + 210 * static_cast<double>(i % 3);
+    const double ly = kY0 + 42 + 17 * static_cast<double>(i / 3);
+    colour(cr, i, 1);
+    cairo_rectangle(cr, lx, ly - 5, 18, 10);
+    cairo_fill(cr);
+    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+    const std::string note = i < c.notes.size() ? " (" + c.notes[i] + ")" : "";
+    text_at(cr, c.names[i] + note, lx + 24, ly, 0, 0.5, 12);
+  }
+}
+
 }  // namespace
 
 void draw_chart(cairo_t* cr, const Chart& c) {
-  const double w = kChartWidth, h = kChartHeight;
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_rectangle(cr, 0, 0, w, h);
-  cairo_fill(cr);
-  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-  text_at(cr, c.title, w / 2, 14, 0.5, 0, 16, true);
-
+  if (c.kind == Chart::Kind::Lines) {
+    draw_lines(cr, c);
+    return;
+  }
   double top = c.y_max_hint, bottom = 0;
   for (const auto& v : c.values)
     for (const double x : v) {
       top = std::max(top, x);
       bottom = std::min(bottom, x);  // clearances may be negative (a lower bound)
     }
-  if (!(top > bottom)) top = bottom + 1;
-  const double step = nice_step(top - bottom);
-  top = std::ceil(top / step - 1e-9) * step;
-  bottom = std::floor(bottom / step + 1e-9) * step;
-  const double x0 = kLeft, x1 = w - kRight, y0 = h - kBottom, y1 = kTop;
+  const Axis axis(bottom, top);
+  frame(cr, c, axis);
+  top = axis.top;
+  bottom = axis.bottom;
+  const double h = kChartHeight;
+  const double x0 = kX0, x1 = kX1, y0 = kY0, y1 = kY1;
   const auto ymap = [&](double v) { return y0 - ((v - bottom) / (top - bottom)) * (y0 - y1); };
-
-  // grid, ticks and y axis label
-  cairo_set_line_width(cr, 1);
-  for (double t = bottom; t <= top + step * 1e-6; t += step) {
-    const double y = std::round(ymap(t)) + 0.5;
-    cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);
-    cairo_move_to(cr, x0, y);
-    cairo_line_to(cr, x1, y);
-    cairo_stroke(cr);
-    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-    text_at(cr, tick_text(std::abs(t) < step * 1e-6 ? 0.0 : t, step), x0 - 8, y, 1, 0.5, 12);
-  }
-  cairo_save(cr);
-  cairo_translate(cr, 22, (y0 + y1) / 2);
-  cairo_rotate(cr, -M_PI / 2);
-  text_at(cr, c.y_label, 0, 0, 0.5, 0.5, 14);
-  cairo_restore(cr);
-  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-  cairo_set_line_width(cr, 1.5);
-  cairo_move_to(cr, x0, y1);
-  cairo_line_to(cr, x0, y0);
-  cairo_line_to(cr, x1, y0);
-  cairo_stroke(cr);
 
   const std::size_t n = c.names.size();
   const double slot = n ? (x1 - x0) / static_cast<double>(n) : 1;

@@ -1,4 +1,5 @@
-// Charts of the bench report, drawn once with cairo onto any surface (SVG or PNG).
+// Charts of the bench report (box plots, bars, lines over time), drawn once with cairo onto any
+// surface (SVG or PNG).
 // Internal to benchmark/src.
 #pragma once
 
@@ -11,8 +12,15 @@
 
 namespace manobra::benchmark::detail {
 
+/// One planner's line in a Lines chart: at each time, the mean over the runs that have a value
+/// by then, and its 95 % confidence band (mean ± 1.96 standard errors), as Planner Arena draws
+/// progress properties.
+struct Series {
+  std::vector<double> t, mean, lo, hi;
+};
+
 struct Chart {
-  enum class Kind { Box, Bar };
+  enum class Kind { Box, Bar, Lines };
   Kind kind = Kind::Box;
   std::string title;
   std::string y_label;                      ///< with its unit, e.g. "solve time (s)"
@@ -20,6 +28,8 @@ struct Chart {
   std::vector<std::vector<double>> values;  ///< Box: samples per planner; Bar: one value each
   std::vector<std::string> notes;           ///< under each name, e.g. "n=8"
   double y_max_hint = 0;                    ///< Bar: the axis top (100 for percentages)
+  std::vector<Series> series;               ///< Lines: one per name
+  std::string x_label;                      ///< Lines: the x axis, e.g. "time (s)"
 };
 
 constexpr double kChartWidth = 760;

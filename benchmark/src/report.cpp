@@ -1,9 +1,13 @@
-// The bench report: per problem, box plots of solve time, path length and clearance and the
-// success rate per planner (SVG and PNG), and an HTML page showing them with a summary table.
+// The bench report: per problem, box plots of solve time, path length and clearance, the
+// success rate per planner, and the optimising planners' best cost over time (OMPL's progress
+// properties, as Planner Arena plots them), each as SVG and PNG, and an HTML page showing them
+// with a summary table.
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <optional>
 
 #include "internal.h"
 #include "manobra/support/files.h"
@@ -48,6 +52,77 @@ struct Column {
   std::string metric, title, label, key;
   bool solved_only;
 };
+
+/// The progress property Planner Arena plots for the optimising planners.
+constexpr const char* kBestCost = "best cost REAL";
+constexpr std::size_t kProgressPoints = 100;
+
+/// Whether any run of the planner reported a value of `key` among its progress properties.
+bool has_progress(const PlannerResults& p, const std::string& key) {
+  for (const auto& samples : p.progress)
+    for (const Properties& s : samples)
+      if (number(s, key)) return true;
+  return false;
+}
+
+bool has_progress(const Experiment& e, const std::string& key) {
+  return std::any_of(e.planners.begin(), e.planners.end(),
+                     [&](const PlannerResults& p) { return has_progress(p, key); });
+}
+
+/// One planner's progress in `key` over [0, t_max]: at each of kProgressPoints times, the mean
+/// and 95 % confidence band over the runs that have a value by then (each run's latest sample
+/// at or before the time, as Planner Arena interpolates). Times with no run are left out.
+detail::Series progress_series(const PlannerResults& p, const std::string& key, double t_max) {
+  detail::Series out;
+  for (std::size_t i = 0; i <= kProgressPoints; ++i) {
+    const double t = t_max * static_cast<double>(i) / static_cast<double>(kProgressPoints);
+    double sum = 0, sq = 0;
+    std::size_t n = 0;
+    for (const auto& samples : p.progress) {
+      std::optional<double> latest;
+      for (const Properties& s : samples) {
+        const auto at = number(s, "time REAL");
+        if (!at || *at > t) continue;
+        if (const auto v = number(s, key)) latest = *v;
+      }
+      if (!latest) continue;
+      sum += *latest;
+      sq += *latest * *latest;
+      ++n;
+    }
+    if (n == 0) continue;
+    const double mean = sum / static_cast<double>(n);
+    const double var = n > 1 ? std::max(0.0, (sq - sum * mean) / static_cast<double>(n - 1)) : 0.0;
+    const double half = 1.96 * std::sqrt(var / static_cast<double>(n));
+    out.t.push_back(t);
+    out.mean.push_back(mean);
+    out.lo.push_back(mean - half);
+    out.hi.push_back(mean + half);
+  }
+  return out;
+}
+
+/// The best cost over time of every planner that reports it (the others are left out).
+detail::Chart progress_chart(const Experiment& e) {
+  detail::Chart chart;
+  chart.kind = detail::Chart::Kind::Lines;
+  chart.title = e.problem + ": best cost over time (mean, 95 % confidence)";
+  chart.y_label = "best cost";
+  chart.x_label = "time (s)";
+  double t_max = 0;
+  for (const PlannerResults& p : e.planners)
+    for (const auto& samples : p.progress)
+      for (const Properties& s : samples)
+        t_max = std::max(t_max, number(s, "time REAL").value_or(0));
+  for (const PlannerResults& p : e.planners) {
+    if (!has_progress(p, kBestCost)) continue;
+    chart.names.push_back(short_name(p.name));
+    chart.notes.push_back(fmt::format("n={}", p.runs.size()));
+    chart.series.push_back(progress_series(p, kBestCost, t_max));
+  }
+  return chart;
+}
 
 }  // namespace
 
@@ -125,6 +200,15 @@ td:first-child{text-align:left}img{width:760px;margin:4px;border:1px solid #ddd}
       files.push_back(base.string() + ".svg");
       files.push_back(base.string() + ".png");
       const std::string file = stem + "." + metric;
+      images += fmt::format("<a href=\"{0}.png\"><img src=\"{0}.svg\" alt=\"{1}\"></a>\n",
+                            html_escape(file), html_escape(chart.title));
+    }
+    if (has_progress(e, kBestCost)) {
+      const detail::Chart chart = progress_chart(e);
+      const std::string file = stem + ".progress";
+      if (auto s = detail::save_chart(chart, dir / file); !s) return tl::unexpected(s.error());
+      files.push_back((dir / file).string() + ".svg");
+      files.push_back((dir / file).string() + ".png");
       images += fmt::format("<a href=\"{0}.png\"><img src=\"{0}.svg\" alt=\"{1}\"></a>\n",
                             html_escape(file), html_escape(chart.title));
     }

@@ -48,6 +48,20 @@ class OutputTest : public BenchTest {
   }
 };
 
+/// OMPL's progress samples of RRTstar's runs (planner 1 of bench()), as they come when each run
+/// is longer than the sampling period (0.05 s): their timing depends on the machine, so the
+/// tests of the progress plot set them.
+void set_progress(Experiment& e) {
+  for (auto& p : e.planners) p.progress.assign(p.runs.size(), {});
+  const char* times[] = {"0.05", "0.1", "0.15", "0.2"};
+  const char* costs[][4] = {{"inf", "8", "7.5", "7"}, {"inf", "inf", "9", "6.5"}};
+  for (std::size_t r = 0; r < e.planners[1].runs.size(); ++r)
+    for (std::size_t k = 0; k < 4; ++k)
+      e.planners[1].progress[r].push_back({{"time REAL", times[k]},
+                                           {"best cost REAL", costs[r % 2][k]},
+                                           {"iterations INTEGER", std::to_string(100 * (k + 1))}});
+}
+
 TEST_F(OutputTest, DatabaseHasTheSchemaOfOmplBenchmarkStatistics) {
   const auto r = bench();
   ASSERT_EQ(r.experiments.size(), 1u);
@@ -101,12 +115,13 @@ TEST_F(OutputTest, BytesThatAreNotUtf8AreEscapedInTheLogAndTheDatabase) {
 }
 
 TEST_F(OutputTest, ReportHasEveryPlotAndThePage) {
-  const auto r = bench();
+  auto r = bench();
   ASSERT_EQ(r.experiments.size(), 1u);
+  set_progress(r.experiments[0]);
   const auto files = write_report(r.experiments, dir_ / "report");
   ASSERT_TRUE(files) << files.error();
-  EXPECT_EQ(files->size(), 9u);
-  for (const char* metric : {"time", "length", "clearance", "success"}) {
+  EXPECT_EQ(files->size(), 11u);
+  for (const char* metric : {"time", "length", "clearance", "success", "progress"}) {
     const std::string stem = (dir_ / "report" / "maze_hop.").string() + metric;
     EXPECT_EQ(slurp(stem + ".png").substr(0, 8), "\x89PNG\r\n\x1a\n") << metric;
     const std::string svg = slurp(stem + ".svg");
@@ -122,6 +137,28 @@ TEST_F(OutputTest, ReportHasEveryPlotAndThePage) {
   ASSERT_TRUE(again);
   EXPECT_EQ(slurp(dir_ / "report" / "maze_hop.length.svg"),
             slurp(dir_ / "report2" / "maze_hop.length.svg"));
+}
+
+TEST_F(OutputTest, ReportPlotsTheBestCostOverTimeOnlyOfPlannersThatReportIt) {
+  auto r = bench();
+  ASSERT_EQ(r.experiments.size(), 1u);
+  ASSERT_EQ(r.experiments[0].planners.size(), 3u);
+  // RRTstar reports OMPL's progress properties; RRTConnect and the crashing planner do not.
+  EXPECT_EQ(r.experiments[0].planners[0].progress,
+            std::vector<std::vector<Properties>>(2, std::vector<Properties>{}));
+  set_progress(r.experiments[0]);
+  const auto files = write_report(r.experiments, dir_ / "with");
+  ASSERT_TRUE(files) << files.error();
+  EXPECT_THAT(slurp(dir_ / "with" / "index.html"),
+              HasSubstr("<img src=\"maze_hop.progress.svg\" alt=\"maze_hop: best cost over time"));
+  // Samples without a solution yet (best cost inf) are no line: no planner has one, no plot.
+  for (auto& samples : r.experiments[0].planners[1].progress)
+    for (auto& sample : samples) sample["best cost REAL"] = "inf";
+  const auto without = write_report(r.experiments, dir_ / "without");
+  ASSERT_TRUE(without) << without.error();
+  EXPECT_EQ(without->size(), 9u);
+  EXPECT_FALSE(fs::exists(dir_ / "without" / "maze_hop.progress.svg"));
+  EXPECT_THAT(slurp(dir_ / "without" / "index.html"), ::testing::Not(HasSubstr("progress")));
 }
 
 TEST_F(OutputTest, UnwritableOutputsAreErrors) {

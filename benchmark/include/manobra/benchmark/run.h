@@ -100,7 +100,9 @@ tl::expected<void, std::string> write_database(const std::vector<Experiment>& ex
                                                const std::filesystem::path& file);
 
 /// DIR/index.html with box plots (solve time, path length, clearance) and success rates per
-/// planner per problem, each as DIR/<problem>.<metric>.svg and .png. Returns the files written.
+/// planner per problem, each as DIR/<problem>.<metric>.svg and .png, and, where a planner
+/// reports OMPL's "best cost" progress property, DIR/<problem>.progress.svg and .png (its mean
+/// over the runs against time, with a 95 % confidence band). Returns the files written.
 tl::expected<std::vector<std::filesystem::path>, std::string> write_report(
     const std::vector<Experiment>& experiments, const std::filesystem::path& dir);
 
