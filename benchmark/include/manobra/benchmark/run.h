@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "manobra/benchmark/spec.h"
+#include "manobra/support/shard.h"
 
 namespace manobra::benchmark {
 
@@ -57,7 +58,7 @@ enum class RunOutcome { Completed, Crashed, OutOfMemory, WallLimit };
 std::string_view run_outcome_name(RunOutcome o);
 
 struct RunEvent {
-  std::size_t done = 0, total = 0;
+  std::size_t done = 0, total = 0;  ///< of this shard's runs
   std::string problem, planner;
   unsigned run = 0;
   RunOutcome outcome = RunOutcome::Completed;
@@ -69,6 +70,10 @@ struct BenchOptions {
   std::function<void(const RunEvent&)> progress;  ///< after each run
   const std::atomic<bool>* stop = nullptr;        ///< when true: no more runs start
   double grace = 2.0;  ///< s beyond OMPL's own 1.25 × time limit before the child is killed
+  /// The slice of the runs this process runs: round-robin over every run of the spec (problems
+  /// in spec order, then planners, then run indices), so that the union of the shards is the
+  /// single run, run for run. Every experiment and planner is listed in every shard.
+  support::Shard shard;
 };
 
 struct BenchResults {
@@ -95,7 +100,9 @@ tl::expected<void, std::string> write_database(const std::vector<Experiment>& ex
                                                const std::filesystem::path& file);
 
 /// DIR/index.html with box plots (solve time, path length, clearance) and success rates per
-/// planner per problem, each as DIR/<problem>.<metric>.svg and .png. Returns the files written.
+/// planner per problem, each as DIR/<problem>.<metric>.svg and .png, and, where a planner
+/// reports OMPL's "best cost" progress property, DIR/<problem>.progress.svg and .png (its mean
+/// over the runs against time, with a 95 % confidence band). Returns the files written.
 tl::expected<std::vector<std::filesystem::path>, std::string> write_report(
     const std::vector<Experiment>& experiments, const std::filesystem::path& dir);
 
