@@ -26,7 +26,7 @@ bool WorldSpace::pose_free(const YawPose& pose) const {
 double WorldSpace::clearance(const YawPose& pose) const {
   // The field's distance at the position: the orientation (a quaternion from the yaw) is not
   // needed for the bounding sphere.
-  return checker_.distance(pose.position) - bounding_radius_;
+  return checker_.distance_bound(pose.position) - bounding_radius_;
 }
 
 bool WorldSpace::segment_free(const YawPose& a, const YawPose& b) const {

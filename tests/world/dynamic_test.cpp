@@ -63,11 +63,13 @@ TEST(Dynamic, RemovingRestoresTheFieldExactly) {
     for (double y = 0.05; y < 4; y += 0.1)
       for (double z = 0.05; z < 3; z += 0.1) {
         const Point p(x, y, z);
+        ASSERT_EQ(restored.distance_bound(p), original.distance_bound(p)) << p.transpose();
         ASSERT_EQ(restored.distance(p), original.distance(p)) << p.transpose();
-        EXPECT_LE(both.distance(p), original.distance(p));
-        if (both.distance(p) < original.distance(p)) ++changed;
-        // Near the sphere the field never overstates the distance to it.
+        EXPECT_LE(both.distance_bound(p), original.distance_bound(p));
+        if (both.distance_bound(p) < original.distance_bound(p)) ++changed;
+        // Near the sphere neither distance overstates the distance to it.
         const double to_sphere = std::max(0.0, (p - Point(4.5, 2.0, 1.4)).norm() - 0.5);
+        EXPECT_LE(both.distance_bound(p), to_sphere + 1e-9);
         EXPECT_LE(both.distance(p), to_sphere + 1e-9);
       }
   EXPECT_GT(changed, 100);

@@ -1,66 +1,23 @@
 // CollisionChecker: the distance-field fast path, the FCL band and segment marching.
 #include "manobra/world/collision.h"
 
-#include <fcl/geometry/shape/box.h>
-#include <fcl/geometry/shape/capsule.h>
-#include <fcl/geometry/shape/cylinder.h>
-#include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
 
 #include <algorithm>
 #include <cmath>
 
+#include "detail/checker_parts.h"
 #include "detail/snapshot.h"
 
 namespace manobra::world {
 namespace {
 
+using detail::Bounds;
+using detail::FclShape;
 using detail::kUnitsPerCell;
-
-struct FclShape {
-  std::shared_ptr<fcl::CollisionGeometryd> geometry;
-  Eigen::Quaterniond local = Eigen::Quaterniond::Identity();  // shape axis in the body frame
-};
-
-FclShape make_shape(const Shape& s) {
-  FclShape f;
-  switch (s.type) {
-    case ShapeType::Sphere:
-      f.geometry = std::make_shared<fcl::Sphered>(s.radius);
-      break;
-    case ShapeType::Box:
-      f.geometry = std::make_shared<fcl::Boxd>(s.size.x(), s.size.y(), s.size.z());
-      break;
-    case ShapeType::Cylinder:
-      f.geometry = std::make_shared<fcl::Cylinderd>(s.radius, s.length);
-      break;
-    case ShapeType::Capsule:
-      f.geometry = std::make_shared<fcl::Capsuled>(s.radius, s.length);
-      break;
-  }
-  if ((s.type == ShapeType::Cylinder || s.type == ShapeType::Capsule) && !s.vertical)
-    f.local = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2.0, Eigen::Vector3d::UnitY()));
-  return f;
-}
-
-// Exact axis-aligned bounds of the shape at `pose` (always inside its bounding ball).
-Aabb shape_aabb(const Shape& s, const Eigen::Matrix3d& rot, const Point& c) {
-  Eigen::Vector3d e;
-  if (s.type == ShapeType::Sphere) {
-    e.setConstant(s.radius);
-  } else if (s.type == ShapeType::Box) {
-    e = rot.cwiseAbs() * (s.size / 2.0);
-  } else {
-    const Eigen::Vector3d u = rot.col(2);
-    const double h = s.length / 2.0;
-    for (int i = 0; i < 3; ++i) {
-      const double across =
-          s.type == ShapeType::Capsule ? 1.0 : std::sqrt(std::max(0.0, 1.0 - u[i] * u[i]));
-      e[i] = std::abs(u[i]) * h + s.radius * across;
-    }
-  }
-  return Aabb{c - e, c + e};
-}
+using detail::obstacle_distance;
+using detail::shape_aabb;
+using detail::stencil_bounds;
 
 // Positions closer than this (in cells) to the shape's bounding or inscribed sphere go to FCL:
 // the own test and FCL's may round differently there.
@@ -71,39 +28,6 @@ constexpr double kHalfDiagonalUnits = 1.7320508075688772 / 2.0 * kUnitsPerCell;
 constexpr double kSegmentReach = 2.0;
 
 enum class Band { Free, Collision, Undecided };
-
-// Bounds of the distance (cells) from the position f (cells from the grid's origin) to the
-// nearest occupied voxel box, from the field at the eight cell centres around it: the distance
-// is 1-Lipschitz, so each centre q bounds it by D(q) -+ |f - q| (D(q) in [v / 8, (v + 1) / 8),
-// no upper bound where v saturates). The centre on the far side from an obstacle often bounds
-// it much better than the position's own cell.
-struct Bounds {
-  double lower = 0.0, upper = INFINITY;
-};
-Bounds stencil_bounds(const detail::Grid& g, const detail::Field& field, int clamp_units, double fx,
-                      double fy, double fz) {
-  Bounds b;
-  const int x0 = static_cast<int>(std::floor(fx - 0.5));
-  const int y0 = static_cast<int>(std::floor(fy - 0.5));
-  const int z0 = static_cast<int>(std::floor(fz - 0.5));
-  for (int k = 0; k < 8; ++k) {
-    const int x = x0 + (k & 1), y = y0 + ((k >> 1) & 1), z = z0 + (k >> 2);
-    if (x < 0 || y < 0 || z < 0 || x >= g.n.x() || y >= g.n.y() || z >= g.n.z()) continue;
-    const int v = field.at(g, x, y, z);
-    const double dx = fx - x - 0.5, dy = fy - y - 0.5, dz = fz - z - 0.5;
-    const double off = std::sqrt(dx * dx + dy * dy + dz * dz);
-    b.lower = std::max(b.lower, static_cast<double>(v) / kUnitsPerCell - off);
-    if (v < clamp_units)
-      b.upper = std::min(b.upper, static_cast<double>(v + 1) / kUnitsPerCell + off);
-  }
-  return b;
-}
-
-// Distance from `p` to a dynamic obstacle (0 inside it), in metres.
-double obstacle_distance(const Obstacle& o, const Point& p) {
-  if (o.kind == Obstacle::Kind::Sphere) return std::max(0.0, (p - o.center).norm() - o.radius);
-  return ((p - o.center).cwiseAbs() - o.size / 2.0).cwiseMax(0.0).norm();
-}
 
 // The own band test: the exact distance from the position to the nearest occupied point (the
 // map's surface voxels, which carry the unknown-space policy, and the dynamic obstacles as the
@@ -152,7 +76,7 @@ CollisionChecker::CollisionChecker(std::shared_ptr<const Snapshot> snapshot, con
   // inscribed ball, so the shape contains a point of that voxel.
   hit_at_ = shape_.inscribed_radius() * base.grid.inv * kUnitsPerCell - 1.0 - 1e-6;
   band_step_ = base.grid.res / 4.0;
-  fcl_shape_ = std::make_shared<FclShape>(make_shape(shape_));
+  fcl_shape_ = std::make_shared<FclShape>(detail::make_shape(shape_));
 }
 
 UnknownSpace CollisionChecker::unknown_space() const {
@@ -385,27 +309,6 @@ SegmentResult CollisionChecker::check_segment_exact(const Pose& a, const Pose& b
   }
   r.last_free = 1.0;
   return r;
-}
-
-double CollisionChecker::distance(const Point& p) const {
-  const detail::Base& base = *snap_->base;
-  int v = 0;
-  double e = 0.0;
-  if (!fast_lookup(p, v, e)) {
-    if (base.policy == UnknownSpace::Occupied || !p.allFinite()) return 0.0;
-    // Beside the grid under `unknown: free`: the distance to the grid's box bounds the distance
-    // to anything in it from below.
-    const detail::Grid& g = base.grid;
-    const Eigen::Vector3d hi = g.origin + g.n.cast<double>() * g.res;
-    const double gap = (g.origin - p).cwiseMax(p - hi).cwiseMax(0.0).norm();
-    return std::min(gap, base.stats.max_distance);
-  }
-  // A saturated value is "at least this far" from the cell's centre: as much less at `p`.
-  return std::max(0.0, (static_cast<double>(v) / kUnitsPerCell - e) * resolution());
-}
-
-double CollisionChecker::clearance(const Pose& pose) const {
-  return distance(pose.position) - radius_;
 }
 
 Occupancy CollisionChecker::occupancy(const Point& p) const {

@@ -95,9 +95,20 @@ class CollisionChecker {
 
   /// Lower bound of the distance from `p` to the nearest obstacle (unknown space counts as an
   /// obstacle when the policy says so), at most field_stats().max_distance; 0 inside an obstacle.
+  /// Within one voxel of the true distance (capped at that range): where the field's eight
+  /// nearest values leave more open, the surface voxels and the obstacles decide exactly.
   double distance(const Point& p) const;
-  /// distance(pose.position) minus the collision shape's bounding radius (may be negative).
+  /// The field's one-look-up lower bound of the same distance (within two voxels inside the
+  /// grid; a voxel's diagonal more next to a dynamic obstacle): the planners' hot path.
+  double distance_bound(const Point& p) const;
+  /// The distance from the collision shape at `pose` to the nearest obstacle, as FCL measures
+  /// it: a lower bound within one voxel of FCL's (or of the field's range less the bounding
+  /// radius, where the field knows no more), never negative where FCL calls the pose free; in
+  /// collision, the bounding sphere's overlap (at most 0).
   double clearance(const Pose& pose) const;
+  /// distance_bound(pose.position) minus the shape's bounding radius (may be negative): a
+  /// cheap lower bound of clearance() whatever the orientation.
+  double clearance_bound(const Pose& pose) const;
   /// First voxel along the ray that is occupied for this checker (map, policy and obstacles).
   RayHit cast_ray(const Point& origin, const Eigen::Vector3d& direction, double max_range) const;
   /// Occupancy with the policy and the dynamic obstacles applied (never `unknown`).
@@ -122,6 +133,7 @@ class CollisionChecker {
   bool fast_lookup(const Point& p, int& value) const;
   bool fast_lookup(const Point& p, int& value, double& offset) const;
   Validity exact_at(const Pose& pose) const;
+  double exact_clearance(const Pose& pose) const;
 
   std::shared_ptr<const Snapshot> snap_;
   Vehicle vehicle_;
