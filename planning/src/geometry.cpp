@@ -50,23 +50,44 @@ bool SpaceQuery::segment_free(const YawPose& a, const YawPose& b) const {
   return detail::cover(at, length, clearance(a), resolution()).free;
 }
 
-double min_clearance(const SpaceQuery& query, const Path& path, double step) {
-  double best = std::numeric_limits<double>::infinity();
-  if (path.empty()) return best;
-  best = query.clearance(path.front());
+namespace {
+/// Calls `visit` on the vertices and the samples every `step` along a polyline; false when a
+/// segment cannot be walked (it is skipped but for its end).
+template <typename Visit>
+bool for_each_sample(const Path& path, double step, Visit&& visit) {
+  bool walked = true;
+  visit(path.front());
   for (std::size_t i = 1; i < path.size(); ++i) {
     const auto n = step_count((path[i].position - path[i - 1].position).norm(), step);
-    if (!n) {  // a segment that cannot be walked counts as touching: never an over-estimate
-      best = std::min({best, 0.0, query.clearance(path[i])});
+    if (!n || *n == 0) {
+      walked = walked && n.has_value();
+      visit(path[i]);
       continue;
     }
-    for (std::uint64_t k = 1; k <= *n; ++k) {
-      const double t = static_cast<double>(k) / static_cast<double>(*n);
-      best = std::min(best, query.clearance(interpolate(path[i - 1], path[i], t)));
-    }
-    if (*n == 0) best = std::min(best, query.clearance(path[i]));
+    for (std::uint64_t k = 1; k <= *n; ++k)
+      visit(interpolate(path[i - 1], path[i], static_cast<double>(k) / static_cast<double>(*n)));
   }
-  return best;
+  return walked;
+}
+}  // namespace
+
+double min_clearance(const SpaceQuery& query, const Path& path, double step) {
+  if (path.empty()) return std::numeric_limits<double>::infinity();
+  // First the least cheap bound and its sample, measured; then every sample whose bound lies
+  // below the least measured (a measured value is never below its bound).
+  double least = std::numeric_limits<double>::infinity();
+  YawPose at = path.front();
+  const bool walked = for_each_sample(path, step, [&](const YawPose& p) {
+    const double c = query.clearance(p);
+    if (c < least) least = c, at = p;
+  });
+  double best = std::max(least, query.measured_clearance(at));
+  for_each_sample(path, step, [&](const YawPose& p) {
+    const double c = query.clearance(p);
+    if (c < best) best = std::min(best, std::max(c, query.measured_clearance(p)));
+  });
+  // A segment that cannot be walked counts as touching: never an over-estimate.
+  return walked ? best : std::min(best, 0.0);
 }
 
 bool path_free(const SpaceQuery& query, const Path& path) {

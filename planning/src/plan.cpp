@@ -180,15 +180,31 @@ PlanResult solve(const PlanRequest& req, const SpaceQuery& query, detail::Counte
     return result;
   }
   auto path = *pdef->getSolutionPath()->as<og::PathGeometric>();
+  // Land exactly on the goal when the planner stopped within tolerance of it.
+  const auto land_on_goal = [&](og::PathGeometric& p) {
+    const ob::State* last = p.getState(p.getStateCount() - 1);
+    if (si->distance(last, goal.get()) > 0.0 && si->checkMotion(last, goal.get()))
+      p.append(goal.get());
+  };
+  {
+    og::PathGeometric raw = path;
+    land_on_goal(raw);
+    result.raw_length = path_length(to_poses(raw, req.space, 0.1));
+  }
   if (req.simplify && req.objective == Objective::Length) {
+    // OMPL's simplifier over the same motion checker, seeded like the planner and bounded by
+    // its own step counts. R³ × yaw: vertices removed, shortcuts, then B-spline smoothing (each
+    // moved vertex kept only if its motions stay valid). Dubins (not a metric space): vertices
+    // removed and shortcuts in the space itself, every new motion a Dubins curve at the
+    // vehicle's turn radius; no B-spline, which would bend below it.
     og::PathSimplifier simplifier(si, pdef->getGoal(), objective);
     simplifier.simplifyMax(path);
+    if (req.space == SpaceKind::DubinsAltitude) {
+      simplifier.shortcutPath(path);
+      simplifier.reduceVertices(path);
+    }
   }
-  // Land exactly on the goal when the planner stopped within tolerance of it.
-  if (si->distance(path.getState(path.getStateCount() - 1), goal.get()) > 0.0 &&
-      si->checkMotion(path.getState(path.getStateCount() - 1), goal.get())) {
-    path.append(goal.get());
-  }
+  land_on_goal(path);
   result.status = PlanStatus::Solved;
   result.path = to_poses(path, req.space, 0.1);
   result.wall_seconds =

@@ -29,6 +29,10 @@ double WorldSpace::clearance(const YawPose& pose) const {
   return checker_.distance_bound(pose.position) - bounding_radius_;
 }
 
+double WorldSpace::measured_clearance(const YawPose& pose) const {
+  return checker_.clearance(to_world(pose));
+}
+
 bool WorldSpace::segment_free(const YawPose& a, const YawPose& b) const {
   const world::Pose wa = to_world(a), wb = to_world(b);
   const auto r = checking_ == Checking::FclOnly ? checker_.check_segment_exact(wa, wb)

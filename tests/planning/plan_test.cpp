@@ -1,9 +1,10 @@
+#include "manobra/planning/plan.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
-#include "manobra/planning/plan.h"
 #include "spheres.h"
 
 namespace manobra::planning {
@@ -217,6 +218,44 @@ TEST(Plan, DubinsPathsNeverTurnTighterThanTheRadius) {
     EXPECT_LE(std::abs(angle_diff(r.path[i - 1].yaw, r.path[i].yaw)), allowed + 1e-9) << i;
   }
   EXPECT_NEAR(r.path.back().yaw, 0.0, 1e-6);
+}
+
+// Simplification reports the planner's length beside the simplified one; it never lengthens the
+// path nor lets it touch an obstacle, and a Dubins path keeps to its turn radius. Shortcuts in
+// the Dubins space itself shorten curve paths over a few seeds.
+TEST(Plan, SimplifiedPathsAreShorterFreeAndKeepTheTurnRadius) {
+  const SpheresSpace space(wall_with_gap(), 0.2);
+  for (const SpaceKind kind : {SpaceKind::PositionYaw, SpaceKind::DubinsAltitude}) {
+    double raw = 0.0, simplified = 0.0;
+    for (std::uint32_t seed = 1; seed <= 6; ++seed) {
+      PlanRequest req = through_wall();
+      req.space = kind;
+      req.turn_radius = 1.0;
+      req.seed = seed;
+      req.budget.max_checks = 400'000;
+      const PlanResult r = plan(req, space);
+      ASSERT_EQ(r.status, PlanStatus::Solved) << r.message;
+      EXPECT_TRUE(path_free_fine(space, r.path)) << "seed " << seed;
+      EXPECT_GT(r.raw_length, 0.0);
+      EXPECT_LE(r.length, r.raw_length + 1e-6) << "seed " << seed;
+      raw += r.raw_length;
+      simplified += r.length;
+      req.simplify = false;
+      const PlanResult plain = plan(req, space);
+      ASSERT_EQ(plain.status, PlanStatus::Solved) << plain.message;
+      EXPECT_NEAR(plain.raw_length, r.raw_length, 1e-9) << "the same planner's path";
+      if (kind != SpaceKind::DubinsAltitude) continue;
+      for (std::size_t i = 1; i < r.path.size(); ++i) {
+        const Eigen::Vector3d d = r.path[i].position - r.path[i - 1].position;
+        const double ds = std::hypot(d.x(), d.y());
+        if (ds < 1e-6) continue;
+        const double allowed = 2.0 * std::asin(std::min(1.0, ds / 2.0));
+        ASSERT_LE(std::abs(angle_diff(r.path[i - 1].yaw, r.path[i].yaw)), allowed + 1e-9)
+            << "seed " << seed << " pose " << i;
+      }
+    }
+    EXPECT_LT(simplified, raw) << (kind == SpaceKind::DubinsAltitude ? "Dubins" : "R3 x yaw");
+  }
 }
 
 TEST(Plan, ClearanceObjectiveBeatsRRTConnectInAPassage) {

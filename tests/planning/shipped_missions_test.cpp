@@ -27,10 +27,10 @@ const fs::path kSource = MANOBRA_SOURCE_DIR;
 
 /// The trace identities of the shipped missions (see trace_id).
 const std::map<std::string, std::string> kPinned = {
-    {"warehouse", "ab4c6f00a9526ac2"},       {"forest_events", "15ba37dceff87daf"},
-    {"forest_scenario", "15ba37dceff87daf"}, {"forest", "8f8e6de5a63a3f18"},
-    {"urban", "51010e1d15726632"},           {"geb079", "246c0ed25bb9b46c"},
-    {"tunnel", "976e07235b39454b"},
+    {"warehouse", "82be0ab8e03f0074"},       {"forest_events", "6e3474d4f36a5782"},
+    {"forest_scenario", "6e3474d4f36a5782"}, {"forest", "801df3d352816723"},
+    {"urban", "5160fef9d403ec9c"},           {"geb079", "1981ee4bda31bd21"},
+    {"tunnel", "7149a22fe4546eb8"},
 };
 
 struct ShippedRun {

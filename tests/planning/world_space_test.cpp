@@ -1,8 +1,9 @@
 // Planning over a real world::World (OctoMap + distance field + FCL): paths re-checked with FCL.
+#include "manobra/planning/world_space.h"
+
 #include <gtest/gtest.h>
 
 #include "manobra/planning/plan.h"
-#include "manobra/planning/world_space.h"
 #include "room_fixture.h"
 
 namespace manobra::planning {
@@ -46,6 +47,29 @@ TEST(WorldSpace, PlansThroughTheDoorAndFclAgrees) {
   // The field's distance is a lower bound that may undershoot by up to a voxel; FCL (above) is
   // the ground truth.
   EXPECT_GT(r.min_clearance, -0.1);
+}
+
+// A flat box flown along the wall 0.2 m from it: FCL calls every pose free, and the reported
+// clearance is the box's own distance to the wall (within a voxel), not its bounding sphere's
+// (which reaches 0.43 m past the wall).
+TEST(WorldSpace, ReportedClearanceIsTheShapesOwnAndNeverNegativeWhereFree) {
+  world::Vehicle v = world::Vehicle::defaults(world::VehicleKind::FixedWing);
+  v.shape = world::Shape{world::ShapeType::Box, 0.0, 0.0, Eigen::Vector3d(0.3, 1.2, 0.2), false};
+  v.safety_margin = 0.0;
+  auto w = world::World::create(std::make_shared<world::Map>(testing::room_map()), v);
+  ASSERT_TRUE(w) << w.error();
+  const WorldSpace space(w->checker());
+  const Path path{{{4.45, 1.0, 1.5}, 0.0}, {{4.45, 3.0, 1.5}, 0.0}};
+  ASSERT_TRUE(path_free_exact(w->checker(), path, 0.02));
+  EXPECT_LT(space.clearance(path.front()), 0.0) << "the bounding sphere's bound";
+  const double reported = min_clearance(space, path);
+  EXPECT_GE(reported, 0.0);
+  EXPECT_LE(reported, 0.2 + 1e-6);
+  EXPECT_GE(reported, 0.2 - w->checker().resolution());
+  for (const auto& p : path) {
+    EXPECT_GE(space.measured_clearance(p), 0.0);
+    EXPECT_GE(space.measured_clearance(p), space.clearance(p));
+  }
 }
 
 TEST(WorldSpace, FclOnlyCheckingAsksFclAndStillPlansThroughTheDoor) {

@@ -53,6 +53,7 @@ void FlyAction::start(Context& ctx) {
   if (leg_.direct && path_free(flight->space(), *leg_.direct)) {
     ctx.emit("plan", "direct path is free",
              {{"planner", std::string("direct")},
+              {"raw_length", path_length(*leg_.direct)},
               {"length", path_length(*leg_.direct)},
               {"min_clearance", min_clearance(flight->space(), *leg_.direct)}});
     auto f = PathFollower::make(*leg_.direct, speed_, flight->limits());
@@ -96,6 +97,7 @@ ActionStatus FlyAction::finish_plan(Context& ctx, Flight& flight) {
            {{"planner", job_->request.planner},
             {"status", std::string(plan_status_name(r.status))},
             {"planning_time", seconds},
+            {"raw_length", r.raw_length},
             {"length", r.length},
             {"min_clearance", r.min_clearance},
             {"checks", static_cast<std::int64_t>(r.checks)}});

@@ -12,7 +12,8 @@ MANOBRA_PLANNING_TRANSITION(clearance_below) {
                             limits::kMaxDistance)
                   .required()};
   e.factory = flight_condition([](mission::Context& ctx, const Flight& flight) {
-    return flight.space().clearance(flight.pose()) < ctx.param_number("METERS").value_or(0.0);
+    return flight.space().measured_clearance(flight.pose()) <
+           ctx.param_number("METERS").value_or(0.0);
   });
   return e;
 }

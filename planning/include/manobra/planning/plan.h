@@ -55,7 +55,9 @@ struct PlanRequest {
   std::optional<double> max_deviation;
   Budget budget;
   std::uint32_t seed = 1;
-  bool simplify = true;  ///< shorten and smooth the path (Length objective only)
+  /// Shorten and smooth the path (Length objective only): OMPL's PathSimplifier with shortcuts,
+  /// and B-spline smoothing in R³ × yaw only (docs/planning.md).
+  bool simplify = true;
 };
 
 enum class PlanStatus {
@@ -75,7 +77,8 @@ struct PlanResult {
   PlanStatus status = PlanStatus::NoSolution;
   Path path;  ///< start … goal, dense enough to follow by straight segments; empty unless Solved
   double length = 0.0;           ///< m, Euclidean along `path`
-  double min_clearance = 0.0;    ///< m, sampled along `path`
+  double raw_length = 0.0;       ///< m, the same along the planner's path before simplification
+  double min_clearance = 0.0;    ///< m, measured along `path` (SpaceQuery::measured_clearance)
   std::uint64_t checks = 0;      ///< work done (the budget's unit), including simplification
   std::uint64_t iterations = 0;  ///< termination tests made by the planner
   double wall_seconds = 0.0;  ///< measured; machine-dependent, never part of a deterministic trace

@@ -35,6 +35,12 @@ class SpaceQuery {
   /// position lies within this distance is free, whatever its yaw.
   virtual double clearance(const YawPose& pose) const = 0;
 
+  /// The clearance as reported (traces, batch, bench, transitions): the distance from the
+  /// vehicle's own shape at this pose to the nearest obstacle, a lower bound within the
+  /// implementation's precision (a voxel for the world), never negative for a free pose and never
+  /// below clearance(). The default is clearance().
+  virtual double measured_clearance(const YawPose& pose) const { return clearance(pose); }
+
   /// The shortest piece (m) a motion check subdivides a motion into. Motions are certified free
   /// by clearance balls (see docs/planning.md); a motion passing closer than about this to an
   /// obstacle is refused rather than risked.
@@ -46,7 +52,9 @@ class SpaceQuery {
   virtual bool segment_free(const YawPose& a, const YawPose& b) const;
 };
 
-/// Minimum clearance along a polyline, sampled every `step` metres and at every vertex.
+/// Minimum measured clearance along a polyline, sampled every `step` metres and at every vertex:
+/// clearance() bounds every sample, and measured_clearance() is asked, nearest bound first, until
+/// no bound left lies below the least measured.
 double min_clearance(const SpaceQuery& query, const Path& path, double step = 0.05);
 
 /// Whether every segment of the polyline is free.

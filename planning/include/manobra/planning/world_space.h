@@ -11,8 +11,9 @@ namespace manobra::planning {
 
 /// How poses and motions are decided. FclOnly is the reference the fast path is measured and
 /// verified against: every pose by FCL's exact check, every motion by FCL at every resolution()
-/// along it (the planners' motion checker and segment_free alike). Clearance (objectives,
-/// reports) comes from the distance field in both.
+/// along it (the planners' motion checker and segment_free alike). Clearance comes from the
+/// distance field in both: its one-look-up bound for objectives and motion certificates, the
+/// measured one (world::CollisionChecker::clearance) for reports.
 enum class Checking { Field, FclOnly };
 
 class WorldSpace final : public SpaceQuery {
@@ -24,8 +25,10 @@ class WorldSpace final : public SpaceQuery {
   /// Distance field first, then the exact voxel test and FCL for what is left
   /// (world::CollisionChecker::check); FclOnly: FCL alone (check_exact).
   bool pose_free(const YawPose& pose) const override;
-  /// Field distance minus the collision shape's bounding radius.
+  /// The field's distance bound minus the collision shape's bounding radius.
   double clearance(const YawPose& pose) const override;
+  /// world::CollisionChecker::clearance: FCL's distance from the shape, within a voxel.
+  double measured_clearance(const YawPose& pose) const override;
   double resolution() const override { return resolution_; }
   /// The world's own segment check (exact in the band); FclOnly: check_segment_exact.
   bool segment_free(const YawPose& a, const YawPose& b) const override;
