@@ -55,23 +55,6 @@ std::optional<Spot> room_ahead(const WorldSpace& space, const Eigen::Vector3d& p
   return std::nullopt;
 }
 
-/// The smallest circumradius of flown samples about 0.3 m apart.
-double tightest_turn(const std::vector<Eigen::Vector3d>& pts) {
-  std::vector<Eigen::Vector2d> s;
-  for (const auto& p : pts) {
-    if (s.empty() || (p.head<2>() - s.back()).norm() >= 0.3) s.push_back(p.head<2>());
-  }
-  double r = 1e9;
-  for (std::size_t i = 2; i < s.size(); ++i) {
-    const double a = (s[i - 1] - s[i - 2]).norm(), b = (s[i] - s[i - 1]).norm(),
-                 c = (s[i] - s[i - 2]).norm();
-    const Eigen::Vector2d u = s[i - 1] - s[i - 2], v = s[i] - s[i - 2];
-    const double cross = std::abs(u.x() * v.y() - u.y() * v.x());
-    if (cross > 1e-9) r = std::min(r, a * b * c / (2 * cross));
-  }
-  return r;
-}
-
 class EveryAction : public ::testing::TestWithParam<MapCase> {};
 
 TEST_P(EveryAction, ReachesItsGoalWithoutCollision) {
@@ -157,7 +140,7 @@ TEST_P(EveryAction, ReachesItsGoalWithoutCollision) {
   EXPECT_TRUE(flown.back().position.isApprox(home, 1e-6));
   EXPECT_TRUE(path_free_exact((*b)->world().checker(), flown, 0.02));
   ASSERT_GT(curve.size(), 10U);
-  EXPECT_GE(tightest_turn(curve), radius * 0.9);
+  EXPECT_GE(testing::tightest_turn(curve), radius * 0.9);
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <sstream>
 #include <string>
@@ -42,6 +44,23 @@ inline world::World room(double vehicle_radius = 0.2, double max_speed = 3.0) {
   auto w = world::World::create(std::make_shared<world::Map>(room_map()), v);
   EXPECT_TRUE(w) << w.error();
   return std::move(*w);
+}
+
+/// The smallest circumradius (x-y) of flown samples about 0.3 m apart: the tightest turn flown.
+inline double tightest_turn(const std::vector<Eigen::Vector3d>& pts) {
+  std::vector<Eigen::Vector2d> s;
+  for (const auto& p : pts) {
+    if (s.empty() || (p.head<2>() - s.back()).norm() >= 0.3) s.push_back(p.head<2>());
+  }
+  double r = 1e9;
+  for (std::size_t i = 2; i < s.size(); ++i) {
+    const double a = (s[i - 1] - s[i - 2]).norm(), b = (s[i] - s[i - 1]).norm(),
+                 c = (s[i] - s[i - 2]).norm();
+    const Eigen::Vector2d u = s[i - 1] - s[i - 2], v = s[i] - s[i - 2];
+    const double cross = std::abs(u.x() * v.y() - u.y() * v.x());
+    if (cross > 1e-9) r = std::min(r, a * b * c / (2 * cross));
+  }
+  return r;
 }
 
 /// What a run left: its result, every event, and the JSONL trace bytes.

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "manobra/planning/follower.h"
 #include "manobra/planning/plan.h"
 #include "room_fixture.h"
 
@@ -69,6 +70,41 @@ TEST(WorldSpace, ReportedClearanceIsTheShapesOwnAndNeverNegativeWhereFree) {
   for (const auto& p : path) {
     EXPECT_GE(space.measured_clearance(p), 0.0);
     EXPECT_GE(space.measured_clearance(p), space.clearance(p));
+  }
+}
+
+// A simplified Dubins plan through the door, climbing 1 m, flown by the follower: never tighter
+// than the turn radius, never climbing faster than the climb rate, free by FCL.
+TEST(WorldSpace, SimplifiedCurvePlanFlownKeepsTheTurnAndClimbLimits) {
+  const world::World w = room_with_door(0.2);
+  const WorldSpace space(w.checker());
+  PlanRequest req;
+  req.bounds = space.bounds();
+  req.space = SpaceKind::DubinsAltitude;
+  req.turn_radius = 0.8;
+  req.start = {{2, 2, 1.0}, 0};
+  req.goal = {{8, 2, 2.0}, 0};
+  req.budget.max_checks = 1'000'000;
+  for (std::uint32_t seed = 1; seed <= 3; ++seed) {
+    req.seed = seed;
+    const PlanResult r = plan(req, space);
+    ASSERT_EQ(r.status, PlanStatus::Solved) << r.message;
+    EXPECT_LE(r.length, r.raw_length + 1e-6);
+    constexpr double kClimb = 0.25, kStep = 0.05;
+    auto f = PathFollower::make(r.path, 2.0, MotionLimits{2.0, kClimb, 0.0, kClimb});
+    ASSERT_TRUE(f) << f.error();
+    Path flown{f->pose()};
+    std::vector<Eigen::Vector3d> track{f->pose().position};
+    while (!f->arrived() && flown.size() < 100'000) {
+      f->advance(kStep);
+      EXPECT_LE(std::abs(f->pose().position.z() - flown.back().position.z()),
+                kClimb * kStep + 1e-9);
+      flown.push_back(f->pose());
+      track.push_back(f->pose().position);
+    }
+    ASSERT_TRUE(f->arrived());
+    EXPECT_GE(testing::tightest_turn(track), 0.9 * req.turn_radius) << "seed " << seed;
+    EXPECT_TRUE(path_free_exact(w.checker(), flown, 0.02)) << "seed " << seed;
   }
 }
 
