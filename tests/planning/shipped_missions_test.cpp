@@ -8,6 +8,7 @@
 #include <map>
 #include <optional>
 #include <sstream>
+#include <variant>
 
 #include "manobra/mission/engine.h"
 #include "manobra/mission/loader.h"
@@ -64,6 +65,25 @@ ShippedRun run_bound(const std::string& mission, const BindingOptions& options) 
   for (const FlownSample& s : (*binding)->flight().flown()) flown.push_back(s.pose);
   EXPECT_GT(flown.size(), 1U);
   EXPECT_TRUE(path_free_exact((*binding)->world().checker(), flown, 0.05));
+  // Every plan's path is free by FCL: its reported clearance is never negative, and the
+  // simplified path never longer than the planner's.
+  for (const auto& e : out.events) {
+    if (e.event != "plan") continue;
+    std::optional<double> raw, length;
+    for (const auto& f : e.fields) {
+      const double* v = std::get_if<double>(&f.value);
+      if (v == nullptr) continue;
+      if (f.key == "min_clearance") {
+        EXPECT_GE(*v, 0.0) << mission << " " << e.maneuver;
+      }
+      if (f.key == "raw_length") raw = *v;
+      if (f.key == "length") length = *v;
+    }
+    EXPECT_TRUE(raw && length) << mission << " " << e.maneuver;
+    if (raw && length) {
+      EXPECT_LE(*length, *raw + 1e-6) << mission << " " << e.maneuver;
+    }
+  }
   return out;
 }
 
