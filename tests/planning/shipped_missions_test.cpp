@@ -8,6 +8,7 @@
 #include <map>
 #include <optional>
 #include <sstream>
+#include <variant>
 
 #include "manobra/mission/engine.h"
 #include "manobra/mission/loader.h"
@@ -27,10 +28,10 @@ const fs::path kSource = MANOBRA_SOURCE_DIR;
 
 /// The trace identities of the shipped missions (see trace_id).
 const std::map<std::string, std::string> kPinned = {
-    {"warehouse", "ab4c6f00a9526ac2"},       {"forest_events", "15ba37dceff87daf"},
-    {"forest_scenario", "15ba37dceff87daf"}, {"forest", "8f8e6de5a63a3f18"},
-    {"urban", "51010e1d15726632"},           {"geb079", "246c0ed25bb9b46c"},
-    {"tunnel", "976e07235b39454b"},
+    {"warehouse", "82be0ab8e03f0074"},       {"forest_events", "6e3474d4f36a5782"},
+    {"forest_scenario", "6e3474d4f36a5782"}, {"forest", "801df3d352816723"},
+    {"urban", "5160fef9d403ec9c"},           {"geb079", "1981ee4bda31bd21"},
+    {"tunnel", "7149a22fe4546eb8"},
 };
 
 struct ShippedRun {
@@ -64,6 +65,25 @@ ShippedRun run_bound(const std::string& mission, const BindingOptions& options) 
   for (const FlownSample& s : (*binding)->flight().flown()) flown.push_back(s.pose);
   EXPECT_GT(flown.size(), 1U);
   EXPECT_TRUE(path_free_exact((*binding)->world().checker(), flown, 0.05));
+  // Every plan's path is free by FCL: its reported clearance is never negative, and the
+  // simplified path never longer than the planner's.
+  for (const auto& e : out.events) {
+    if (e.event != "plan") continue;
+    std::optional<double> raw, length;
+    for (const auto& f : e.fields) {
+      const double* v = std::get_if<double>(&f.value);
+      if (v == nullptr) continue;
+      if (f.key == "min_clearance") {
+        EXPECT_GE(*v, 0.0) << mission << " " << e.maneuver;
+      }
+      if (f.key == "raw_length") raw = *v;
+      if (f.key == "length") length = *v;
+    }
+    EXPECT_TRUE(raw && length) << mission << " " << e.maneuver;
+    if (raw && length) {
+      EXPECT_LE(*length, *raw + 1e-6) << mission << " " << e.maneuver;
+    }
+  }
   return out;
 }
 

@@ -1,8 +1,10 @@
 // Planning over a real world::World (OctoMap + distance field + FCL): paths re-checked with FCL.
+#include "manobra/planning/world_space.h"
+
 #include <gtest/gtest.h>
 
+#include "manobra/planning/follower.h"
 #include "manobra/planning/plan.h"
-#include "manobra/planning/world_space.h"
 #include "room_fixture.h"
 
 namespace manobra::planning {
@@ -46,6 +48,64 @@ TEST(WorldSpace, PlansThroughTheDoorAndFclAgrees) {
   // The field's distance is a lower bound that may undershoot by up to a voxel; FCL (above) is
   // the ground truth.
   EXPECT_GT(r.min_clearance, -0.1);
+}
+
+// A flat box flown along the wall 0.2 m from it: FCL calls every pose free, and the reported
+// clearance is the box's own distance to the wall (within a voxel), not its bounding sphere's
+// (which reaches 0.43 m past the wall).
+TEST(WorldSpace, ReportedClearanceIsTheShapesOwnAndNeverNegativeWhereFree) {
+  world::Vehicle v = world::Vehicle::defaults(world::VehicleKind::FixedWing);
+  v.shape = world::Shape{world::ShapeType::Box, 0.0, 0.0, Eigen::Vector3d(0.3, 1.2, 0.2), false};
+  v.safety_margin = 0.0;
+  auto w = world::World::create(std::make_shared<world::Map>(testing::room_map()), v);
+  ASSERT_TRUE(w) << w.error();
+  const WorldSpace space(w->checker());
+  const Path path{{{4.45, 1.0, 1.5}, 0.0}, {{4.45, 3.0, 1.5}, 0.0}};
+  ASSERT_TRUE(path_free_exact(w->checker(), path, 0.02));
+  EXPECT_LT(space.clearance(path.front()), 0.0) << "the bounding sphere's bound";
+  const double reported = min_clearance(space, path);
+  EXPECT_GE(reported, 0.0);
+  EXPECT_LE(reported, 0.2 + 1e-6);
+  EXPECT_GE(reported, 0.2 - w->checker().resolution());
+  for (const auto& p : path) {
+    EXPECT_GE(space.measured_clearance(p), 0.0);
+    EXPECT_GE(space.measured_clearance(p), space.clearance(p));
+  }
+}
+
+// A simplified Dubins plan through the door, climbing 1 m, flown by the follower: never tighter
+// than the turn radius, never climbing faster than the climb rate, free by FCL.
+TEST(WorldSpace, SimplifiedCurvePlanFlownKeepsTheTurnAndClimbLimits) {
+  const world::World w = room_with_door(0.2);
+  const WorldSpace space(w.checker());
+  PlanRequest req;
+  req.bounds = space.bounds();
+  req.space = SpaceKind::DubinsAltitude;
+  req.turn_radius = 0.8;
+  req.start = {{2, 2, 1.0}, 0};
+  req.goal = {{8, 2, 2.0}, 0};
+  req.budget.max_checks = 1'000'000;
+  for (std::uint32_t seed = 1; seed <= 3; ++seed) {
+    req.seed = seed;
+    const PlanResult r = plan(req, space);
+    ASSERT_EQ(r.status, PlanStatus::Solved) << r.message;
+    EXPECT_LE(r.length, r.raw_length + 1e-6);
+    constexpr double kClimb = 0.25, kStep = 0.05;
+    auto f = PathFollower::make(r.path, 2.0, MotionLimits{2.0, kClimb, 0.0, kClimb});
+    ASSERT_TRUE(f) << f.error();
+    Path flown{f->pose()};
+    std::vector<Eigen::Vector3d> track{f->pose().position};
+    while (!f->arrived() && flown.size() < 100'000) {
+      f->advance(kStep);
+      EXPECT_LE(std::abs(f->pose().position.z() - flown.back().position.z()),
+                kClimb * kStep + 1e-9);
+      flown.push_back(f->pose());
+      track.push_back(f->pose().position);
+    }
+    ASSERT_TRUE(f->arrived());
+    EXPECT_GE(testing::tightest_turn(track), 0.9 * req.turn_radius) << "seed " << seed;
+    EXPECT_TRUE(path_free_exact(w.checker(), flown, 0.02)) << "seed " << seed;
+  }
 }
 
 TEST(WorldSpace, FclOnlyCheckingAsksFclAndStillPlansThroughTheDoor) {

@@ -2,6 +2,7 @@
 target_sources(manobra_world PRIVATE
   collision.cpp
   connectivity.cpp
+  distance.cpp
   field.cpp
   generators.cpp
   map.cpp

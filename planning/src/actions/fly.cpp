@@ -60,6 +60,7 @@ void FlyAction::start(Context& ctx) {
   if (leg_.direct && path_free(flight->space(), *leg_.direct)) {
     ctx.emit("plan", "direct path is free",
              {{"planner", std::string("direct")},
+              {"raw_length", path_length(*leg_.direct)},
               {"length", path_length(*leg_.direct)},
               {"min_clearance", min_clearance(flight->space(), *leg_.direct)}});
     auto f = PathFollower::make(*leg_.direct, speed_, flight->limits());
@@ -121,10 +122,13 @@ ActionStatus FlyAction::finish_plan(Context& ctx, Flight& flight) {
   const double seconds = static_cast<double>(ctx.now() - submitted_) / 1e6;
   // Only a plan that spent its budget is tried again: a bad start or goal stays bad.
   const bool retry = r.status == PlanStatus::NoSolution && attempt_ < attempts_;
-  std::vector<mission::EventField> fields{
-      {"planner", job_->request.planner}, {"status", std::string(plan_status_name(r.status))},
-      {"planning_time", seconds},         {"length", r.length},
-      {"min_clearance", r.min_clearance}, {"checks", static_cast<std::int64_t>(r.checks)}};
+  std::vector<mission::EventField> fields{{"planner", job_->request.planner},
+                                          {"status", std::string(plan_status_name(r.status))},
+                                          {"planning_time", seconds},
+                                          {"raw_length", r.raw_length},
+                                          {"length", r.length},
+                                          {"min_clearance", r.min_clearance},
+                                          {"checks", static_cast<std::int64_t>(r.checks)}};
   if (attempt_ > 1 || retry) {  // a first plan that needs no second reads as it always did
     fields.push_back({"attempt", std::int64_t{attempt_}});
     fields.push_back({"time_limit", attempt_time_limit(time_limit_, attempt_)});
