@@ -71,76 +71,6 @@ std::vector<fs::path> files_of(const Paths& p) {
           fs::path(p.trace).replace_extension(".png")};
 }
 
-#if defined(__SANITIZE_ADDRESS__)
-#define MANOBRA_ADDRESS_SANITIZER 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define MANOBRA_ADDRESS_SANITIZER 1
-#endif
-#endif
-
-#ifdef MANOBRA_ADDRESS_SANITIZER
-/// A build with AddressSanitizer reserves terabytes of shadow address space before main, so an
-/// address-space limit would stop every child at once: its memory limit is AddressSanitizer's
-/// own RSS limit instead (beyond it AddressSanitizer reports and ends the child).
-constexpr bool kAddressSpaceLimit = false;
-std::vector<std::string> child_environment(std::uint64_t mem_mib) {
-  std::vector<std::string> env;
-  for (char** e = environ; *e; ++e) {
-    if (std::strncmp(*e, "ASAN_OPTIONS=", 13) != 0) env.emplace_back(*e);
-  }
-  const char* asan = std::getenv("ASAN_OPTIONS");
-  std::string options = std::string("ASAN_OPTIONS=") + (asan ? asan : "");
-  if (mem_mib > 0) options += fmt::format("{}hard_rss_limit_mb={}", asan ? ":" : "", mem_mib);
-  env.push_back(options);
-  return env;
-}
-#else
-constexpr bool kAddressSpaceLimit = true;
-std::vector<std::string> child_environment(std::uint64_t) {
-  std::vector<std::string> env;
-  for (char** e = environ; *e; ++e) env.emplace_back(*e);
-  return env;
-}
-#endif
-
-/// fork + exec; in the child only async-signal-safe calls. -1 when fork fails.
-pid_t spawn(const std::vector<std::string>& args, const fs::path& output, std::uint64_t mem_mib) {
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  const std::vector<std::string> env = child_environment(mem_mib);
-  std::vector<char*> envp;
-  for (const auto& e : env) envp.push_back(const_cast<char*>(e.c_str()));
-  envp.push_back(nullptr);
-  const int in = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
-  const int out = ::open(output.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (in < 0 || out < 0) {
-    if (in >= 0) ::close(in);
-    if (out >= 0) ::close(out);
-    return -1;
-  }
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    ::setpgid(0, 0);
-    sigset_t none;
-    sigemptyset(&none);
-    ::sigprocmask(SIG_SETMASK, &none, nullptr);
-    for (const int s : {SIGINT, SIGTERM, SIGPIPE, SIGCHLD}) ::signal(s, SIG_DFL);
-    if (::dup2(in, 0) < 0 || ::dup2(out, 1) < 0 || ::dup2(out, 2) < 0) ::_exit(126);
-    ::syscall(SYS_close_range, 3u, ~0u, 0u);  // nothing else leaks into the child
-    if (kAddressSpaceLimit) support::set_address_space_limit(mem_mib << 20);
-    ::execve(argv[0], argv.data(), envp.data());
-    const char msg[] = "manobra batch: cannot execute the runner\n";
-    [[maybe_unused]] const auto w = ::write(2, msg, sizeof msg - 1);
-    ::_exit(127);
-  }
-  ::close(in);
-  ::close(out);
-  if (pid > 0) ::setpgid(pid, pid);  // also here: no race with the first kill
-  return pid;
-}
-
 }  // namespace
 
 std::vector<std::string> child_arguments(const Case& c, std::uint64_t seed,
@@ -307,7 +237,7 @@ std::vector<JobResult> run_jobs(const Spec& spec, const std::vector<Job>& jobs,
       fs::create_directories(p.trace.parent_path(), ec);
       for (const auto& f : files_of(p)) fs::remove(f, ec);  // none left from an earlier batch
       const auto args = child_arguments(c, job.seed, o.executable, p.trace, p.load_log);
-      const pid_t pid = spawn(args, p.output, c.memory_limit_mib);
+      const pid_t pid = support::spawn({args, p.output, c.memory_limit_mib, {}, false, false});
       if (pid < 0) {
         JobResult r;
         r.job = job;
