@@ -66,13 +66,14 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 include(GNUInstallDirs)
 
-# The floors: support → mission, world → planning → batch, benchmark → cli.
+# The floors: support → mission, world → planning → batch, benchmark, service → cli.
 add_subdirectory(support)
 add_subdirectory(mission)
 add_subdirectory(world)
 add_subdirectory(planning)
 add_subdirectory(batch)
 add_subdirectory(benchmark)
+add_subdirectory(service)
 add_subdirectory(cli)
 
 if(MANOBRA_BUILD_TESTS)

@@ -37,4 +37,8 @@ Runner setup_batch(CLI::App& sub);
 /// 1 an output could not be written, 2 usage or spec errors, 3 interrupted.
 Runner setup_bench(CLI::App& sub);
 
+/// `serve [--listen HOST:PORT] [--root DIR] [--maps DIR] [--store FILE] [--token-file FILE]
+/// [--max-runs N] [--plugin LIB]…`: exit 0 stopped by SIGINT/SIGTERM, 1 cannot start, 2 usage.
+Runner setup_serve(CLI::App& sub);
+
 }  // namespace manobra::cli

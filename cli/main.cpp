@@ -49,6 +49,12 @@ int main(int argc, char** argv) {
     add(sub, manobra::cli::setup_bench(*sub));
   }
 
+  {
+    auto* sub =
+        app.add_subcommand("serve", "the service: missions over HTTP, watched live, stored");
+    add(sub, manobra::cli::setup_serve(*sub));
+  }
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

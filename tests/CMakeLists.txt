@@ -8,6 +8,7 @@ add_subdirectory(planning)
 add_subdirectory(cli)
 add_subdirectory(batch)
 add_subdirectory(benchmark)
+add_subdirectory(service)
 add_subdirectory(docs)  # the marked examples of README.md and docs/ run as written
 add_subdirectory(fuzz)  # replay of the fuzz corpora and regressions (tests/fuzz)
 
@@ -19,7 +20,7 @@ foreach(t manobra_mission_lang_tests manobra_mission_engine_tests manobra_world_
     target_precompile_headers(${t} PRIVATE <gtest/gtest.h>)
   endif()
 endforeach()
-foreach(t manobra_cli_tests manobra_batch_tests)
+foreach(t manobra_cli_tests manobra_batch_tests manobra_service_tests)
   if(TARGET ${t})
     target_precompile_headers(${t} PRIVATE <gtest/gtest.h> <nlohmann/json.hpp>)
   endif()

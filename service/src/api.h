@@ -1,0 +1,64 @@
+// The API's routes over the HTTP server (docs/service.md, "The API"): the checks every request
+// passes first (Host, Origin, token), then one handler per route.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "body.h"
+#include "http.h"
+#include "runs.h"
+#include "store.h"
+
+namespace manobra::service::detail {
+
+struct ApiContext {
+  std::string host;
+  std::uint16_t port = 0;
+  std::string token;
+  std::filesystem::path root, maps, store_dir;  ///< canonical
+  std::vector<std::string> plugins;
+  std::string executable;
+  double heartbeat = 15;
+  std::uint64_t memory_mib = 0;
+  Store* store = nullptr;
+  Runs* runs = nullptr;
+  const std::atomic<bool>* stop = nullptr;
+  std::atomic<std::uint64_t> requests{0};
+  std::atomic<std::uint64_t> events_sent{0};
+};
+
+/// Every request: the checks, then its route.
+Reply handle(ApiContext& api, const Request& request);
+
+// Pieces of the routes, in their own files.
+
+Reply json_reply(int status, const nlohmann::json& body);
+Reply error_reply(const ApiError& e);
+
+/// What a check or run request names, resolved: the child's mission argument, cwd and world
+/// options. 403 for a path outside its root, 404 for a file that is not there, 400 otherwise.
+struct Resolved {
+  ChildPlan plan;
+  std::string mission;  ///< as named, for the store ("(text)" for mission_text)
+  std::string map;
+};
+tl::expected<Resolved, ApiError> resolve(const ApiContext& api, const nlohmann::json& body);
+
+/// `manobra check --json` on what `r` names (with its world when `with_world`): the one file's
+/// report (status, diagnostics, warnings).
+tl::expected<nlohmann::json, ApiError> run_check(const ApiContext& api, const Resolved& r,
+                                                 bool with_world);
+
+/// GET /api/v1/runs/{id}/events: the trace as Server-Sent Events from after `last_id`.
+Reply events_reply(ApiContext& api, std::int64_t id, std::uint64_t last_id);
+
+/// What the trace says now: the active maneuvers per sequence, the running actions, the
+/// variables, the last event's time and how many events there are.
+nlohmann::json live_state(const std::filesystem::path& trace);
+
+}  // namespace manobra::service::detail

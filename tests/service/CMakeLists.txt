@@ -1,0 +1,18 @@
+# tests of manobra serve: the API over loopback (an ephemeral port), its refusals, the event
+# streams and the faults of runs (batch's test plugin makes some crash), against a real
+# `manobra serve` process.
+add_executable(manobra_service_tests
+  api_test.cpp
+  events_test.cpp
+  faults_test.cpp
+  paths_test.cpp
+)
+target_include_directories(manobra_service_tests PRIVATE ${PROJECT_SOURCE_DIR}/service/src)
+target_link_libraries(manobra_service_tests PRIVATE manobra_warnings manobra_service manobra_test_common
+                                                    GTest::gtest_main nlohmann_json::nlohmann_json)
+add_dependencies(manobra_service_tests manobra manobra_batch_trouble_plugin)
+target_compile_definitions(manobra_service_tests PRIVATE
+  MANOBRA_EXE="$<TARGET_FILE:manobra>"
+  TROUBLE_PLUGIN="$<TARGET_FILE:manobra_batch_trouble_plugin>"
+  MANOBRA_SOURCE_DIR="${MANOBRA_SOURCE_DIR}")
+gtest_discover_tests(manobra_service_tests TEST_PREFIX "service." DISCOVERY_TIMEOUT 60)

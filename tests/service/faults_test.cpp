@@ -1,0 +1,57 @@
+// Faults: a run whose plugin action crashes ends only that run; the service killed outright and
+// started again shows the run it was running as interrupted and keeps the others.
+#include "service_test_util.h"
+
+namespace manobra::service::test {
+namespace {
+
+class Faults : public ::testing::Test {
+ protected:
+  TempDir dir_{"service_faults"};
+};
+
+TEST_F(Faults, ACrashingActionEndsOnlyItsRun) {
+  Served s(dir_.path(), {"--plugin", TROUBLE_PLUGIN});
+  const auto slow =
+      s.submit({{"mission_text", one_action("wait", " DURATION=\"1\"")}, {"clock", "realtime"}});
+  const auto crash = s.submit({{"mission_text", one_action("crash")}});
+  ASSERT_GT(slow, 0);
+  ASSERT_GT(crash, 0);
+  EXPECT_EQ(s.wait_ended(crash), "crashed");
+  EXPECT_NE(s.run(crash)["detail"].get<std::string>().find("SIGSEGV"), std::string::npos)
+      << s.run(crash);
+  EXPECT_EQ(s.wait_ended(slow), "completed");
+  EXPECT_EQ(s.call("GET", "/api/v1/health", "", {}, false).status, 200);
+}
+
+TEST_F(Faults, AHangingActionIsStoppedAtTheWallLimit) {
+  Served s(dir_.path(), {"--plugin", TROUBLE_PLUGIN, "--wall-limit", "1"});
+  const auto hang = s.submit({{"mission_text", one_action("hang")}});
+  ASSERT_GT(hang, 0);
+  EXPECT_EQ(s.wait_ended(hang), "timeout");
+}
+
+TEST_F(Faults, KilledMidRunTheServiceShowsThatRunInterruptedAfterARestart) {
+  std::int64_t done = -1, cut = -1;
+  {
+    Served s(dir_.path());
+    done = s.submit({{"mission", "industrial_robot.mis"}});
+    ASSERT_EQ(s.wait_ended(done), "completed");
+    cut =
+        s.submit({{"mission_text", one_action("wait", " DURATION=\"60\"")}, {"clock", "realtime"}});
+    ASSERT_TRUE(wait_until([&] { return s.run(cut)["live"]["events"].get<int>() >= 3; }, 30));
+    s.kill();
+  }
+  Served again(dir_.path());
+  EXPECT_EQ(again.run(cut)["state"], "interrupted");
+  EXPECT_EQ(again.run(done)["state"], "completed");
+  EXPECT_EQ(again.call("GET", "/api/v1/runs?state=running").body_json()["total"], 0);
+  // its child did not outlive the service: the trace no longer grows
+  const fs::path trace = dir_ / "runs" / std::to_string(cut) / "trace.jsonl";
+  const auto size = fs::file_size(trace);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  EXPECT_EQ(fs::file_size(trace), size);
+}
+
+}  // namespace
+}  // namespace manobra::service::test
