@@ -248,6 +248,40 @@ Reply metrics(ApiContext& api) {
   return r;
 }
 
+/// "A,B" (or "A:5,B:7") as ids and, where given, positions; nullopt when malformed.
+std::optional<std::vector<std::pair<std::int64_t, std::uint64_t>>> id_list(std::string_view text) {
+  std::vector<std::pair<std::int64_t, std::uint64_t>> out;
+  while (!text.empty()) {
+    const auto comma = text.find(',');
+    const auto item = text.substr(0, comma);
+    const auto colon = item.find(':');
+    const auto id = to_int(item.substr(0, colon));
+    const auto pos = colon == std::string_view::npos ? std::optional<std::int64_t>(0)
+                                                     : to_int(item.substr(colon + 1));
+    if (!id || !pos) return std::nullopt;
+    out.push_back({*id, static_cast<std::uint64_t>(*pos)});
+    text = comma == std::string_view::npos ? std::string_view() : text.substr(comma + 1);
+  }
+  return out;
+}
+
+Reply multiplexed(ApiContext& api, const Request& req,
+                  const std::map<std::string, std::string>& q) {
+  const auto it = q.find("runs");
+  const auto ids = id_list(it == q.end() ? "" : it->second);
+  if (!ids || ids->empty() || ids->size() > 32)
+    return error_reply({400, "bad query", "runs=ID,ID… names 1 to 32 runs"});
+  const auto last = id_list(req.header("last-event-id"));
+  if (!last) return error_reply({400, "bad header", "Last-Event-ID must be an event's id"});
+  std::map<std::int64_t, std::uint64_t> from(last->begin(), last->end());
+  std::vector<std::int64_t> runs;
+  for (const auto& [id, pos] : *ids) {
+    if (!api.store->get(id)) return error_reply(not_found("no run " + std::to_string(id)));
+    if (std::find(runs.begin(), runs.end(), id) == runs.end()) runs.push_back(id);
+  }
+  return multiplexed_reply(api, std::move(runs), std::move(from));
+}
+
 /// The Host header names the listen address or localhost, with its port.
 bool host_ok(const ApiContext& api, const std::string& host) {
   const std::string port = ":" + std::to_string(api.port);
@@ -278,6 +312,8 @@ Reply route(ApiContext& api, const Request& req, const std::vector<std::string>&
   if (s.size() < 3 || s[0] != "api" || s[1] != "v1")
     return error_reply(not_found("no route " + req.path));
   const std::string& what = s[2];
+  if (what == "events" && s.size() == 3)
+    return get ? multiplexed(api, req, q) : method_not_allowed();
   if (what == "check" && s.size() == 3) return post ? post_check(api, req) : method_not_allowed();
   if (what == "maps" && s.size() == 3) return get ? maps_list(api) : method_not_allowed();
   if (what == "maps" && s.size() == 4) return get ? map_info(api, s[3]) : method_not_allowed();
@@ -365,7 +401,7 @@ Reply handle(ApiContext& api, const Request& req) {
   const std::string auth = req.header("authorization");
   if (auth.rfind("Bearer ", 0) == 0) given = auth.substr(7);
   // EventSource cannot set a header: the event streams also take ?token=.
-  const bool stream = s.size() == 5 && s[4] == "events";
+  const bool stream = (s.size() == 5 && s[4] == "events") || (s.size() == 3 && s[2] == "events");
   if (given.empty() && stream && query->count("token")) given = query->at("token");
   if (given.empty()) return error_reply({401, "unauthorized", "send Authorization: Bearer TOKEN"});
   if (!same_secret(given, api.token))

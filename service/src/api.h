@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -56,6 +57,12 @@ tl::expected<nlohmann::json, ApiError> run_check(const ApiContext& api, const Re
 
 /// GET /api/v1/runs/{id}/events: the trace as Server-Sent Events from after `last_id`.
 Reply events_reply(ApiContext& api, std::int64_t id, std::uint64_t last_id);
+
+/// GET /api/v1/events?runs=A,B: the traces of several runs on one stream (a browser keeps at
+/// most six connections per origin). Each event's id is every run's position ("A:5,B:7"), its
+/// data `{"run":A,"seq":5,"line":TRACE LINE}`; `last` the positions to resume after.
+Reply multiplexed_reply(ApiContext& api, std::vector<std::int64_t> ids,
+                        std::map<std::int64_t, std::uint64_t> last);
 
 /// What the trace says now: the active maneuvers per sequence, the running actions, the
 /// variables, the last event's time and how many events there are.

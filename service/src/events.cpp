@@ -6,6 +6,7 @@
 #include <chrono>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <set>
 #include <thread>
 
@@ -101,6 +102,61 @@ Reply events_reply(ApiContext& api, std::int64_t id, std::uint64_t last_id) {
     const auto row = api.store->get(id);
     const std::string state = row ? row->state : "unknown";
     out.write(fmt::format("event: end\ndata: {{\"id\":{},\"state\":\"{}\"}}\n\n", id, state));
+  };
+  return r;
+}
+
+Reply multiplexed_reply(ApiContext& api, std::vector<std::int64_t> ids,
+                        std::map<std::int64_t, std::uint64_t> last) {
+  Reply r;
+  r.content_type = "text/event-stream";
+  r.stream = [&api, ids = std::move(ids), last = std::move(last)](Stream& out) mutable {
+    struct Watched {
+      std::int64_t id;
+      std::unique_ptr<LineTail> tail;
+      std::uint64_t seq = 0, from = 0;
+      bool ended = false;
+    };
+    std::vector<Watched> runs;
+    for (const auto id : ids)
+      runs.push_back({id, std::make_unique<LineTail>(api.runs->trace_path(id)), 0, last[id]});
+    const auto position = [&] {
+      std::string id;
+      for (const auto& w : runs) id += fmt::format("{}{}:{}", id.empty() ? "" : ",", w.id, w.seq);
+      return id;
+    };
+    auto beat = Clock::now();
+    std::size_t ended = 0;
+    while (!out.stopping() && ended < runs.size()) {
+      bool any = false;
+      for (auto& w : runs) {
+        if (w.ended) continue;
+        const bool active = api.runs->active(w.id);
+        bool got = false;
+        const auto send = [&](std::string_view line) {
+          if (++w.seq <= w.from) return true;
+          api.events_sent.fetch_add(1);
+          return out.write(
+              fmt::format("id: {}\nevent: {}\ndata: {{\"run\":{},\"seq\":{},\"line\":{}}}\n\n",
+                          position(), event_name(line), w.id, w.seq, line));
+        };
+        if (!w.tail->poll(send, got)) return;
+        any = any || got;
+        if (got || active) continue;
+        w.ended = true;
+        ++ended;
+        const auto row = api.store->get(w.id);
+        if (!out.write(fmt::format("id: {}\nevent: end\ndata: {{\"id\":{},\"state\":\"{}\"}}\n\n",
+                                   position(), w.id, row ? row->state : "unknown")))
+          return;
+      }
+      if (any) continue;
+      if (Clock::now() - beat > std::chrono::duration<double>(api.heartbeat)) {
+        if (!out.write(": heartbeat\n\n")) return;
+        beat = Clock::now();
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
   };
   return r;
 }

@@ -119,5 +119,41 @@ TEST_F(Events, AClientThatGoesAwayDoesNotStallTheRun) {
   EXPECT_EQ(s.call("GET", "/api/v1/health", "", {}, false).status, 200);
 }
 
+TEST_F(Events, OneStreamCarriesSeveralRunsAndResumesEach) {
+  Served s(dir_.path());
+  const auto a = s.submit({{"mission", "industrial_robot.mis"}});
+  const auto b = s.submit({{"mission", "includes.mis"}, {"seed", 2}});
+  ASSERT_EQ(s.wait_ended(a), "completed");
+  ASSERT_EQ(s.wait_ended(b), "completed");
+  const std::string target = "/api/v1/events?runs=" + std::to_string(a) + "," + std::to_string(b);
+  const auto trace_a = lines_of(s.call("GET", "/api/v1/runs/" + std::to_string(a) + "/trace").body);
+  const auto trace_b = lines_of(s.call("GET", "/api/v1/runs/" + std::to_string(b) + "/trace").body);
+  const Http h = s.call("GET", target + "&token=" + s.token(), "", {}, false);
+  ASSERT_EQ(h.status, 200);
+  std::map<std::int64_t, std::vector<std::string>> got;
+  std::size_t ends = 0;
+  for (const auto& e : events_of(h.body)) {
+    if (e.name == "end") {
+      ++ends;
+      continue;
+    }
+    const json d = json::parse(e.data);
+    got[d["run"].get<std::int64_t>()].push_back(d["line"].dump());
+  }
+  EXPECT_EQ(ends, 2u);
+  ASSERT_EQ(got[a].size(), trace_a.size());
+  ASSERT_EQ(got[b].size(), trace_b.size());
+  for (std::size_t i = 0; i < trace_b.size(); ++i)
+    EXPECT_EQ(json::parse(got[b][i]), json::parse(trace_b[i]));
+  // resumed from a position: only what comes after it, per run
+  const std::string from =
+      std::to_string(a) + ":" + std::to_string(trace_a.size()) + "," + std::to_string(b) + ":3";
+  const auto resumed = events_of(s.call("GET", target, "", {"Last-Event-ID: " + from}).body);
+  ASSERT_EQ(resumed.size(), trace_b.size() - 3 + 2);
+  EXPECT_EQ(json::parse(resumed[0].data)["seq"], 4);
+  EXPECT_EQ(s.call("GET", "/api/v1/events?runs=999").status, 404);
+  EXPECT_EQ(s.call("GET", "/api/v1/events?runs=x").status, 400);
+}
+
 }  // namespace
 }  // namespace manobra::service::test

@@ -31,6 +31,15 @@ TEST_F(Faults, AHangingActionIsStoppedAtTheWallLimit) {
   EXPECT_EQ(s.wait_ended(hang), "timeout");
 }
 
+TEST_F(Faults, AnActionThatExhaustsMemoryEndsOnlyItsRun) {
+  Served s(dir_.path(), {"--plugin", TROUBLE_PLUGIN, "--memory-limit", "1024"});
+  const auto hog = s.submit({{"mission_text", one_action("hog")}});
+  ASSERT_GT(hog, 0);
+  EXPECT_EQ(s.wait_ended(hog), "out_of_memory") << s.run(hog);
+  const auto ok = s.submit({{"mission", "industrial_robot.mis"}});
+  EXPECT_EQ(s.wait_ended(ok), "completed");
+}
+
 TEST_F(Faults, KilledMidRunTheServiceShowsThatRunInterruptedAfterARestart) {
   std::int64_t done = -1, cut = -1;
   {
