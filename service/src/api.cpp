@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <chrono>
 
 #include "manobra/support/files.h"
 #include "manobra/support/json.h"
@@ -239,6 +240,10 @@ Reply metrics(ApiContext& api) {
       "counter\nmanobra_http_requests_total {}\n",
       api.requests.load());
   text += fmt::format(
+      "# HELP manobra_http_request_seconds_total Time spent answering them.\n# TYPE "
+      "manobra_http_request_seconds_total counter\nmanobra_http_request_seconds_total {:.6f}\n",
+      static_cast<double>(api.request_micros.load()) / 1e6);
+  text += fmt::format(
       "# HELP manobra_sse_events_total Trace events sent to event-stream clients.\n# TYPE "
       "manobra_sse_events_total counter\nmanobra_sse_events_total {}\n",
       api.events_sent.load());
@@ -368,6 +373,8 @@ Reply route(ApiContext& api, const Request& req, const std::vector<std::string>&
 
 }  // namespace
 
+Reply checked(ApiContext& api, const Request& req);
+
 Reply json_reply(int status, const json& body) {
   Reply r;
   r.status = status;
@@ -382,7 +389,16 @@ Reply error_reply(const ApiError& e) {
 }
 
 Reply handle(ApiContext& api, const Request& req) {
+  const auto from = std::chrono::steady_clock::now();
+  Reply reply = checked(api, req);
+  const auto spent = std::chrono::steady_clock::now() - from;
+  api.request_micros.fetch_add(static_cast<std::uint64_t>(
+      std::chrono::duration_cast<std::chrono::microseconds>(spent).count()));
   api.requests.fetch_add(1);
+  return reply;
+}
+
+Reply checked(ApiContext& api, const Request& req) {
   if (!host_ok(api, req.header("host")))
     return error_reply({403, "forbidden host", "the Host header must name the listen address"});
   if (!origin_ok(api, req))

@@ -30,6 +30,7 @@ struct ApiContext {
   Runs* runs = nullptr;
   const std::atomic<bool>* stop = nullptr;
   std::atomic<std::uint64_t> requests{0};
+  std::atomic<std::uint64_t> request_micros{0};  ///< spent answering them (streams: to the header)
   std::atomic<std::uint64_t> events_sent{0};
 };
 

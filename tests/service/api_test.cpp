@@ -215,6 +215,8 @@ TEST_F(Api, MapsMetricsAndThePage) {
   const Http m = s.call("GET", "/metrics");
   EXPECT_EQ(m.status, 200);
   EXPECT_NE(m.body.find("manobra_runs{state=\"completed\"} 0"), std::string::npos) << m.body;
+  EXPECT_NE(m.body.find("\nmanobra_http_requests_total "), std::string::npos) << m.body;
+  EXPECT_NE(m.body.find("\nmanobra_http_request_seconds_total "), std::string::npos) << m.body;
   EXPECT_EQ(s.call("GET", "/metrics", "", {}, false).status, 401);
   const Http page = s.call("GET", "/");
   EXPECT_EQ(page.status, 200);

@@ -46,8 +46,12 @@ TEST_F(Faults, KilledMidRunTheServiceShowsThatRunInterruptedAfterARestart) {
     Served s(dir_.path());
     done = s.submit({{"mission", "industrial_robot.mis"}});
     ASSERT_EQ(s.wait_ended(done), "completed");
-    cut =
-        s.submit({{"mission_text", one_action("wait", " DURATION=\"60\"")}, {"clock", "realtime"}});
+    // two maneuvers taking turns every 50 ms: its trace grows as long as its child lives
+    const std::string ping_pong =
+        "<MMAN=\"a\">\n  <MAC=\"wait\" DURATION=\"0.05\"></MAC>\n  <TTRANS=\"done\" JPM=\"b\">\n"
+        "</MMAN>\n<MMAN=\"b\">\n  <MAC=\"wait\" DURATION=\"0.05\"></MAC>\n"
+        "  <TTRANS=\"done\" JPM=\"a\">\n</MMAN>\n";
+    cut = s.submit({{"mission_text", ping_pong}, {"clock", "realtime"}});
     ASSERT_TRUE(wait_until([&] { return s.run(cut)["live"]["events"].get<int>() >= 3; }, 30));
     s.kill();
   }
@@ -58,7 +62,7 @@ TEST_F(Faults, KilledMidRunTheServiceShowsThatRunInterruptedAfterARestart) {
   // its child did not outlive the service: the trace no longer grows
   const fs::path trace = dir_ / "runs" / std::to_string(cut) / "trace.jsonl";
   const auto size = fs::file_size(trace);
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
   EXPECT_EQ(fs::file_size(trace), size);
 }
 
