@@ -366,6 +366,11 @@ Reply route(ApiContext& api, const Request& req, const std::vector<std::string>&
   if (sub == "trace") return file_reply(trace, "application/x-ndjson");
   if (sub == "flown.csv")
     return file_reply(fs::path(trace).replace_extension(".flown.csv"), "text/csv");
+  if (sub == "graph.dot" || sub == "graph.svg") {
+    const auto file = run_graph(api, *api.store->get(*id), sub.substr(6));
+    if (!file) return error_reply(file.error());
+    return file_reply(*file, sub == "graph.dot" ? "text/vnd.graphviz" : "image/svg+xml");
+  }
   if (sub == "picture.png")
     return file_reply(fs::path(trace).replace_extension(".png"), "image/png");
   return error_reply(not_found("no route " + req.path));

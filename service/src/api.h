@@ -56,6 +56,23 @@ tl::expected<Resolved, ApiError> resolve(const ApiContext& api, const nlohmann::
 tl::expected<nlohmann::json, ApiError> run_check(const ApiContext& api, const Resolved& r,
                                                  bool with_world);
 
+/// A child (`manobra check`, `manobra graph`) run to its end, at most 60 s: its wait status and
+/// what it printed.
+struct ChildOutput {
+  int status = 0;
+  std::string output;
+};
+tl::expected<ChildOutput, ApiError> run_child(const ApiContext& api,
+                                              const std::vector<std::string>& args,
+                                              const std::filesystem::path& cwd,
+                                              const std::filesystem::path& output,
+                                              const std::string& what);
+
+/// The run's mission graph as `manobra graph --format FORMAT` (dot or svg) draws it, made once
+/// into the run's directory.
+tl::expected<std::filesystem::path, ApiError> run_graph(const ApiContext& api, const RunRow& run,
+                                                        const std::string& format);
+
 /// GET /api/v1/runs/{id}/events: the trace as Server-Sent Events from after `last_id`.
 Reply events_reply(ApiContext& api, std::int64_t id, std::uint64_t last_id);
 

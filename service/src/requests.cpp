@@ -115,6 +115,26 @@ tl::expected<Resolved, ApiError> resolve(const ApiContext& api, const nlohmann::
   return r;
 }
 
+tl::expected<ChildOutput, ApiError> run_child(const ApiContext& api,
+                                              const std::vector<std::string>& args,
+                                              const fs::path& cwd, const fs::path& output,
+                                              const std::string& what) {
+  const pid_t pid = support::spawn({args, output, api.memory_mib, cwd, false, false});
+  if (pid < 0) return tl::unexpected(ApiError{500, what, "cannot start the " + what});
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  int status = 0;
+  while (::waitpid(pid, &status, WNOHANG) == 0) {
+    if (std::chrono::steady_clock::now() > until || api.stop->load()) {
+      ::kill(-pid, SIGKILL);
+      support::reap(pid);
+      return tl::unexpected(ApiError{503, what, "the " + what + " did not finish in time"});
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  const auto text = support::read_file(output);
+  return ChildOutput{status, text ? *text : std::string()};
+}
+
 tl::expected<nlohmann::json, ApiError> run_check(const ApiContext& api, const Resolved& r,
                                                  bool with_world) {
   const fs::path scratch = api.store_dir / "scratch" / scratch_name();
@@ -147,21 +167,10 @@ tl::expected<nlohmann::json, ApiError> run_check(const ApiContext& api, const Re
     }
     args.push_back(a);
   }
-  const fs::path output = scratch / "output.txt";
-  const pid_t pid = support::spawn({args, output, api.memory_mib, plan.cwd, false, false});
-  if (pid < 0) return tl::unexpected(ApiError{500, "check", "cannot start the check"});
-  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  int status = 0;
-  while (::waitpid(pid, &status, WNOHANG) == 0) {
-    if (std::chrono::steady_clock::now() > until || api.stop->load()) {
-      ::kill(-pid, SIGKILL);
-      support::reap(pid);
-      return tl::unexpected(ApiError{503, "check", "the check did not finish in time"});
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  const auto text = support::read_file(output);
-  const std::string out = text ? *text : std::string();
+  const auto done = run_child(api, args, plan.cwd, scratch / "output.txt", "check");
+  if (!done) return tl::unexpected(done.error());
+  const int status = done->status;
+  const std::string& out = done->output;
   const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   // The JSON report starts a line with '['; lines before it are the child's own messages.
   std::size_t at = out.rfind('[', 0) == 0 ? 0 : out.find("\n[");
@@ -177,6 +186,31 @@ tl::expected<nlohmann::json, ApiError> run_check(const ApiContext& api, const Re
   while (!why.empty() && why.back() == '\n') why.pop_back();
   if (WIFSIGNALED(status)) why = "the check crashed: " + support::signal_name(WTERMSIG(status));
   return tl::unexpected(ApiError{code == 2 ? 400 : 500, "check failed", why});
+}
+
+tl::expected<fs::path, ApiError> run_graph(const ApiContext& api, const RunRow& run,
+                                           const std::string& format) {
+  const fs::path dir = api.runs->trace_path(run.id).parent_path();
+  const fs::path out = dir / ("graph." + format);
+  if (std::error_code ec; fs::is_regular_file(out, ec)) return out;
+  std::vector<std::string> args{api.executable, "graph"};
+  fs::path cwd = dir;
+  if (run.mission == "(text)") {
+    args.insert(args.end(), {"mission.mis", "--root", dir.string()});
+  } else {
+    const auto file = file_under(api.root, run.mission, "the mission");
+    if (!file) return tl::unexpected(file.error());
+    cwd = api.root;
+    args.insert(args.end(), {"./" + fs::relative(*file, api.root).generic_string(), "--root",
+                             api.root.string()});
+  }
+  args.insert(args.end(), {"--format", format, "-o", out.string()});
+  for (const auto& p : api.plugins) args.insert(args.end(), {"--plugin", p});
+  const auto done = run_child(api, args, cwd, dir / "graph.out", "graph");
+  if (!done) return tl::unexpected(done.error());
+  if (!WIFEXITED(done->status) || WEXITSTATUS(done->status) != 0)
+    return tl::unexpected(ApiError{500, "graph failed", done->output});
+  return out;
 }
 
 }  // namespace manobra::service::detail

@@ -168,6 +168,21 @@ TEST_F(Api, RunCompletesAndIsListedWithItsTrace) {
   EXPECT_EQ(s.call("GET", "/api/v1/runs?state=bogus").status, 400);
 }
 
+TEST_F(Api, TheRunsGraphAsDotAndSvg) {
+  Served s(dir_.path());
+  const auto id = s.submit({{"mission", "industrial_robot.mis"}});
+  ASSERT_EQ(s.wait_ended(id), "completed");
+  const std::string base = "/api/v1/runs/" + std::to_string(id);
+  const Http dot = s.call("GET", base + "/graph.dot");
+  ASSERT_EQ(dot.status, 200) << dot.body;
+  EXPECT_EQ(dot.body.rfind("digraph", 0), 0u) << dot.body;
+  EXPECT_NE(dot.body.find("leg_1"), std::string::npos);
+  const Http svg = s.call("GET", base + "/graph.svg");
+  ASSERT_EQ(svg.status, 200) << svg.body;
+  EXPECT_EQ(svg.headers.at("content-type"), "image/svg+xml");
+  EXPECT_NE(svg.body.find("<svg"), std::string::npos);
+}
+
 TEST_F(Api, UnknownRunIs404) {
   Served s(dir_.path());
   EXPECT_EQ(s.call("GET", "/api/v1/runs/12345").status, 404);
