@@ -83,6 +83,14 @@ TEST_F(Api, BodyOverTheLimitIs413EvenChunked) {
   EXPECT_EQ(s.raw(chunked).status, 413);
 }
 
+TEST_F(Api, HeaderFloodsAndEncodedBodiesAreRefused) {
+  Served s(dir_.path());
+  EXPECT_EQ(s.call("GET", "/api/v1/runs", "", {"X-Pad: " + std::string(16384, 'x')}).status, 431);
+  const Http gz = s.call("POST", "/api/v1/check", "\x1f\x8b", {"Content-Encoding: gzip"});
+  EXPECT_EQ(gz.status, 415);
+  EXPECT_EQ(s.raw("GARBAGE\r\n\r\n").status, 400);
+}
+
 TEST_F(Api, MalformedJsonIs400WithThePlace) {
   Served s(dir_.path());
   const Http h = s.call("POST", "/api/v1/check", "{\n  \"mission\": \"a.mis\",\n  oops\n}");
