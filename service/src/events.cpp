@@ -21,10 +21,10 @@ namespace {
 
 /// The event name of a trace line (its keys come in a fixed order: t, event, …).
 std::string_view event_name(std::string_view line) {
-  constexpr std::string_view key = "\"event\":\"";
-  const auto at = line.find(key);
+  constexpr std::string_view kKey = "\"event\":\"";
+  const auto at = line.find(kKey);
   if (at == std::string_view::npos) return "message";
-  const auto from = at + key.size();
+  const auto from = at + kKey.size();
   const auto to = line.find('"', from);
   return to == std::string_view::npos ? "message" : line.substr(from, to - from);
 }

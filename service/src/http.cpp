@@ -16,7 +16,7 @@ namespace manobra::service::detail {
 namespace asio = boost::asio;
 namespace beast = boost::beast;
 namespace http = beast::http;
-using tcp = asio::ip::tcp;
+using Tcp = asio::ip::tcp;
 using Clock = std::chrono::steady_clock;
 
 std::string_view status_text(int status) {
@@ -26,7 +26,7 @@ std::string_view status_text(int status) {
 
 struct HttpServer::Impl {
   asio::io_context io;
-  tcp::acceptor acceptor{io};
+  Tcp::acceptor acceptor{io};
   HttpLimits limits;
   Handler handler;
   const std::atomic<bool>* stop = nullptr;
@@ -59,14 +59,14 @@ struct HttpServer::Impl {
       c.shut = true;
     }
   }
-  void serve(tcp::socket socket, std::uint64_t key);
+  void serve(Tcp::socket socket, std::uint64_t key);
 };
 
 namespace {
 
 class SocketStream final : public Stream {
  public:
-  SocketStream(HttpServer::Impl& server, tcp::socket& socket, std::uint64_t key)
+  SocketStream(HttpServer::Impl& server, Tcp::socket& socket, std::uint64_t key)
       : server_(server), socket_(socket), key_(key) {}
   bool write(std::string_view bytes) override {
     if (stopping()) return false;
@@ -80,7 +80,7 @@ class SocketStream final : public Stream {
 
  private:
   HttpServer::Impl& server_;
-  tcp::socket& socket_;
+  Tcp::socket& socket_;
   std::uint64_t key_;
 };
 
@@ -90,7 +90,7 @@ std::string error_body(std::string_view error, std::string_view detail) {
          std::string(detail) + "\"}";
 }
 
-void write_reply(tcp::socket& socket, const Reply& reply, bool keep_alive, beast::error_code& ec) {
+void write_reply(Tcp::socket& socket, const Reply& reply, bool keep_alive, beast::error_code& ec) {
   http::response<http::string_body> res{static_cast<http::status>(reply.status), 11};
   res.set(http::field::content_type, reply.content_type);
   res.set(http::field::cache_control, "no-store");
@@ -109,7 +109,7 @@ bool is_parse_error(const beast::error_code& ec) {
 
 }  // namespace
 
-void HttpServer::Impl::serve(tcp::socket socket, std::uint64_t key) {
+void HttpServer::Impl::serve(Tcp::socket socket, std::uint64_t key) {
   beast::flat_buffer buffer(limits.header + limits.body + 4096);
   for (;;) {
     set_deadline(key, limits.request_seconds);
@@ -182,7 +182,7 @@ void HttpServer::Impl::serve(tcp::socket socket, std::uint64_t key) {
   }
   std::lock_guard lock(mutex);
   beast::error_code ignored;
-  socket.shutdown(tcp::socket::shutdown_both, ignored);
+  socket.shutdown(Tcp::socket::shutdown_both, ignored);
   socket.close(ignored);
   connections.erase(key);
   gone.notify_all();
@@ -201,7 +201,7 @@ tl::expected<std::unique_ptr<HttpServer>, std::string> HttpServer::bind(const st
   beast::error_code ec;
   const auto address = asio::ip::make_address(host, ec);
   if (ec) return tl::unexpected("--listen: " + host + " is not an IP address");
-  const tcp::endpoint endpoint(address, port);
+  const Tcp::endpoint endpoint(address, port);
   impl->acceptor.open(endpoint.protocol(), ec);
   if (!ec) impl->acceptor.set_option(asio::socket_base::reuse_address(true), ec);
   if (!ec) impl->acceptor.bind(endpoint, ec);
@@ -224,7 +224,7 @@ void HttpServer::run(const std::atomic<bool>& stop) {
     s.sweep(false);
     if (::poll(&p, 1, 20) <= 0) continue;
     beast::error_code ec;
-    tcp::socket socket(s.io);
+    Tcp::socket socket(s.io);
     s.acceptor.accept(socket, ec);
     if (ec) continue;
     std::lock_guard lock(s.mutex);

@@ -121,7 +121,7 @@ class Served {
         "--store",      (dir / "runs.db").string(),
         "--token-file", (dir / "token").string()};
     argv.insert(argv.end(), extra.begin(), extra.end());
-    output_ = dir / ("serve-" + std::to_string(++starts_) + ".out");
+    output_ = dir / ("serve-" + std::to_string(++start_count()) + ".out");
     manobra::test::ChildOptions options;
     options.output = output_;
     child_ = std::make_unique<manobra::test::Child>(argv, options);
@@ -198,7 +198,11 @@ class Served {
   std::unique_ptr<manobra::test::Child> child_;
   int port_ = -1;
   std::string token_;
-  static inline int starts_ = 0;
+  /// How many servers this test process started (each gets its own output file).
+  static int& start_count() {
+    static int count = 0;
+    return count;
+  }
 };
 
 /// A mission of one action (`wait` by default) that then ends.
