@@ -5,6 +5,20 @@
 namespace manobra::service::test {
 namespace {
 
+// Built with AddressSanitizer, a child's memory limit is AddressSanitizer's RSS limit
+// (support::spawn), not an address-space limit: it ends the child itself, with its own report.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
 class Faults : public ::testing::Test {
  protected:
   TempDir dir_{"service_faults"};
@@ -35,7 +49,9 @@ TEST_F(Faults, AnActionThatExhaustsMemoryEndsOnlyItsRun) {
   Served s(dir_.path(), {"--plugin", TROUBLE_PLUGIN, "--memory-limit", "1024"});
   const auto hog = s.submit({{"mission_text", one_action("hog")}});
   ASSERT_GT(hog, 0);
-  EXPECT_EQ(s.wait_ended(hog), "out_of_memory") << s.run(hog);
+  // Under AddressSanitizer the child ends by its RSS limit, reported as a failed run, as batch
+  // reports it; either way only that run ends and the next one completes.
+  EXPECT_EQ(s.wait_ended(hog), kAddressSanitizer ? "failed" : "out_of_memory") << s.run(hog);
   const auto ok = s.submit({{"mission", "industrial_robot.mis"}});
   EXPECT_EQ(s.wait_ended(ok), "completed");
 }
