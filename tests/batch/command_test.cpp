@@ -1,6 +1,7 @@
 // `manobra batch` end to end: real `manobra run` children, crashes, hangs, out of memory,
 // outputs, exit codes, sharding and merge.
 #include "batch_test_util.h"
+#include "slowdown.h"
 
 namespace manobra::batch::test {
 namespace {
@@ -99,19 +100,6 @@ TEST_F(Command, ClearanceAndCollisionFromTheChildsTrace) {
   EXPECT_EQ(jobs[4]["failures"][0], "1 collision(s), the first at 0 s");
 }
 
-// Built with AddressSanitizer, a child's memory limit is AddressSanitizer's RSS limit.
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kAddressSanitizer = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kAddressSanitizer = true;
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
-
 TEST_F(Command, CrashHangAndOutOfMemoryAreResultsAndTheBatchGoesOn) {
   write("s.yaml", "defaults:\n  wall_limit: 20\ncases:\n  - mission: crash.mis\n" + plugin() +
                       "  - mission: hang.mis\n    wall_limit: 1.5\n" + plugin() +
@@ -126,7 +114,7 @@ TEST_F(Command, CrashHangAndOutOfMemoryAreResultsAndTheBatchGoesOn) {
   EXPECT_EQ(jobs[0]["failures"][0], "crashed: SIGSEGV (Segmentation fault)");
   // What the child wrote before it died is kept (manobra run buffers its trace until the end).
   EXPECT_TRUE(jobs[0]["trace_tail"].is_array());
-  if (kAddressSanitizer) {
+  if (manobra::test::kAddressSanitizer) {
     // There the limit is AddressSanitizer's RSS limit (batch/src/runner.cpp): it ends the child
     // itself, which the batch reports as it reports any failed run, and the batch goes on.
     EXPECT_EQ(jobs[2]["verdict"], "error") << jobs[2].dump();
@@ -173,7 +161,8 @@ TEST_F(Command, ResultsOverTheSpecOrOneAnotherAreRefused) {
 }
 
 TEST_F(Command, ALimitTooSmallToStartTheChildIsOutOfMemoryNotACrash) {
-  if (kAddressSanitizer) GTEST_SKIP() << "there the limit is AddressSanitizer's RSS limit";
+  if (manobra::test::kAddressSanitizer)
+    GTEST_SKIP() << "there the limit is AddressSanitizer's RSS limit";
   // 1 MiB of address space: the kernel cannot even load manobra and kills it with SIGSEGV.
   write("ok.mis", one_action("wait", " DURATION=\"1\""));
   write("s.yaml", "cases:\n  - {mission: ok.mis, memory_limit: 1}\n");

@@ -1,23 +1,10 @@
 // Faults: a run whose plugin action crashes ends only that run; the service killed outright and
 // started again shows the run it was running as interrupted and keeps the others.
 #include "service_test_util.h"
+#include "slowdown.h"
 
 namespace manobra::service::test {
 namespace {
-
-// Built with AddressSanitizer, a child's memory limit is AddressSanitizer's RSS limit
-// (support::spawn), not an address-space limit: it ends the child itself, with its own report.
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kAddressSanitizer = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kAddressSanitizer = true;
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
 
 class Faults : public ::testing::Test {
  protected:
@@ -51,7 +38,8 @@ TEST_F(Faults, AnActionThatExhaustsMemoryEndsOnlyItsRun) {
   ASSERT_GT(hog, 0);
   // Under AddressSanitizer the child ends by its RSS limit, reported as a failed run, as batch
   // reports it; either way only that run ends and the next one completes.
-  EXPECT_EQ(s.wait_ended(hog), kAddressSanitizer ? "failed" : "out_of_memory") << s.run(hog);
+  EXPECT_EQ(s.wait_ended(hog), manobra::test::kAddressSanitizer ? "failed" : "out_of_memory")
+      << s.run(hog);
   const auto ok = s.submit({{"mission", "industrial_robot.mis"}});
   EXPECT_EQ(s.wait_ended(ok), "completed");
 }
