@@ -26,7 +26,11 @@ class PositionProjection final : public ob::ProjectionEvaluator {
   unsigned int getDimension() const override { return 3; }
   void defaultCellSizes() override {
     cellSizes_.resize(3);
-    for (int i = 0; i < 3; ++i) cellSizes_[i] = (bounds_.max[i] - bounds_.min[i]) / 20.0;
+    // A flat axis (a ground vehicle's height) is one cell.
+    for (int i = 0; i < 3; ++i) {
+      const double extent = bounds_.max[i] - bounds_.min[i];
+      cellSizes_[i] = extent > 0.0 ? extent / 20.0 : 1.0;
+    }
   }
   void project(const ob::State* state, Eigen::Ref<Eigen::VectorXd> out) const override {
     const YawPose p = from_state(kind_, state);
@@ -197,6 +201,23 @@ QueryMotionValidator::QueryMotionValidator(const ob::SpaceInformationPtr& si,
   }
 }
 
+template <class PoseAt>
+bool QueryMotionValidator::supported_along(const PoseAt& pose_at, double length,
+                                           double& last_free) const {
+  // The floor under a ground vehicle all along, every resolution(): a step count known first.
+  const double steps = std::ceil(length / query_.resolution());
+  const auto n = static_cast<std::uint64_t>(std::clamp(steps, 1.0, 1e9));
+  for (std::uint64_t k = 0; k <= n; ++k) {
+    const double t = static_cast<double>(k) / static_cast<double>(n);
+    counters_.checks.fetch_add(1, std::memory_order_relaxed);
+    if (!query_.supported(pose_at(t))) {
+      last_free = k == 0 ? 0.0 : static_cast<double>(k - 1) / static_cast<double>(n);
+      return false;
+    }
+  }
+  return true;
+}
+
 bool QueryMotionValidator::straight_cover(const ob::State* s1, const ob::State* s2,
                                           std::pair<ob::State*, double>& last_valid) const {
   const YawPose a = from_state(kind_, s1), b = from_state(kind_, s2);
@@ -205,19 +226,31 @@ bool QueryMotionValidator::straight_cover(const ob::State* s1, const ob::State* 
   const auto clearance_at = [&](const YawPose& p) {
     if (!((p.position.array() >= lo_.array()).all() && (p.position.array() <= hi_.array()).all()) ||
         !checker_.in_region(p))
-      return -1.0;
+      return detail::kBlocked;
     return query_.clearance(p);
   };
-  const auto at = [&](double t) { return clearance_at(YawPose{a.position + t * d, a.yaw}); };
-  const detail::CoverResult r = detail::cover(at, d.norm(), clearance_at(a), query_.resolution());
-  counters_.checks.fetch_add(r.evaluations + 1, std::memory_order_relaxed);
-  if (r.free) {
+  const auto pose_at = [&](double t) { return YawPose{a.position + t * d, a.yaw}; };
+  const auto at = [&](double t) { return clearance_at(pose_at(t)); };
+  // A piece the balls cannot cover: the shape itself at its end (its start is the end of the
+  // piece before it, or s1).
+  std::uint64_t pieces = 0;
+  const auto piece_free = [&](double, double tb) {
+    ++pieces;
+    return checker_.valid_pose(pose_at(tb));
+  };
+  const detail::CoverResult r = detail::cover(at, d.norm(), clearance_at(a), query_.resolution(),
+                                              !query_.shape_is_bounding_sphere(), piece_free);
+  counters_.checks.fetch_add(r.evaluations + pieces + 1, std::memory_order_relaxed);
+  double last_free = r.last_free_t;
+  bool free = r.free;
+  if (free && query_.on_ground()) free = supported_along(pose_at, d.norm(), last_free);
+  if (free) {
     ++valid_;
     return true;
   }
   if (last_valid.first != nullptr)
-    si_->getStateSpace()->interpolate(s1, s2, r.last_free_t, last_valid.first);
-  last_valid.second = r.last_free_t;
+    si_->getStateSpace()->interpolate(s1, s2, last_free, last_valid.first);
+  last_valid.second = last_free;
   ++invalid_;
   return false;
 }
@@ -287,23 +320,37 @@ bool QueryMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
   // Outside the bounds or the corridor counts as blocked.
   const auto clearance_of = [&](const ob::State* s) {
     const YawPose p = from_state(kind_, s);
-    if (!si_->satisfiesBounds(s) || !checker_.in_region(p)) return -1.0;
+    if (!si_->satisfiesBounds(s) || !checker_.in_region(p)) return detail::kBlocked;
     return query_.clearance(p);
   };
   const auto at = [&](double t) {
     motion.at(t, probe);
     return clearance_of(probe);
   };
+  const auto pose_at = [&](double t) {
+    motion.at(t, probe);
+    return from_state(kind_, probe);
+  };
+  std::uint64_t pieces = 0;
+  const auto piece_free = [&](double, double tb) {
+    ++pieces;
+    motion.at(tb, probe);
+    return si_->satisfiesBounds(probe) && checker_.valid_pose(from_state(kind_, probe));
+  };
   const detail::CoverResult r =
-      detail::cover(at, motion.length(), clearance_of(s1), query_.resolution());
-  counters_.checks.fetch_add(r.evaluations + 1, std::memory_order_relaxed);
+      detail::cover(at, motion.length(), clearance_of(s1), query_.resolution(),
+                    !query_.shape_is_bounding_sphere(), piece_free);
+  counters_.checks.fetch_add(r.evaluations + pieces + 1, std::memory_order_relaxed);
+  double last_free = r.last_free_t;
+  bool free = r.free;
+  if (free && query_.on_ground()) free = supported_along(pose_at, motion.length(), last_free);
   si_->freeState(probe);
-  if (r.free) {
+  if (free) {
     ++valid_;
     return true;
   }
-  if (last_valid.first != nullptr) motion.at(r.last_free_t, last_valid.first);
-  last_valid.second = r.last_free_t;
+  if (last_valid.first != nullptr) motion.at(last_free, last_valid.first);
+  last_valid.second = last_free;
   ++invalid_;
   return false;
 }

@@ -1,6 +1,7 @@
 // plan(): sets up OMPL for one request, solves under a counted budget, simplifies, reports.
 #include "manobra/planning/plan.h"
 
+#include <fmt/format.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -13,6 +14,7 @@
 #include <cmath>
 #include <exception>
 #include <mutex>
+#include <optional>
 
 #include "manobra/planning/ompl/ompl_space.h"
 #include "manobra/planning/ompl/planner_factory.h"
@@ -73,7 +75,11 @@ bool finite(const YawPose& p) {
 }
 
 std::string check_request(const PlanRequest& r, const SpaceQuery& query) {
-  if (!plannable(r.bounds)) {
+  // A ground vehicle's bounds are flat: its start's height (see ground_request()).
+  world::Aabb box = r.bounds;
+  if (query.on_ground() && box.min.z() == box.max.z())
+    box.max.z() = std::nextafter(box.min.z(), INFINITY);
+  if (!plannable(box)) {
     return "the planning bounds are empty or not finite";
   }
   if (!finite(r.start) || !finite(r.goal)) return "the start or goal pose is not finite";
@@ -187,6 +193,27 @@ PlanResult solve(const PlanRequest& req, const SpaceQuery& query, detail::Counte
   return result;
 }
 
+/// A ground vehicle plans in x, y and yaw at its start's height: the bounds' height is that one
+/// value, and a goal at another height is refused (it cannot climb or fall to it).
+std::optional<PlanResult> ground_request(PlanRequest& req) {
+  const double z = req.start.position.z();
+  const double rise = req.goal.position.z() - z;
+  if (std::abs(rise) > 1e-6) {
+    PlanResult refused;
+    refused.status = PlanStatus::InvalidGoal;
+    refused.message =
+        fmt::format("a ground vehicle stays at its ride height: the goal is {:.2f} m {} its start",
+                    std::abs(rise), rise > 0 ? "above" : "below");
+    return refused;
+  }
+  req.goal.position.z() = z;
+  if (std::isfinite(z) && z >= req.bounds.min.z() && z <= req.bounds.max.z()) {
+    req.bounds.min.z() = z;
+    req.bounds.max.z() = z;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::string_view plan_status_name(PlanStatus status) {
@@ -211,8 +238,12 @@ std::string_view plan_status_name(PlanStatus status) {
   return "unknown";
 }
 
-PlanResult plan(const PlanRequest& request, const SpaceQuery& query, std::stop_token stop) {
+PlanResult plan(const PlanRequest& original, const SpaceQuery& query, std::stop_token stop) {
   PlanResult result;
+  PlanRequest request = original;
+  if (query.on_ground() && finite(request.start) && finite(request.goal)) {
+    if (auto refused = ground_request(request)) return *refused;
+  }
   if (find_planner(request.planner) == nullptr) {
     result.status = PlanStatus::UnknownPlanner;
     result.message = "unknown planner \"" + request.planner + "\"";

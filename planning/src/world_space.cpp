@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "manobra/world/ground.h"
+
 namespace manobra::planning {
 
 // The one conversion between planning's poses and the world's (keep it the only one: the same
@@ -15,12 +17,21 @@ WorldSpace::WorldSpace(world::CollisionChecker checker, double resolution, Check
     : checker_(std::move(checker)),
       resolution_(resolution > 0.0 ? resolution : checker_.resolution() / 4.0),
       checking_(checking),
-      bounding_radius_(checker_.shape().bounding_radius()) {}
+      bounding_radius_(checker_.shape().bounding_radius()),
+      on_ground_(checker_.vehicle().kind == world::VehicleKind::Ground) {}
 
 bool WorldSpace::pose_free(const YawPose& pose) const {
   const world::Pose p = to_world(pose);
   const auto v = checking_ == Checking::FclOnly ? checker_.check_exact(p) : checker_.check(p);
-  return v == world::Validity::Free;
+  return v == world::Validity::Free && supported(pose);
+}
+
+bool WorldSpace::shape_is_bounding_sphere() const {
+  return checker_.shape().type == world::ShapeType::Sphere;
+}
+
+bool WorldSpace::supported(const YawPose& pose) const {
+  return !on_ground_ || world::ground_contact(checker_, to_world(pose)).supported;
 }
 
 double WorldSpace::clearance(const YawPose& pose) const {
@@ -37,7 +48,16 @@ bool WorldSpace::segment_free(const YawPose& a, const YawPose& b) const {
   const world::Pose wa = to_world(a), wb = to_world(b);
   const auto r = checking_ == Checking::FclOnly ? checker_.check_segment_exact(wa, wb)
                                                 : checker_.check_segment(wa, wb);
-  return r.validity == world::Validity::Free;
+  if (r.validity != world::Validity::Free) return false;
+  if (!on_ground_) return true;
+  // The floor under it all along: every quarter voxel (a step count known before the walk).
+  const auto n = step_count((b.position - a.position).norm(), checker_.resolution() / 4.0);
+  if (!n) return false;
+  const std::uint64_t steps = std::max<std::uint64_t>(*n, 1);
+  for (std::uint64_t k = 0; k <= steps; ++k)
+    if (!supported(interpolate(a, b, static_cast<double>(k) / static_cast<double>(steps))))
+      return false;
+  return true;
 }
 
 world::Aabb WorldSpace::bounds() const {

@@ -6,7 +6,7 @@ add_executable(manobra_planning_tests
   planners_test.cpp)
 if(TARGET manobra_world)
   target_sources(manobra_planning_tests PRIVATE world_space_test.cpp actions_test.cpp binding_test.cpp
-    waypoints_test.cpp shipped_missions_test.cpp)
+    waypoints_test.cpp shipped_missions_test.cpp ground_test.cpp)
   target_sources(manobra_planning_tests PRIVATE picture_test.cpp scenario_test.cpp
     maps_actions_test.cpp realtime_test.cpp tunnel_clearance_test.cpp)
   target_sources(manobra_planning_tests PRIVATE faults_test.cpp bounds_test.cpp feasibility_test.cpp)

@@ -249,12 +249,25 @@ TEST_F(Feasible, ClimbAtAndBeyondTheClimbRate) {
 
 TEST_F(Feasible, AGroundVehicleCannotClimb) {
   vehicle_ = "ground";
+  start_ = "2,2,0.43";  // on the room's floor (its top at z = 0), at the ride height
   EXPECT_TRUE(check("<MAC=\"straight\" LENGTH=\"1\"></MAC>").ok());
-  const Feasibility f = check("<MAC=\"straight\" LENGTH=\"1\" CLIMB=\"0.5\"></MAC>");
+  const Feasibility f = check("<MAC=\"straight\" LENGTH=\"1\" CLIMB=\"0.1\"></MAC>");
   ASSERT_EQ(f.errors.size(), 1U) << all(f);
   EXPECT_EQ(f.errors[0].message,
-            "straight: a ground vehicle cannot climb: the goal (3.00, 2.00, 2.00) is 0.50 m above "
+            "straight: a ground vehicle cannot climb: the goal (3.00, 2.00, 0.53) is 0.10 m above "
             "where it leaves from");
+}
+
+TEST_F(Feasible, AGroundVehicleAboveTheFloorIsToldWhereItRides) {
+  vehicle_ = "ground";
+  const Feasibility f = check("<MAC=\"straight\" LENGTH=\"1\"></MAC>");
+  ASSERT_FALSE(f.errors.empty());
+  EXPECT_EQ(f.errors[0].message,
+            "the start pose (2.00, 2.00, 1.50) (where straight leaves from) is not on the floor: "
+            "nothing holds the ground vehicle up within 0.20 m below its footprint (a hole, an "
+            "edge, or too high above the floor); the floor below is at z 0.00 m, where it rides "
+            "at z 0.42 m; nearest free place for the vehicle: (2.00, 2.00, 0.50), 1.00 m away")
+      << all(f);
 }
 
 }  // namespace

@@ -7,11 +7,23 @@
 #include <cmath>
 #include <limits>
 
+#include "manobra/world/ground.h"
+
 namespace manobra::world {
 namespace {
 
+bool on_ground(const CollisionChecker& checker) {
+  return checker.vehicle().kind == VehicleKind::Ground;
+}
+
+/// A ground vehicle stands on the floor there; any other vehicle needs none.
+bool supported(const CollisionChecker& checker, const Point& q, double yaw) {
+  return !on_ground(checker) || ground_contact(checker, Pose::from_yaw(q, yaw)).supported;
+}
+
 bool fits(const CollisionChecker& checker, const Aabb& bounds, const Point& q, double yaw) {
-  return bounds.contains(q) && checker.check(Pose::from_yaw(q, yaw)) == Validity::Free;
+  return bounds.contains(q) && checker.check(Pose::from_yaw(q, yaw)) == Validity::Free &&
+         supported(checker, q, yaw);
 }
 
 PlaceState state_at(const CollisionChecker& checker, const Aabb& bounds, const Probe& out,
@@ -19,8 +31,8 @@ PlaceState state_at(const CollisionChecker& checker, const Aabb& bounds, const P
   if (!bounds.contains(out.point)) return PlaceState::Outside;
   if (out.occupancy == Occupancy::Occupied || checker.occupancy(out.point) == Occupancy::Occupied)
     return out.occupancy == Occupancy::Unknown ? PlaceState::Unknown : PlaceState::Occupied;
-  if (fits(checker, bounds, out.point, yaw)) return PlaceState::Fits;
-  return PlaceState::TooClose;
+  if (checker.check(Pose::from_yaw(out.point, yaw)) != Validity::Free) return PlaceState::TooClose;
+  return supported(checker, out.point, yaw) ? PlaceState::Fits : PlaceState::NoFloor;
 }
 
 /// The distance from `p` to the nearest cell the checker calls occupied, exact (to the cells'
@@ -109,6 +121,8 @@ std::string_view to_string(PlaceState state) {
       return "unknown";
     case PlaceState::TooClose:
       return "too_close";
+    case PlaceState::NoFloor:
+      return "no_floor";
   }
   return "outside";
 }
@@ -131,6 +145,11 @@ Probe probe(const Map& map, const CollisionChecker& checker, const Point& p,
   out.occupancy = bounds.contains(p) ? map.occupancy(p) : Occupancy::Unknown;
   out.clearance = bounds.contains(p) ? clearance_at(checker, p, out.needed) : 0.0;
   out.state = state_at(checker, bounds, out, options.yaw);
+  if (on_ground(checker) && bounds.contains(p)) {
+    out.support_reach = support_reach(checker);
+    out.floor_top = ground_contact(checker, Pose::from_yaw(p, options.yaw)).floor_top;
+    if (out.floor_top) out.ride_height = ride_height(checker, *out.floor_top);
+  }
   if (out.state != PlaceState::Fits) search_nearest(map, checker, bounds, options, out);
   return out;
 }
@@ -154,6 +173,12 @@ std::vector<Point> sample_free(const CollisionChecker& checker, std::size_t n, s
     for (int i = 0; i < 3; ++i) {  // to the millimetre, as the points file keeps it
       q[i] = bounds.min[i] + unit() * (bounds.max[i] - bounds.min[i]);
       q[i] = std::round(q[i] * 1000.0) / 1000.0;
+    }
+    if (on_ground(checker)) {
+      // A ground vehicle's place is on the floor under the sampled point, at its ride height.
+      const auto top = ground_contact(checker, Pose::from_yaw(q, 0.0)).floor_top;
+      if (!top) continue;
+      q.z() = std::ceil(ride_height(checker, *top) * 1000.0) / 1000.0;
     }
     if (!fits(checker, bounds, q, 0.0)) continue;
     const bool apart = std::all_of(out.begin(), out.end(),
@@ -189,6 +214,18 @@ std::string describe_state(const Probe& probe) {
     case PlaceState::TooClose:
       return fmt::format("too close to an obstacle: clearance {:.2f} m, needs {:.2f} m",
                          probe.clearance, probe.needed);
+    case PlaceState::NoFloor: {
+      std::string text = fmt::format(
+          "not on the floor: nothing holds the ground vehicle up within {:.2f} m below its "
+          "footprint (a hole, an edge, or too high above the floor)",
+          probe.support_reach);
+      if (probe.ride_height)
+        text += fmt::format("; the floor below is at z {:.2f} m, where it rides at z {:.2f} m",
+                            // rounded first: a floor at z 0 never reads "-0.00"
+                            std::round(probe.floor_top.value_or(0.0) * 100.0) / 100.0 + 0.0,
+                            *probe.ride_height);
+      return text;
+    }
   }
   return "outside the map's bounds";
 }

@@ -2,11 +2,15 @@
 // clearances ca and cb with ca + cb ≥ ℓ, the balls around them cover the curve between them, so
 // the bounding sphere stays clear all along. Otherwise the interval is bisected, down to a
 // minimum length below which the motion is refused (never called free when it might not be).
+// With `pieces` (a vehicle whose shape is not its bounding sphere), a piece shorter than the
+// minimum that the balls cannot cover is decided by `piece_free(ta, tb)`, the shape's own
+// check, instead: a bounding sphere that touches the floor does not close the way.
 #pragma once
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 
 namespace manobra::planning::detail {
 
@@ -16,15 +20,26 @@ struct CoverResult {
   std::uint64_t evaluations = 0;
 };
 
-/// `clearance_at(t)` for t in [0, 1] (≤ 0: blocked or outside the region); `length` bounds the
-/// curve's arc length; `c0` is the clearance at t = 0.
-template <class ClearanceAt>
-CoverResult cover(const ClearanceAt& clearance_at, double length, double c0, double min_length) {
+/// The clearance of a point outside the region (bounds, corridor): blocked, whatever the shape.
+constexpr double kBlocked = -std::numeric_limits<double>::infinity();
+
+/// A piece check that decides nothing: pieces the balls cannot cover are refused.
+struct NoPieces {
+  bool operator()(double, double) const { return false; }
+};
+
+/// `clearance_at(t)` for t in [0, 1] (≤ 0: the bounding sphere touches something; kBlocked:
+/// outside the region); `length` bounds the curve's arc length; `c0` is the clearance at t = 0.
+/// Without `pieces`, a clearance ≤ 0 anywhere refuses the motion.
+template <class ClearanceAt, class PieceFree = NoPieces>
+CoverResult cover(const ClearanceAt& clearance_at, double length, double c0, double min_length,
+                  bool pieces = false, const PieceFree& piece_free = {}) {
   CoverResult r;
-  if (c0 <= 0.0) return r;
+  const auto refused = [pieces](double c) { return pieces ? c == kBlocked : c <= 0.0; };
+  if (refused(c0)) return r;
   const double c1 = clearance_at(1.0);
   r.evaluations = 1;
-  if (c1 <= 0.0) return r;
+  if (refused(c1)) return r;
   struct Interval {
     double ta, ca, tb, cb;
   };
@@ -36,15 +51,19 @@ CoverResult cover(const ClearanceAt& clearance_at, double length, double c0, dou
   while (size > 0) {
     const Interval in = stack[--size];
     const double len = length * (in.tb - in.ta);
-    if (in.ca + in.cb >= len) {
+    if (in.ca > 0.0 && in.cb > 0.0 && in.ca + in.cb >= len) {
       r.last_free_t = in.tb;
       continue;
     }
-    if (len < min_length || size + 2 > stack.size()) return r;
+    if (len < min_length || size + 2 > stack.size()) {
+      if (!pieces || !piece_free(in.ta, in.tb)) return r;
+      r.last_free_t = in.tb;
+      continue;
+    }
     const double tm = 0.5 * (in.ta + in.tb);
     const double cm = clearance_at(tm);
     ++r.evaluations;
-    if (cm <= 0.0) return r;
+    if (refused(cm)) return r;
     stack[size++] = {tm, cm, in.tb, in.cb};
     stack[size++] = {in.ta, in.ca, tm, cm};
   }

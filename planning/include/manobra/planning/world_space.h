@@ -23,7 +23,8 @@ class WorldSpace final : public SpaceQuery {
                       Checking checking = Checking::Field);
 
   /// Distance field first, then the exact voxel test and FCL for what is left
-  /// (world::CollisionChecker::check); FclOnly: FCL alone (check_exact).
+  /// (world::CollisionChecker::check); FclOnly: FCL alone (check_exact). A ground vehicle must
+  /// also stand on the floor there (supported()).
   bool pose_free(const YawPose& pose) const override;
   /// The field's distance bound minus the collision shape's bounding radius.
   double clearance(const YawPose& pose) const override;
@@ -37,6 +38,11 @@ class WorldSpace final : public SpaceQuery {
     return checking_ == Checking::FclOnly ? MotionChecking::Sampled : MotionChecking::Clearance;
   }
   Checking checking() const { return checking_; }
+  bool shape_is_bounding_sphere() const override;
+  /// The vehicle's kind is ground (world::VehicleKind::Ground).
+  bool on_ground() const override { return on_ground_; }
+  /// world::ground_contact: floor under every footprint point (ground vehicles only).
+  bool supported(const YawPose& pose) const override;
 
   const world::CollisionChecker& checker() const { return checker_; }
   /// The region planners may use: the field's grid.
@@ -47,6 +53,7 @@ class WorldSpace final : public SpaceQuery {
   double resolution_;
   Checking checking_;
   double bounding_radius_;
+  bool on_ground_;
 };
 
 /// planning's pose as the world's (rotation about +z by the yaw); the only such conversion.

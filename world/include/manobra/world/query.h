@@ -26,6 +26,7 @@ enum class PlaceState {
   Occupied,  ///< the point itself is in an occupied voxel (or a dynamic obstacle)
   Unknown,   ///< the point is in unknown space and the vehicle's policy treats it as occupied
   TooClose,  ///< the point is free but the shape there reaches an obstacle
+  NoFloor,   ///< a ground vehicle fits there but no floor holds it up (world/ground.h)
 };
 
 std::string_view to_string(PlaceState state);
@@ -56,6 +57,11 @@ struct Probe {
   /// grown by its safety margin). A shape that is not a sphere may fit with less.
   double needed = 0.0;
   PlaceState state = PlaceState::Outside;
+  /// Ground vehicles: how far below the shape the floor may be (support_reach()), the top of the
+  /// floor under the point, if any, and the centre height at which the vehicle stands on it.
+  double support_reach = 0.0;
+  std::optional<double> floor_top;
+  std::optional<double> ride_height;
   UnknownSpace policy = UnknownSpace::Occupied;
   /// The nearest place found where the vehicle fits (same yaw), and its distance from `point`.
   std::optional<Point> nearest;

@@ -84,6 +84,10 @@ class QueryMotionValidator final : public ob::MotionValidator {
   /// the clearance does not depend on the yaw), no OMPL state per point.
   bool straight_cover(const ob::State* s1, const ob::State* s2,
                       std::pair<ob::State*, double>& last_valid) const;
+  /// A ground vehicle's floor at every resolution() along a motion of `length` (m) whose pose
+  /// at t is pose_at(t); on failure `last_free` is the last supported t.
+  template <class PoseAt>
+  bool supported_along(const PoseAt& pose_at, double length, double& last_free) const;
   const SpaceQuery& query_;
   SpaceKind kind_;
   const QueryValidityChecker& checker_;
