@@ -13,6 +13,7 @@
 #include "manobra/planning/ompl/planner_factory.h"
 #include "manobra/planning/planners.h"
 #include "manobra/world/map.h"
+#include "manobra/world/query.h"
 #include "manobra/world/vehicle.h"
 
 namespace manobra::benchmark::detail {
@@ -132,7 +133,8 @@ tl::expected<Prepared, support::LocatedErrors> prepare(const Spec& spec, const P
   }
   auto points = planning::read_points(problem.map);
   if (!points) return fail(problem.map_where, points.error());
-  auto w = world::World::create(std::make_shared<world::Map>(std::move(*map)), vehicle);
+  const auto shared_map = std::make_shared<world::Map>(std::move(*map));
+  auto w = world::World::create(shared_map, vehicle);
   if (!w) return fail(problem.map_where, problem.map + ": " + w.error());
 
   Prepared out;
@@ -209,14 +211,18 @@ tl::expected<Prepared, support::LocatedErrors> prepare(const Spec& spec, const P
   const auto pos = [](const YawPose& p) {
     return fmt::format("({:g}, {:g}, {:g})", p.position.x(), p.position.y(), p.position.z());
   };
+  // What is wrong at a refused place, and the fix, as `run` and `check` say it (world/query.h).
+  const auto why = [&](const YawPose& p) {
+    world::ProbeOptions o;
+    o.yaw = p.yaw;
+    const world::Probe probe = world::probe(*shared_map, out.world->checker(), p.position, o);
+    if (probe.state == world::PlaceState::Fits) return std::string("in collision for this vehicle");
+    return world::describe_state(probe) + "; " + world::describe_fix(probe);
+  };
   if (!r.bounds.contains(r.start.position) || !out.space->pose_free(r.start))
-    return fail(problem.start_where,
-                fmt::format("the start {} is outside the map or in collision for this vehicle",
-                            pos(r.start)));
+    return fail(problem.start_where, fmt::format("the start {} is {}", pos(r.start), why(r.start)));
   if (!r.bounds.contains(r.goal.position) || !out.space->pose_free(r.goal))
-    return fail(problem.where,
-                fmt::format("the {} goal {} is outside the map or in collision for this vehicle", a,
-                            pos(r.goal)));
+    return fail(problem.where, fmt::format("the {} goal {} is {}", a, pos(r.goal), why(r.goal)));
   return out;
 }
 

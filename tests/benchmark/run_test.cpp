@@ -161,10 +161,18 @@ TEST_F(RunTest, ProblemErrorsAreLocatedBeforeAnyRun) {
               HasSubstr("s.yaml:5:22: TARGET \"nowhere\" is not a named point of"));
   EXPECT_THAT(run_errors(spec("attic", "{X: 5}")),
               HasSubstr("s.yaml:4:12: start \"attic\" is not a named point of"));
-  EXPECT_THAT(run_errors(spec("[500, 1, 1]", "{X: 5}")),
-              HasSubstr("s.yaml:4:12: the start (500, 1, 1) is outside the map or in collision"));
-  EXPECT_THAT(run_errors(spec("home", "{X: 900}")),
-              HasSubstr("s.yaml:2:5: the goto goal (900, 1.4, 1.5) is outside the map or in"));
+  EXPECT_THAT(
+      run_errors(spec("[500, 1, 1]", "{X: 5}")),
+      HasSubstr("s.yaml:4:12: the start (500, 1, 1) is outside the map's bounds by 461.00 m "
+                "(x +461.00 m); nearest free place for the vehicle: (37.80, 1.00, 1.00)"));
+  EXPECT_THAT(
+      run_errors(spec("home", "{X: 900}")),
+      HasSubstr("s.yaml:2:5: the goto goal (900, 1.4, 1.5) is outside the map's bounds by "
+                "861.00 m (x +861.00 m); nearest free place for the vehicle: (38.00, 1.40, 3.50)"));
+  // Inside the map: occupied, with the nearest place the vehicle fits.
+  EXPECT_THAT(run_errors(spec("home", "{X: 5, Z: 0.1}")),
+              HasSubstr("s.yaml:2:5: the goto goal (5, 1.4, 0.1) is occupied; nearest free place "
+                        "for the vehicle: (5.00, 1.40, 0.70), 0.60 m away"));
   EXPECT_THAT(run_errors(spec("home", "{X: 5}", "{planner: RRT, settings: {rnage: 2}}")),
               HasSubstr("s.yaml:6:38: RRT has no setting \"rnage\" (known: goal_bias,"));
   EXPECT_THAT(run_errors(spec("home", "{X: 5}", "{planner: RRT, settings: {range: far}}")),
