@@ -1,20 +1,31 @@
-// One planner run inside a child process: OMPL's Benchmark with one planner and one run over a
-// SimpleSetup on the problem's world, manobra's columns added by the post-run event, the result
-// sent to the parent as one JSON document.
+// One planner run inside a child process: one run of one planner over a SimpleSetup on the
+// problem's world, recorded as OMPL's Benchmark records a run (its properties, manobra's columns
+// added as by a post-run event, the progress samples), the result sent to the parent as one JSON
+// document.
 #include <fmt/format.h>
 #include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/tools/benchmark/Benchmark.h>
+#include <ompl/tools/benchmark/MachineSpecs.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
+#include <ompl/util/String.h>
+#include <ompl/util/Time.h>
 #include <sys/resource.h>
 #include <time.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
 #include <filesystem>
+#include <map>
+#include <mutex>
 #include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
 
 #include "internal.h"
 #include "manobra/planning/ompl/ompl_space.h"
@@ -155,6 +166,86 @@ RunSetup::RunSetup(const Prepared& p, const PlannerSource& src, const PlannerCon
 
 namespace {
 
+/// The time and memory limits of a run, tested in the thread that evaluates them: the time at
+/// every test, the process's memory (a read of /proc) at most every 0.1 s, as often as OMPL's
+/// Benchmark tests both. Safe to evaluate from several threads (a PRM-like planner's roadmap
+/// thread tests the same condition).
+class RunLimits {
+ public:
+  RunLimits(double seconds, ompl::machine::MemUsage_t max_memory)
+      : end_(Clock::now() +
+             std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds))),
+        max_memory_(max_memory),
+        next_memory_test_(Clock::now().time_since_epoch().count()) {}
+  bool reached() {
+    const auto now = Clock::now();
+    if (now >= end_ || memory_exceeded_.load(std::memory_order_relaxed)) return true;
+    auto next = next_memory_test_.load(std::memory_order_relaxed);
+    if (now.time_since_epoch().count() >= next &&
+        next_memory_test_.compare_exchange_strong(
+            next, (now + std::chrono::milliseconds(100)).time_since_epoch().count())) {
+      if (ompl::machine::getProcessMemoryUsage() >= max_memory_) memory_exceeded_ = true;
+    }
+    return memory_exceeded_.load(std::memory_order_relaxed);
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point end_;
+  ompl::machine::MemUsage_t max_memory_;
+  std::atomic<Clock::rep> next_memory_test_;
+  std::atomic<bool> memory_exceeded_{false};
+};
+
+/// OMPL's progress properties sampled every `period` s while the planner solves, on a thread of
+/// their own as OMPL's Benchmark samples them (only for planners that declare any).
+class ProgressSampler {
+ public:
+  ProgressSampler(const ob::Planner::PlannerProgressProperties& properties, double period) {
+    if (properties.empty()) return;
+    thread_ = std::thread([this, &properties, period] {
+      const auto t0 = ompl::time::now();
+      std::unique_lock lock(mutex_);
+      while (!done_) {
+        if (cv_.wait_for(lock, std::chrono::duration<double>(period)) == std::cv_status::no_timeout)
+          return;
+        std::map<std::string, std::string> data;
+        data["time REAL"] = ompl::toString(ompl::time::seconds(ompl::time::now() - t0));
+        for (const auto& property : properties) data[property.first] = property.second();
+        samples_.push_back(std::move(data));
+      }
+    });
+  }
+  /// Stops sampling; the samples taken.
+  ot::Benchmark::RunProgressData finish() {
+    if (thread_.joinable()) {
+      {
+        std::lock_guard lock(mutex_);
+        done_ = true;
+      }
+      cv_.notify_all();
+      thread_.join();
+    }
+    return std::move(samples_);
+  }
+  ~ProgressSampler() { finish(); }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  bool done_ = false;
+  ot::Benchmark::RunProgressData samples_;
+  std::thread thread_;
+};
+
+/// One run recorded as OMPL 1.5.2's `Benchmark::benchmark` records it (the same properties,
+/// computed in the same order: the planner cleared, the pre-run event, the solve, the solution's
+/// and simplified solution's properties, the planner data, the post-run event), except for
+/// the termination condition. OMPL's solves with `Planner::solve(fn, 0.1)`, whose condition is
+/// evaluated on a thread started for each solve, waking every millisecond and joined inside the
+/// measured time: on a solve of a millisecond, that thread is most of what is measured. Here
+/// the same limits are tested in the solving thread (RunLimits) and no thread is started
+/// for a planner without progress properties.
 nlohmann::json run_one(const Spec& spec, const Prepared& p, const PlannerSource& src,
                        const PlannerConfig& c, std::uint32_t seed) {
   const PlanRequest& req = p.request;
@@ -162,50 +253,110 @@ nlohmann::json run_one(const Spec& spec, const Prepared& p, const PlannerSource&
   og::SimpleSetup& ss = setup.ss;
   Counters& counters = setup.counters;
   const auto si = ss.getSpaceInformation();
+  const auto& pdef = ss.getProblemDefinition();
   const auto& planner = setup.planner;
 
-  ot::Benchmark b(ss, spec.name + "." + p.problem->name);
-  b.addPlanner(planner);
-  const std::string map_name = std::filesystem::path(p.problem->map).filename().string();
-  b.setPreRunEvent([&counters](const ob::PlannerPtr&) {
-    counters.checks = 0;
-    counters.iterations = 0;
-  });
-  b.setPostRunEvent([&](const ob::PlannerPtr&, ot::Benchmark::RunProperties& run) {
-    run["validity checks INTEGER"] = std::to_string(counters.checks.load());
-    run["segment checks INTEGER"] =
-        std::to_string(si->getMotionValidator()->getCheckedMotionCount());
-    run["planner iterations INTEGER"] = std::to_string(counters.iterations.load());
-    run["map STRING"] = map_name;
-    run["action STRING"] = p.problem->action;
-    run["seed INTEGER"] = std::to_string(seed);
-    run["cpu time REAL"] = fmt::format("{:g}", setup.cpu_seconds());
-    run["solve page faults INTEGER"] = std::to_string(setup.page_faults());
-    run["solve preemptions INTEGER"] = std::to_string(setup.preemptions());
-    if (ss.haveExactSolutionPath()) {
-      // The path as flown, not its bare states: along its own motions (the Dubins curves of a
-      // curve problem), at most the space's resolution (a quarter voxel) apart.
-      const double step = p.space->resolution();
-      const Path path = planning::detail::to_poses(ss.getSolutionPath(), req.space, step);
-      run["min clearance REAL"] = std::to_string(min_clearance(*p.space, path, step));
-      const bool exact = path_free_exact(p.space->checker(), path, step);
-      run["fcl verified BOOLEAN"] = std::to_string(exact ? 1 : 0);
-    }
-  });
-  ot::Benchmark::Request request(spec.time_limit, spec.memory_limit_mib, 1, 0.05, false, false,
-                                 spec.simplify);
-  b.benchmark(request);
+  if (!si->isSetup()) si->setup();
+  planner->setProblemDefinition(pdef);
+  if (!planner->isSetup()) planner->setup();
+  std::stringstream info;
+  ss.print(info);
+  info << std::endl << "Properties of benchmarked planners:" << std::endl;
+  planner->printProperties(info);
+  ss.setup();
+  const auto mem_start = ompl::machine::getProcessMemoryUsage();
+  const auto max_mem =
+      mem_start + static_cast<ompl::machine::MemUsage_t>(spec.memory_limit_mib * 1024 * 1024);
 
-  const auto& exp = b.getRecordedExperimentData();
+  planner->clear();
+  pdef->clearSolutionPaths();
+  si->getMotionValidator()->resetMotionCounter();
+  counters.checks = 0;
+  counters.iterations = 0;
+
+  ob::PlannerStatus status;
+  double time_used = 0.0;
+  ot::Benchmark::RunProgressData progress;
+  {
+    const auto t0 = ompl::time::now();
+    try {
+      RunLimits limits(spec.time_limit, max_mem);
+      ProgressSampler sampler(planner->getPlannerProgressProperties(), 0.05);
+      status =
+          planner->solve(ob::PlannerTerminationCondition([&limits] { return limits.reached(); }));
+      progress = sampler.finish();
+    } catch (const std::runtime_error&) {
+      // OMPL's Benchmark records such a run with an unknown status
+    }
+    time_used = ompl::time::seconds(ompl::time::now() - t0);
+  }
+  const auto mem_end = ompl::machine::getProcessMemoryUsage();
+
+  ot::Benchmark::RunProperties run;
+  run["time REAL"] = ompl::toString(time_used);
+  run["memory REAL"] = ompl::toString(
+      static_cast<double>(mem_end > mem_start ? mem_end - mem_start : 0) / (1024.0 * 1024.0));
+  run["status ENUM"] =
+      std::to_string(static_cast<int>(static_cast<ob::PlannerStatus::StatusType>(status)));
+  run["solved BOOLEAN"] = std::to_string(ss.haveExactSolutionPath());
+  run["valid segment fraction REAL"] =
+      ompl::toString(si->getMotionValidator()->getValidMotionFraction());
+  if (ss.haveSolutionPath()) {
+    const auto path_properties = [&](const std::string& prefix) {
+      og::PathGeometric& path = ss.getSolutionPath();
+      run[prefix + "solution length REAL"] = ompl::toString(path.length());
+      run[prefix + "solution smoothness REAL"] = ompl::toString(path.smoothness());
+      run[prefix + "solution clearance REAL"] = ompl::toString(path.clearance());
+      run[prefix + "solution segments INTEGER"] = std::to_string(path.getStateCount() - 1);
+      const std::string correct =
+          prefix.empty() ? "correct solution" : "simplified correct solution";
+      run[correct + " BOOLEAN"] = std::to_string(path.check());
+      const unsigned factor = ss.getStateSpace()->getValidSegmentCountFactor();
+      ss.getStateSpace()->setValidSegmentCountFactor(factor * 4);
+      run[correct + " strict BOOLEAN"] = std::to_string(path.check());
+      ss.getStateSpace()->setValidSegmentCountFactor(factor);
+    };
+    run["approximate solution BOOLEAN"] = std::to_string(pdef->hasApproximateSolution());
+    run["solution difference REAL"] = ompl::toString(pdef->getSolutionDifference());
+    path_properties("");
+    if (spec.simplify) {
+      const auto t0 = ompl::time::now();
+      ss.simplifySolution();
+      run["simplification time REAL"] = ompl::toString(ompl::time::seconds(ompl::time::now() - t0));
+      path_properties("simplified ");
+    }
+  }
+  ob::PlannerData pd(si);
+  planner->getPlannerData(pd);
+  run["graph states INTEGER"] = std::to_string(pd.numVertices());
+  run["graph motions INTEGER"] = std::to_string(pd.numEdges());
+  for (const auto& prop : pd.properties) run[prop.first] = prop.second;
+
+  run["validity checks INTEGER"] = std::to_string(counters.checks.load());
+  run["segment checks INTEGER"] = std::to_string(si->getMotionValidator()->getCheckedMotionCount());
+  run["planner iterations INTEGER"] = std::to_string(counters.iterations.load());
+  run["map STRING"] = std::filesystem::path(p.problem->map).filename().string();
+  run["action STRING"] = p.problem->action;
+  run["seed INTEGER"] = std::to_string(seed);
+  run["cpu time REAL"] = fmt::format("{:g}", setup.cpu_seconds());
+  run["solve page faults INTEGER"] = std::to_string(setup.page_faults());
+  run["solve preemptions INTEGER"] = std::to_string(setup.preemptions());
+  if (ss.haveExactSolutionPath()) {
+    // The path as flown, not its bare states: along its own motions (the Dubins curves of a
+    // curve problem), at most the space's resolution (a quarter voxel) apart.
+    const double step = p.space->resolution();
+    const Path path = planning::detail::to_poses(ss.getSolutionPath(), req.space, step);
+    run["min clearance REAL"] = std::to_string(min_clearance(*p.space, path, step));
+    const bool exact = path_free_exact(p.space->checker(), path, step);
+    run["fcl verified BOOLEAN"] = std::to_string(exact ? 1 : 0);
+  }
+
   nlohmann::json out;
-  out["setup"] = exp.setupInfo;
-  out["host"] = exp.host;
-  if (exp.planners.empty() || exp.planners[0].runs.empty())
-    throw std::runtime_error("OMPL's Benchmark recorded no run");
-  out["run"] = exp.planners[0].runs[0];
+  out["setup"] = info.str();
+  out["host"] = ompl::machine::getHostname();
+  out["run"] = run;
   out["progress"] = nlohmann::json::array();
-  if (!exp.planners[0].runsProgressData.empty())
-    out["progress"] = exp.planners[0].runsProgressData[0];
+  if (!planner->getPlannerProgressProperties().empty()) out["progress"] = progress;
   return out;
 }
 

@@ -108,9 +108,6 @@ ChildResult run_in_child(const Spec& spec, const detail::Prepared& p,
       ::dup2(null, 1);
     }
     support::set_address_space_limit(limit);
-    // OMPL's Benchmark asks `lscpu` (popen) for the CPU on every call, which costs more than a
-    // short run: the parent asked once; here the command is not found.
-    ::setenv("PATH", "/nonexistent", 1);
     detail::run_child(spec, p, src, c, seed, out[1]);
   }
   ::close(out[1]);

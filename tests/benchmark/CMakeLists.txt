@@ -5,6 +5,9 @@ find_package(SQLite3 REQUIRED)
 add_library(manobra_benchmark_trouble_planners MODULE trouble_planners.cpp)
 target_include_directories(manobra_benchmark_trouble_planners SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(manobra_benchmark_trouble_planners PRIVATE manobra_warnings ${OMPL_LIBRARIES})
+add_library(manobra_benchmark_probe_planner MODULE probe_planner.cpp)
+target_include_directories(manobra_benchmark_probe_planner SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(manobra_benchmark_probe_planner PRIVATE manobra_warnings ${OMPL_LIBRARIES})
 
 add_executable(manobra_benchmark_tests
   spec_test.cpp
@@ -15,10 +18,12 @@ add_executable(manobra_benchmark_tests
 )
 target_link_libraries(manobra_benchmark_tests PRIVATE manobra_warnings manobra_benchmark GTest::gmock
                                                   GTest::gtest_main SQLite::SQLite3)
-add_dependencies(manobra_benchmark_tests manobra manobra_benchmark_trouble_planners)
+add_dependencies(manobra_benchmark_tests manobra manobra_benchmark_trouble_planners
+                 manobra_benchmark_probe_planner)
 target_compile_definitions(manobra_benchmark_tests PRIVATE
   MANOBRA_EXE="$<TARGET_FILE:manobra>"
   TROUBLE_PLANNERS="$<TARGET_FILE:manobra_benchmark_trouble_planners>"
+  PROBE_PLANNER="$<TARGET_FILE:manobra_benchmark_probe_planner>"
   MANOBRA_SOURCE_DIR="${MANOBRA_SOURCE_DIR}")
 gtest_discover_tests(manobra_benchmark_tests TEST_PREFIX "benchmark." DISCOVERY_TIMEOUT 60)
 target_link_libraries(manobra_benchmark_tests PRIVATE manobra_test_common)

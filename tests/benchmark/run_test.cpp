@@ -23,6 +23,20 @@ class RunTest : public BenchTest {
   }
 };
 
+/// The small spec's problem twice: maze_hop_field (the default checker) and maze_hop_SUFFIX
+/// with `checker: CHECKER`.
+std::string twins(const std::string& planners, const std::string& suffix,
+                  const std::string& checker) {
+  std::string spec = small_spec(planners);
+  spec.replace(spec.find("maze_hop"), 8, "maze_hop_field");
+  const std::string twin = spec.substr(spec.find("  - name: maze_hop_field"),
+                                       spec.find("planners:") - spec.find("  - name:"));
+  std::string other = twin;
+  other.replace(other.find("_field"), 6, "_" + suffix);
+  spec.replace(spec.find("planners:"), 0, other + "    checker: " + checker + "\n");
+  return spec;
+}
+
 const std::string kTwoPlanners =
     "  - RRTConnect\n  - {planner: RRTstar, name: RRTstar_r2, settings: {range: 2}}\n";
 
@@ -91,14 +105,7 @@ TEST_F(RunTest, SameSpecAndSeedGiveTheSameResults) {
 }
 
 TEST_F(RunTest, TwinsUnderTheTwoCheckersGetTheSameSeeds) {
-  std::string spec = small_spec("  - RRTConnect\n");
-  spec.replace(spec.find("maze_hop"), 8, "maze_hop_field");
-  const std::string twin = spec.substr(spec.find("  - name: maze_hop_field"),
-                                       spec.find("planners:") - spec.find("  - name:"));
-  std::string fcl = twin;
-  fcl.replace(fcl.find("_field"), 6, "_fcl");
-  spec.replace(spec.find("planners:"), 0, fcl + "    checker: fcl\n");
-  const auto r = run(spec);
+  const auto r = run(twins("  - RRTConnect\n", "fcl", "fcl"));
   ASSERT_EQ(r.experiments.size(), 2u);
   EXPECT_EQ(r.experiments[1].problem, "maze_hop_fcl");
   for (std::size_t k = 0; k < 2; ++k)
@@ -119,6 +126,28 @@ TEST_F(RunTest, OmplsOwnMotionValidatorWithFclIsABaseline) {
     EXPECT_GT(std::stoull(run.at("validity checks INTEGER")),
               std::stoull(run.at("segment checks INTEGER")));
   }
+}
+
+TEST_F(RunTest, ASolveStartsNoThread) {
+  // The planner counts its process's threads when it is made and while it solves: the run's
+  // time and memory limits are tested in the solving thread, not on a thread of their own.
+  const auto r = run(small_spec("  - ThreadProbe\n", "plugins: [" PROBE_PLANNER "]\n"));
+  ASSERT_EQ(r.experiments.size(), 1u);
+  ASSERT_EQ(r.crashed, 0u);
+  for (const auto& run : r.experiments[0].planners[0].runs)
+    EXPECT_EQ(run.at("solve threads started INTEGER"), "0");
+}
+
+TEST_F(RunTest, FieldAndOmplFclPathsBothPassTheReCheckAsFlown) {
+  const auto r = run(twins("  - RRTConnect\n  - KPIECE1\n  - BKPIECE1\n", "ompl_fcl", "ompl-fcl"));
+  ASSERT_EQ(r.experiments.size(), 2u);
+  for (const auto& e : r.experiments)
+    for (const auto& p : e.planners)
+      for (const auto& run : p.runs) {
+        EXPECT_EQ(run.at("solved BOOLEAN"), "1") << e.problem << " " << p.name;
+        EXPECT_EQ(run.at("fcl verified BOOLEAN"), "1") << e.problem << " " << p.name;
+        EXPECT_GE(std::stod(run.at("min clearance REAL")), 0.0) << e.problem << " " << p.name;
+      }
 }
 
 TEST_F(RunTest, ACurveIsReCheckedAlongItsArcNotItsChord) {
