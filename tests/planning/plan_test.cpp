@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 
 #include "spheres.h"
@@ -39,6 +41,48 @@ TEST(Plan, FindsTheGapInAWall) {
   EXPECT_NEAR(r.length, path_length(r.path), 1e-9);
   EXPECT_GT(r.checks, 0u);
   EXPECT_GT(r.iterations, 0u);
+}
+
+long thread_count() {
+  long n = 0;
+  std::error_code ec;
+  for (std::filesystem::directory_iterator it("/proc/self/task", ec), end; !ec && it != end;
+       it.increment(ec))
+    ++n;
+  return n;
+}
+
+/// The spheres space, counting its process's threads whenever the planner asks it something.
+class ThreadCountingSpace final : public SpaceQuery {
+ public:
+  explicit ThreadCountingSpace(const SpheresSpace& inner) : inner_(inner) {}
+  bool pose_free(const YawPose& p) const override {
+    most_ = std::max(most_, thread_count());
+    return inner_.pose_free(p);
+  }
+  double clearance(const YawPose& p) const override {
+    most_ = std::max(most_, thread_count());
+    return inner_.clearance(p);
+  }
+  double resolution() const override { return inner_.resolution(); }
+  long most() const { return most_; }
+
+ private:
+  const SpheresSpace& inner_;
+  mutable long most_ = 0;
+};
+
+TEST(Plan, ASolveStartsNoThread) {
+  // The budget and stop request are tested in the solving thread: no thread is started to
+  // watch the time, as OMPL's timed termination conditions do.
+  const SpheresSpace spheres(wall_with_gap(), 0.2);
+  for (const char* planner : {"RRTConnect", "KPIECE1", "BKPIECE1"}) {
+    const ThreadCountingSpace space(spheres);
+    const long before = thread_count();
+    const PlanResult r = plan(through_wall(planner), space);
+    ASSERT_EQ(r.status, PlanStatus::Solved) << planner << ": " << r.message;
+    EXPECT_EQ(space.most(), before) << planner;
+  }
 }
 
 TEST(Plan, HeadingOfExactlyHalfATurnIsAValidStart) {
