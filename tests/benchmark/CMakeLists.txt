@@ -7,6 +7,7 @@ target_include_directories(manobra_benchmark_trouble_planners SYSTEM PRIVATE ${O
 target_link_libraries(manobra_benchmark_trouble_planners PRIVATE manobra_warnings ${OMPL_LIBRARIES})
 add_library(manobra_benchmark_probe_planner MODULE probe_planner.cpp)
 target_include_directories(manobra_benchmark_probe_planner SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+target_include_directories(manobra_benchmark_probe_planner PRIVATE ${MANOBRA_SOURCE_DIR}/tests/common)
 target_link_libraries(manobra_benchmark_probe_planner PRIVATE manobra_warnings ${OMPL_LIBRARIES})
 
 add_executable(manobra_benchmark_tests

@@ -9,21 +9,15 @@
 
 #include <algorithm>
 #include <cstring>
-#include <filesystem>
 #include <string>
+
+#include "threads.h"
 
 namespace {
 
 namespace ob = ompl::base;
 
-long thread_count() {
-  long n = 0;
-  std::error_code ec;
-  for (std::filesystem::directory_iterator it("/proc/self/task", ec), end; !ec && it != end;
-       it.increment(ec))
-    ++n;
-  return n;
-}
+using manobra::test::thread_count;
 
 class ThreadProbe final : public ob::Planner {
  public:

@@ -4,10 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <numbers>
 
 #include "spheres.h"
+#include "threads.h"
 
 namespace manobra::planning {
 namespace {
@@ -43,14 +43,7 @@ TEST(Plan, FindsTheGapInAWall) {
   EXPECT_GT(r.iterations, 0u);
 }
 
-long thread_count() {
-  long n = 0;
-  std::error_code ec;
-  for (std::filesystem::directory_iterator it("/proc/self/task", ec), end; !ec && it != end;
-       it.increment(ec))
-    ++n;
-  return n;
-}
+using manobra::test::thread_count;
 
 /// The spheres space, counting its process's threads whenever the planner asks it something.
 class ThreadCountingSpace final : public SpaceQuery {
