@@ -34,17 +34,25 @@ const std::atomic<bool>& StopFlag::flag() const {
   return g_stop;
 }
 
-StopOnSignal::StopOnSignal(std::function<void()> on_stop) {
+StopOnSignal::StopOnSignal(std::function<void()> on_stop, std::function<void(bool)> on_pause) {
   sigemptyset(&set_);
   sigaddset(&set_, SIGINT);
   sigaddset(&set_, SIGTERM);
   sigaddset(&set_, SIGHUP);
   sigaddset(&set_, SIGPIPE);
+  if (on_pause) {
+    sigaddset(&set_, SIGUSR1);
+    sigaddset(&set_, SIGUSR2);
+  }
   pthread_sigmask(SIG_BLOCK, &set_, &old_);
-  thread_ = std::thread([this, on_stop = std::move(on_stop)] {
+  thread_ = std::thread([this, on_stop = std::move(on_stop), on_pause = std::move(on_pause)] {
     const timespec tick{0, 100'000'000};
     while (!done_.load()) {
-      if (sigtimedwait(&set_, nullptr, &tick) > 0) on_stop();
+      const int sig = sigtimedwait(&set_, nullptr, &tick);
+      if (sig == SIGUSR1 || sig == SIGUSR2)
+        on_pause(sig == SIGUSR1);
+      else if (sig > 0)
+        on_stop();
     }
   });
 }

@@ -4,7 +4,8 @@
 // (async-signal-safe); the previous handlers come back when it is destroyed. One at a time.
 // StopOnSignal: for a run that must be told (run: MissionRun::request_stop): SIGINT, SIGTERM,
 // SIGHUP (the terminal went away) and a SIGPIPE sent to the process are blocked in every thread
-// and taken by a watcher thread, so nothing unsafe runs in a handler.
+// and taken by a watcher thread, so nothing unsafe runs in a handler; with `on_pause`, SIGUSR1
+// (pause) and SIGUSR2 (resume) too.
 #pragma once
 
 #include <signal.h>
@@ -34,7 +35,9 @@ class StopFlag {
 class StopOnSignal {
  public:
   /// `on_stop` runs on the watcher thread for each SIGINT, SIGTERM, SIGHUP or SIGPIPE.
-  explicit StopOnSignal(std::function<void()> on_stop);
+  /// `on_pause(true)` for each SIGUSR1, `on_pause(false)` for each SIGUSR2, when given.
+  explicit StopOnSignal(std::function<void()> on_stop,
+                        std::function<void(bool)> on_pause = nullptr);
   ~StopOnSignal();
   StopOnSignal(const StopOnSignal&) = delete;
   StopOnSignal& operator=(const StopOnSignal&) = delete;

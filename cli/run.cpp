@@ -350,7 +350,16 @@ int run_mission(const RunArgs& a) {
   std::signal(SIGPIPE, SIG_IGN);
   LoadTimes load;
   std::stop_source stop;
-  StopOnSignal on_signal([&stop] { stop.request_stop(); });
+  // SIGUSR1 pauses a real-time run's clock and SIGUSR2 resumes it; a simulated run ignores both.
+  RealTimeClock realtime;
+  StopOnSignal on_signal([&stop] { stop.request_stop(); },
+                         [&](bool pause) {
+                           if (!a.realtime) return;
+                           if (pause)
+                             realtime.pause();
+                           else
+                             realtime.resume();
+                         });
   if (!outputs_apart(a)) return 2;
   Registry registry;
   if (!make_registry(a.plugins, registry, std::cerr)) return 1;
@@ -371,7 +380,6 @@ int run_mission(const RunArgs& a) {
   auto options = run_options(a);
   if (!options) return 2;
   options->stop = stop.get_token();
-  RealTimeClock realtime;
   if (a.realtime) options->clock = &realtime;
   if (const int bad = check_world_options(a); bad != 0) return bad;
   mark = std::chrono::steady_clock::now();

@@ -83,6 +83,8 @@ pid_t spawn(const SpawnOptions& o) {
     if (o.hold_stop_signals) {
       sigaddset(&mask, SIGINT);
       sigaddset(&mask, SIGTERM);
+      sigaddset(&mask, SIGUSR1);
+      sigaddset(&mask, SIGUSR2);
     }
     ::sigprocmask(SIG_SETMASK, &mask, nullptr);
     for (const int s : {SIGINT, SIGTERM, SIGPIPE, SIGCHLD}) ::signal(s, SIG_DFL);

@@ -9,10 +9,54 @@ Micros Clock::elapsed_wall() const {
       .count();
 }
 
+void RealTimeClock::start() {
+  std::lock_guard lock(mutex_);
+  wall_start_ = std::chrono::steady_clock::now();
+  origin_ = wall_start_;
+  if (paused_) paused_at_ = wall_start_;
+}
+
 bool RealTimeClock::wait_until(Micros t) {
-  const auto deadline = wall_start_ + std::chrono::microseconds(t);
   std::unique_lock lock(mutex_);
-  cv_.wait_until(lock, deadline, [&] { return interrupted_; });
+  // The deadline moves with each pause: waited for again after every wake.
+  for (;;) {
+    if (interrupted_ || paused_) return false;
+    const auto deadline = origin_ + std::chrono::microseconds(t);
+    if (std::chrono::steady_clock::now() >= deadline) return true;
+    cv_.wait_until(lock, deadline);
+  }
+}
+
+bool RealTimeClock::pause() {
+  {
+    std::lock_guard lock(mutex_);
+    if (paused_) return false;
+    paused_ = true;
+    paused_at_ = std::chrono::steady_clock::now();
+  }
+  cv_.notify_all();
+  return true;
+}
+
+bool RealTimeClock::resume() {
+  {
+    std::lock_guard lock(mutex_);
+    if (!paused_) return false;
+    paused_ = false;
+    origin_ += std::chrono::steady_clock::now() - paused_at_;
+  }
+  cv_.notify_all();
+  return true;
+}
+
+bool RealTimeClock::paused() const {
+  std::lock_guard lock(mutex_);
+  return paused_;
+}
+
+bool RealTimeClock::wait_while_paused() {
+  std::unique_lock lock(mutex_);
+  cv_.wait(lock, [&] { return interrupted_ || !paused_; });
   return !interrupted_;
 }
 

@@ -460,18 +460,28 @@ Micros detail::Engine::next_instant() const {
   return std::min(grid, min_due_);
 }
 
+bool detail::Engine::wait_for(Micros t) {
+  while (!clock_->wait_until(t)) {
+    if (stop_requested_.load() || !clock_->paused()) return false;
+    if (!sinks_.empty()) emit(event("paused", kNone));
+    if (!clock_->wait_while_paused()) return false;  // stopped while paused: mission_end follows
+    if (!sinks_.empty()) emit(event("resumed", kNone));
+  }
+  return true;
+}
+
 StepStatus detail::Engine::step_once() {
   if (!started_) start();
   if (finished_) return StepStatus::Finished;
   const Micros next = next_instant();
   if (opt_.until && next > *opt_.until) {
-    if (clock_->wait_until(*opt_.until)) {
+    if (wait_for(*opt_.until)) {
       now_ = std::max(now_, *opt_.until);
       finish(RunOutcome::Timeout, "the time limit came first");
       return StepStatus::Finished;
     }
   }
-  if (!clock_->wait_until(next) || stop_requested_.load()) {
+  if (!wait_for(next) || stop_requested_.load()) {
     if (stop_requested_.load())
       finish_requested();
     else

@@ -158,6 +158,9 @@ class Engine {
   void publish_jobs();
   void stop_jobs(ActState& a);
   Micros next_instant() const;
+  /// Waits for mission time `t` through any pause (traced as `paused`, `resumed`): false when
+  /// interrupted.
+  bool wait_for(Micros t);
   /// Finishes the run as the first request_end asked.
   void finish_requested();
   /// Ends the run `failed` once nothing can fire any more (see stall_deadline_).

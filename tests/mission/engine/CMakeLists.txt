@@ -3,6 +3,7 @@ add_executable(manobra_mission_engine_tests
   engine_util.cpp
   missions_test.cpp
   outcomes_test.cpp
+  pause_test.cpp
   plugin_test.cpp
   realtime_test.cpp
   run_command_test.cpp

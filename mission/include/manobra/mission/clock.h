@@ -21,10 +21,18 @@ class Clock {
   virtual bool simulated() const = 0;
   /// Mission time 0 is now.
   virtual void start() = 0;
-  /// Returns once mission time `t` has come, or early when interrupted (returns false then).
+  /// Returns once mission time `t` has come, or early when interrupted or paused (returns false
+  /// then; paused() tells which).
   virtual bool wait_until(Micros t) = 0;
   /// Wakes a pending wait_until; later waits return false at once.
   virtual void interrupt() = 0;
+  /// Stops mission time (from any thread): false when this clock cannot pause or already is.
+  virtual bool pause() { return false; }
+  /// Lets mission time go on from where it stopped: false when it was not paused.
+  virtual bool resume() { return false; }
+  virtual bool paused() const { return false; }
+  /// Blocks while paused: false when interrupted first.
+  virtual bool wait_while_paused() { return true; }
   /// Wall time since start(), in microseconds.
   Micros elapsed_wall() const;
 
@@ -46,18 +54,26 @@ class SimulatedClock final : public Clock {
 
 /// Wall time: the engine sleeps until the next due step or check. If it falls behind it runs the
 /// missed instants back to back (none is skipped), so the trace is the same as in simulated time
-/// for missions whose actions do not depend on wall time.
+/// for missions whose actions do not depend on wall time. A pause stops mission time: the wall
+/// time it lasts is added to every later deadline, so mission time resumes where it stopped.
 class RealTimeClock final : public Clock {
  public:
   bool simulated() const override { return false; }
-  void start() override { wall_start_ = std::chrono::steady_clock::now(); }
+  void start() override;
   bool wait_until(Micros t) override;
   void interrupt() override;
+  bool pause() override;
+  bool resume() override;
+  bool paused() const override;
+  bool wait_while_paused() override;
 
  private:
-  std::mutex mutex_;
+  mutable std::mutex mutex_;
   std::condition_variable cv_;
   bool interrupted_ = false;
+  bool paused_ = false;
+  std::chrono::steady_clock::time_point origin_ = wall_start_;  ///< wall_start_ + pauses
+  std::chrono::steady_clock::time_point paused_at_{};
 };
 
 }  // namespace manobra::mission

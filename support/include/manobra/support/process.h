@@ -27,8 +27,9 @@ bool set_address_space_limit(std::uint64_t bytes);
 /// under AddressSanitizer, whose shadow memory an address-space limit would starve, its RSS
 /// limit instead), run in `cwd` when given. With `die_with_parent` the child is killed
 /// (SIGKILL) when the thread that started it ends, the whole process killed too. With
-/// `hold_stop_signals` it starts with SIGINT and SIGTERM blocked: one sent before it is ready
-/// stays pending until it takes them (as `manobra run`'s watcher does), never kills it early.
+/// `hold_stop_signals` it starts with SIGINT, SIGTERM, SIGUSR1 and SIGUSR2 (pause, resume)
+/// blocked: one sent before it is ready stays pending until it takes them (as `manobra run`'s
+/// watcher does), never kills it early.
 struct SpawnOptions {
   std::vector<std::string> args;
   std::filesystem::path output;
