@@ -49,7 +49,7 @@ struct RunArgs : WorldArgs {
   bool quiet = false;
   bool verbose = false;
   std::string scenario;
-  std::string picture;  ///< .png or .svg; default beside the trace (PNG) when --trace is given
+  std::vector<std::string> pictures;  ///< .png or .svg each; default beside the trace (PNG)
 };
 
 /// 0 completed, 1 load errors or failed, 2 usage, 3 aborted, 4 timeout, 5 completed with
@@ -89,11 +89,12 @@ std::pair<fs::path, fs::path> flown_paths(const RunArgs& a) {
           fs::path(base).replace_extension(".flown.ply")};
 }
 
-/// The run's picture: --picture, else beside the trace; empty when neither (or without --map).
-fs::path picture_path(const RunArgs& a) {
+/// The run's pictures: each --picture, else beside the trace; none when neither (or without
+/// --map).
+std::vector<fs::path> picture_paths(const RunArgs& a) {
   if (a.world.map.empty()) return {};
-  if (!a.picture.empty()) return a.picture;
-  if (!a.trace.empty()) return fs::path(a.trace).replace_extension(".png");
+  if (!a.pictures.empty()) return {a.pictures.begin(), a.pictures.end()};
+  if (!a.trace.empty()) return {fs::path(a.trace).replace_extension(".png")};
   return {};
 }
 
@@ -113,8 +114,7 @@ bool outputs_apart(const RunArgs& a) {
     outputs.push_back({"the flown path (CSV)", csv});
     outputs.push_back({"the flown path (PLY)", ply});
   }
-  if (const fs::path picture = picture_path(a); !picture.empty())
-    outputs.push_back({"the picture", picture});
+  for (const fs::path& picture : picture_paths(a)) outputs.push_back({"the picture", picture});
   return cli::outputs_apart(inputs, outputs);
 }
 
@@ -128,14 +128,14 @@ int check_world_options(const RunArgs& a) {
     std::cerr << "manobra: --scenario needs --map (its obstacles are added to the map)\n";
     return 2;
   }
-  if (!a.picture.empty()) {
-    const std::string ext = fs::path(a.picture).extension().string();
+  for (const auto& picture : a.pictures) {
+    const std::string ext = fs::path(picture).extension().string();
     if (a.world.map.empty()) {
       std::cerr << "manobra: --picture needs --map (it draws the mission over the map)\n";
       return 2;
     }
     if (ext != ".png" && ext != ".svg") {
-      std::cerr << "manobra: --picture " << a.picture << ": give a .png or .svg file\n";
+      std::cerr << "manobra: --picture " << picture << ": give a .png or .svg file\n";
       return 2;
     }
   }
@@ -239,17 +239,20 @@ bool write_world_outputs(const RunArgs& a, const planning::Binding& binding,
     return false;
   }
   std::cout << "flown path: " << csv.string() << ", " << ply.string() << '\n';
-  const fs::path picture = picture_path(a);
-  if (picture.empty()) return true;
+  const std::vector<fs::path> pictures = picture_paths(a);
+  if (pictures.empty()) return true;
   const std::string title =
       fmt::format("{} over {}  ({}, {} s)", fs::path(a.mission).filename().string(),
                   fs::path(a.world.map).filename().string(), outcome_name(result.outcome),
                   format_seconds(result.mission_time));
-  if (auto w = planning::write_picture(binding.picture(title), picture); !w) {
-    std::cerr << "manobra: " << w.error() << '\n';
-    return false;
+  const auto drawn = binding.picture(title);
+  for (const fs::path& picture : pictures) {
+    if (auto w = planning::write_picture(drawn, picture); !w) {
+      std::cerr << "manobra: " << w.error() << '\n';
+      return false;
+    }
+    std::cout << "picture: " << picture.string() << '\n';
   }
-  std::cout << "picture: " << picture.string() << '\n';
   return true;
 }
 
@@ -437,9 +440,9 @@ Runner setup_run(CLI::App& app) {
          "scenario file (YAML): obstacles appearing/vanishing at mission times (with --map)")
       ->type_name("FILE")
       ->check(CLI::ExistingFile);
-  sub->add_option("--picture", args->picture,
+  sub->add_option("--picture", args->pictures,
                   "write the run's picture (top-down and side views) to PATH.png or PATH.svg "
-                  "(with --map; default: beside the trace as .png)")
+                  "(with --map; repeatable; default: beside the trace as .png)")
       ->type_name("PATH");
   return [args] { return run_mission(*args); };
 }
