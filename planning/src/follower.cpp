@@ -72,6 +72,12 @@ void PathFollower::advance(double seconds) {
   if (arrived()) travelled_ = length_;
 }
 
+double PathFollower::duration() const {
+  double t = 0.0;
+  for (std::size_t i = 0; i + 1 < path_.size(); ++i) t += segment_time(i);
+  return t;
+}
+
 double PathFollower::progress() const {
   if (length_ <= 0.0) return arrived() ? 1.0 : 0.0;
   return std::clamp(travelled_ / length_, 0.0, 1.0);

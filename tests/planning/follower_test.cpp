@@ -33,6 +33,18 @@ TEST(Follower, SpeedIsClampedToTheVehicle) {
   EXPECT_NEAR(f->pose().position.x(), 4.0, 1e-12);
 }
 
+TEST(Follower, DurationIsTheTimeToArriveLimitsIncluded) {
+  // 10 m level at 2 m/s (5 s), then 3 m up over 4 m ahead at a 1 m/s climb limit (3 s).
+  auto f =
+      PathFollower::make({{{0, 0, 0}, 0}, {{10, 0, 0}, 0}, {{14, 0, 3}, 0}}, 2.0, {5.0, 1.0, 0.0});
+  ASSERT_TRUE(f);
+  EXPECT_NEAR(f->duration(), 8.0, 1e-12);
+  f->advance(7.999);
+  EXPECT_FALSE(f->arrived());
+  f->advance(0.002);
+  EXPECT_TRUE(f->arrived());
+}
+
 TEST(Follower, ClimbRateSlowsASteepSegment) {
   // 3 m up over 4 m ahead: 5 m at 5 m/s would climb at 3 m/s; the limit is 1 m/s.
   auto f = PathFollower::make({{{0, 0, 0}, 0}, {{4, 0, 3}, 0}}, 5.0, {5.0, 1.0, 0.0});

@@ -28,10 +28,10 @@ const fs::path kSource = MANOBRA_SOURCE_DIR;
 
 /// The trace identities of the shipped missions (see trace_id).
 const std::map<std::string, std::string> kPinned = {
-    {"warehouse", "82be0ab8e03f0074"},       {"forest_events", "6e3474d4f36a5782"},
-    {"forest_scenario", "6e3474d4f36a5782"}, {"forest", "801df3d352816723"},
-    {"urban", "5160fef9d403ec9c"},           {"geb079", "1981ee4bda31bd21"},
-    {"tunnel", "7149a22fe4546eb8"},
+    {"warehouse", "a6d29f7b87e1a6f8"},       {"forest_events", "e6df15fb4e01831d"},
+    {"forest_scenario", "e6df15fb4e01831d"}, {"forest", "965d2563a63fc1f4"},
+    {"urban", "6af77c69a4dfd510"},           {"geb079", "5a6d1cd77e1af260"},
+    {"tunnel", "f13e229c8821a3d6"},
 };
 
 struct ShippedRun {

@@ -20,6 +20,17 @@ struct FlyAction::Job {
   PlanResult result;
 };
 
+namespace {
+
+/// The `plan` event's timing of a path about to be flown: the speed it is flown at and the
+/// mission seconds it takes (what a monitor needs for distance flown and ETA).
+void add_timing(std::vector<EventField>& fields, const PathFollower& f) {
+  fields.push_back({"speed", f.speed()});
+  fields.push_back({"duration", f.duration()});
+}
+
+}  // namespace
+
 ActionStatus FlyAction::fail(Context& ctx, Flight* flight, const std::string& why,
                              const YawPose* goal) {
   ctx.note("plan_failed", why);
@@ -58,12 +69,13 @@ void FlyAction::start(Context& ctx) {
       std::clamp(ctx.param_number("ATTEMPTS").value_or(2.0), 1.0, double{kMaxAttempts}));
   leg_.request.budget = budget_for(time_limit_);
   if (leg_.direct && path_free(flight->space(), *leg_.direct)) {
-    ctx.emit("plan", "direct path is free",
-             {{"planner", std::string("direct")},
-              {"raw_length", path_length(*leg_.direct)},
-              {"length", path_length(*leg_.direct)},
-              {"min_clearance", min_clearance(flight->space(), *leg_.direct)}});
     auto f = PathFollower::make(*leg_.direct, speed_, flight->limits());
+    std::vector<EventField> fields{{"planner", std::string("direct")},
+                                   {"raw_length", path_length(*leg_.direct)},
+                                   {"length", path_length(*leg_.direct)},
+                                   {"min_clearance", min_clearance(flight->space(), *leg_.direct)}};
+    if (f) add_timing(fields, *f);
+    ctx.emit("plan", "direct path is free", std::move(fields));
     if (!f) {
       fail(ctx, flight, f.error(), &leg_.request.goal);
       return;
@@ -135,13 +147,17 @@ ActionStatus FlyAction::finish_plan(Context& ctx, Flight& flight) {
   }
   const std::string message =
       r.status == PlanStatus::NoSolution ? budget_failure(r.message, attempt_, retry) : r.message;
+  tl::expected<PathFollower, std::string> f = tl::unexpected(std::string());
+  if (r.status == PlanStatus::Solved) {
+    f = PathFollower::make(r.path, speed_, flight.limits());
+    if (f) add_timing(fields, *f);
+  }
   ctx.emit("plan", r.status == PlanStatus::Solved ? "solved" : message, std::move(fields));
   if (retry) {
     submit_plan(ctx, flight, job_->request.start, attempt_ + 1);
     return ActionStatus::Running;
   }
   if (r.status != PlanStatus::Solved) return fail(ctx, &flight, message, goal);
-  auto f = PathFollower::make(r.path, speed_, flight.limits());
   if (!f) return fail(ctx, &flight, f.error(), goal);
   follower_ = std::move(*f);
   flight.add_planned({ctx.now(), std::string(ctx.maneuver_path()), r.path});

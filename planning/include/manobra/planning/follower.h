@@ -33,6 +33,8 @@ class PathFollower {
   double length() const { return length_; }
   /// travelled / length, 1 for a path of length 0.
   double progress() const;
+  /// Mission seconds the whole path takes from its start (the limits' slowdowns included).
+  double duration() const;
   /// The commanded speed after clamping to the vehicle's maximum.
   double speed() const { return speed_; }
   /// The current pose followed by the vertices still ahead.
