@@ -13,11 +13,12 @@ add_library(manobra_service
   src/store.cpp
   src/paths.cpp
   src/body.cpp
+  src/pause.cpp
 )
 add_library(manobra::service ALIAS manobra_service)
 target_include_directories(manobra_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(manobra_service PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(manobra_service
   PUBLIC manobra_support tl::expected
-  PRIVATE manobra_warnings Boost::headers Threads::Threads fmt::fmt nlohmann_json::nlohmann_json
-          manobra_support_json SQLite::SQLite3)
+  PRIVATE manobra_warnings manobra_world Boost::headers Threads::Threads fmt::fmt
+          nlohmann_json::nlohmann_json manobra_support_json SQLite::SQLite3)

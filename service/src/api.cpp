@@ -18,9 +18,9 @@ using nlohmann::json;
 
 namespace {
 
-constexpr std::string_view kStates[] = {"queued",  "running",       "completed",
-                                        "failed",  "aborted",       "timeout",
-                                        "crashed", "out_of_memory", "interrupted"};
+constexpr std::string_view kStates[] = {"queued",        "running",    "paused",  "completed",
+                                        "failed",        "aborted",    "timeout", "crashed",
+                                        "out_of_memory", "interrupted"};
 
 constexpr const char* kNotePage = R"(<!doctype html>
 <html lang="en"><head><meta charset="utf-8"><title>manobra serve</title></head>
@@ -151,6 +151,7 @@ Reply post_run(ApiContext& api, const Request& req) {
   auto& args = resolved->plan.args;
   args.insert(args.end(), {"--seed", std::to_string(seed), "--until", fmt::format("{}", *until)});
   if (*clock == "realtime") args.push_back("--realtime");
+  resolved->plan.no_pause = pause_refusal(*clock, args);
   const auto id = api.runs->submit(support::dump_json(*body, -1), resolved->mission, resolved->map,
                                    std::move(resolved->plan));
   if (!id) return error_reply(id.error());
@@ -350,6 +351,8 @@ Reply route(ApiContext& api, const Request& req, const std::vector<std::string>&
     }
     return error_reply(not_found("no run " + s[3]));
   }
+  if (sub == "pause" || sub == "resume")
+    return post ? pause_reply(api, *id, sub == "pause") : method_not_allowed();
   if (!get) return method_not_allowed();
   if (sub == "events") {
     std::uint64_t last = 0;

@@ -82,6 +82,13 @@ Reply events_reply(ApiContext& api, std::int64_t id, std::uint64_t last_id);
 Reply multiplexed_reply(ApiContext& api, std::vector<std::int64_t> ids,
                         std::map<std::int64_t, std::uint64_t> last);
 
+/// Why a run of `clock` with the child arguments `args` cannot pause, or empty when it can:
+/// only real-time runs pause, and only with a vehicle that can hold its pose (pause.cpp).
+std::string pause_refusal(const std::string& clock, const std::vector<std::string>& args);
+
+/// POST /api/v1/runs/{id}/pause (`pause`) or /resume.
+Reply pause_reply(ApiContext& api, std::int64_t id, bool pause);
+
 /// What the trace says now: the active maneuvers per sequence, the running actions, the
 /// variables, the last event's time and how many events there are.
 nlohmann::json live_state(const std::filesystem::path& trace);

@@ -143,6 +143,28 @@ AbortOutcome Runs::abort(std::int64_t id) {
   return store_.get(id) ? AbortOutcome::Ended : AbortOutcome::NotFound;
 }
 
+std::optional<ApiError> Runs::pause(std::int64_t id, bool pause) {
+  std::lock_guard lock(mutex_);
+  const auto it = active_.find(id);
+  if (it == active_.end()) {
+    if (store_.get(id)) return ApiError{409, "run ended", "the run has already ended"};
+    return ApiError{404, "not found", "no run " + std::to_string(id)};
+  }
+  Active& a = it->second;
+  if (!a.plan.no_pause.empty()) return ApiError{409, "cannot pause", a.plan.no_pause};
+  if (a.pid < 0) return ApiError{409, "not started", "the run has not started yet"};
+  if (a.term) return ApiError{409, "ending", "the run is ending"};
+  if (a.paused == pause)
+    return ApiError{409, pause ? "paused" : "not paused",
+                    pause ? "the run is paused already" : "the run is not paused"};
+  // The child's watcher thread takes the signal (manobra run: SIGUSR1 pauses, SIGUSR2 resumes).
+  if (::kill(a.pid, pause ? SIGUSR1 : SIGUSR2) != 0)
+    return ApiError{409, "run ended", "the run has already ended"};
+  a.paused = pause;
+  store_.set_state(id, pause ? "paused" : "running");
+  return std::nullopt;
+}
+
 bool Runs::active(std::int64_t id) {
   std::lock_guard lock(mutex_);
   return active_.count(id) != 0;

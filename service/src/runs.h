@@ -39,6 +39,8 @@ struct ChildPlan {
   std::filesystem::path cwd;
   std::vector<std::string> args;
   std::optional<std::string> mission_text;
+  /// Why the run cannot pause (a simulated clock, a vehicle that cannot hover); empty: it can.
+  std::string no_pause;
 };
 
 enum class AbortOutcome { Requested, NotFound, Ended };
@@ -55,6 +57,9 @@ class Runs {
                                               const std::string& mission, const std::string& map,
                                               ChildPlan plan);
   AbortOutcome abort(std::int64_t id);
+  /// Pauses (SIGUSR1) or resumes (SIGUSR2) a running real-time run; the state becomes paused or
+  /// running. 404 unknown, 409 when it cannot (ended, not started, simulated, already so).
+  std::optional<ApiError> pause(std::int64_t id, bool pause);
   /// Queued or running (its trace may still grow).
   bool active(std::int64_t id);
   std::size_t active_count();
@@ -71,7 +76,7 @@ class Runs {
     ChildPlan plan;
     pid_t pid = -1;
     Clock::time_point started, term_sent;
-    bool abort = false, over = false, term = false, killed = false;
+    bool abort = false, over = false, term = false, killed = false, paused = false;
   };
   void supervise();
   void start(Active& a);

@@ -110,7 +110,7 @@ tl::expected<std::unique_ptr<Store>, std::string> Store::open(const std::filesys
   }
   Statement mark(s->db_,
                  "UPDATE runs SET state='interrupted', detail='the service stopped while it ran', "
-                 "finished=?1 WHERE state IN ('queued','running')");
+                 "finished=?1 WHERE state IN ('queued','running','paused')");
   if (!mark.ok() || !mark.bind(1, utc_now()).done())
     return tl::unexpected(
         fmt::format("cannot update the store {}: {}", file.string(), sqlite3_errmsg(s->db_)));
@@ -144,6 +144,12 @@ void Store::set_running(std::int64_t id) {
   std::lock_guard lock(mutex_);
   Statement s(db_, "UPDATE runs SET state='running', started=?1 WHERE id=?2");
   s.bind(1, utc_now()).bind(2, id).done();
+}
+
+void Store::set_state(std::int64_t id, const std::string& state) {
+  std::lock_guard lock(mutex_);
+  Statement s(db_, "UPDATE runs SET state=?1 WHERE id=?2");
+  s.bind(1, state).bind(2, id).done();
 }
 
 void Store::set_finished(std::int64_t id, const std::string& state, const std::string& result,

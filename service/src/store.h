@@ -43,6 +43,8 @@ class Store {
                                                  const std::string& map);
   void set_trace(std::int64_t id, const std::string& trace);
   void set_running(std::int64_t id);
+  /// A started run's state while it goes on: running or paused.
+  void set_state(std::int64_t id, const std::string& state);
   void set_finished(std::int64_t id, const std::string& state, const std::string& result,
                     const std::string& detail, int exit_code);
   std::optional<RunRow> get(std::int64_t id);

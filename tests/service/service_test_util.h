@@ -181,13 +181,13 @@ class Served {
   json run(std::int64_t id) const {
     return call("GET", "/api/v1/runs/" + std::to_string(id)).body_json();
   }
-  /// Waits (at most `seconds`) until the run has left queued and running; its last state.
+  /// Waits (at most `seconds`) until the run has left queued, running and paused; its last state.
   std::string wait_ended(std::int64_t id, double seconds = 60) const {
     std::string state;
     wait_until(
         [&] {
           state = run(id).value("state", "");
-          return state != "queued" && state != "running";
+          return state != "queued" && state != "running" && state != "paused";
         },
         seconds);
     return state;
