@@ -14,6 +14,7 @@ add_library(manobra_service
   src/paths.cpp
   src/body.cpp
   src/pause.cpp
+  src/progress.cpp
 )
 add_library(manobra::service ALIAS manobra_service)
 target_include_directories(manobra_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -334,7 +334,9 @@ Reply route(ApiContext& api, const Request& req, const std::vector<std::string>&
     if (!get) return method_not_allowed();
     const auto row = api.store->get(*id);
     json j = run_json(*row);
-    j["live"] = live_state(api.runs->trace_path(*id));
+    const bool clock_runs = row->state == "running" && j.contains("request") &&
+                            j["request"].value("clock", "") == "realtime";
+    j["live"] = live_state(api.runs->trace_path(*id), clock_runs);
     return json_reply(200, j);
   }
   if (s.size() != 5) return error_reply(not_found("no route " + req.path));

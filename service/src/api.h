@@ -90,7 +90,9 @@ std::string pause_refusal(const std::string& clock, const std::vector<std::strin
 Reply pause_reply(ApiContext& api, std::int64_t id, bool pause);
 
 /// What the trace says now: the active maneuvers per sequence, the running actions, the
-/// variables, the last event's time and how many events there are.
-nlohmann::json live_state(const std::filesystem::path& trace);
+/// variables, the last event's time, how many events there are, and the active planning
+/// action's progress; `clock_runs`: a real-time run going on (its mission time passes between
+/// events).
+nlohmann::json live_state(const std::filesystem::path& trace, bool clock_runs);
 
 }  // namespace manobra::service::detail

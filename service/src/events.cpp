@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <map>
@@ -11,6 +12,7 @@
 #include <thread>
 
 #include "api.h"
+#include "progress.h"
 
 namespace manobra::service::detail {
 
@@ -161,8 +163,9 @@ Reply multiplexed_reply(ApiContext& api, std::vector<std::int64_t> ids,
   return r;
 }
 
-nlohmann::json live_state(const fs::path& trace) {
+nlohmann::json live_state(const fs::path& trace, bool clock_runs) {
   std::ifstream in(trace, std::ios::binary);
+  Progress progress;
   std::map<std::string, std::set<std::string>> maneuvers;
   std::set<std::string> actions;
   nlohmann::json variables = nlohmann::json::object();
@@ -186,15 +189,22 @@ nlohmann::json live_state(const fs::path& trace) {
     if (name == "action_start") actions.insert(act);
     if (name == "action_end" || name == "action_halt") actions.erase(act);
     if (name == "var_set" && e.contains("var")) variables[e.value("var", "")] = e["value"];
+    progress.on_event(e);
   }
+  double now = last_t.is_number() ? last_t.get<double>() : 0.0;
+  // A real-time run's clock goes on between events: the wall time since the trace was last
+  // written is mission time too.
+  std::error_code ec;
+  const auto written = fs::last_write_time(trace, ec);
+  if (clock_runs && !ec)
+    now += std::max(
+        0.0, std::chrono::duration<double>(fs::file_time_type::clock::now() - written).count());
   nlohmann::json active = nlohmann::json::object();
   for (const auto& [seq, names] : maneuvers)
     if (!names.empty()) active[seq] = names;
-  return {{"active_maneuvers", active},
-          {"running_actions", actions},
-          {"variables", variables},
-          {"t", last_t},
-          {"events", events}};
+  return {{"active_maneuvers", active}, {"running_actions", actions},
+          {"variables", variables},     {"t", last_t},
+          {"events", events},           {"progress", progress.report(now)}};
 }
 
 }  // namespace manobra::service::detail

@@ -7,6 +7,7 @@ add_executable(manobra_service_tests
   faults_test.cpp
   paths_test.cpp
   pause_test.cpp
+  progress_test.cpp
 )
 target_include_directories(manobra_service_tests PRIVATE ${PROJECT_SOURCE_DIR}/service/src)
 target_link_libraries(manobra_service_tests PRIVATE manobra_warnings manobra_service manobra_test_common
