@@ -378,6 +378,8 @@ Reply route(ApiContext& api, const Request& req, const std::vector<std::string>&
   }
   if (sub == "picture.png")
     return file_reply(fs::path(trace).replace_extension(".png"), "image/png");
+  if (sub == "picture.svg")
+    return file_reply(fs::path(trace).replace_extension(".svg"), "image/svg+xml");
   return error_reply(not_found("no route " + req.path));
 }
 

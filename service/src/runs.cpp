@@ -4,6 +4,7 @@
 #include <signal.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -181,6 +182,11 @@ void Runs::start(Active& a) {
   args.insert(args.end(), a.plan.args.begin(), a.plan.args.end());
   args.insert(args.end(),
               {"--trace", trace_path(a.id).string(), "--log", (dir / "load.log").string(), "-q"});
+  if (std::find(args.begin(), args.end(), "--map") != args.end()) {  // the picture in both kinds
+    const fs::path trace = trace_path(a.id);
+    args.insert(args.end(), {"--picture", fs::path(trace).replace_extension(".png").string(),
+                             "--picture", fs::path(trace).replace_extension(".svg").string()});
+  }
   support::SpawnOptions o{args, dir / "output.txt", limits_.memory_mib, a.plan.cwd, true, true};
   a.pid = support::spawn(o);
   a.started = Clock::now();

@@ -260,5 +260,22 @@ TEST_F(Api, SigtermAbortsActiveRunsAndExitsZero) {
   EXPECT_EQ(again.run(id)["state"], "aborted");
 }
 
+TEST_F(Api, ARunWithAMapHasItsPictureAsPngAndSvg) {
+  Served s(dir_.path());
+  const auto id =
+      s.submit({{"mission_text", one_action("hover", " DURATION=\"1\"")}, {"map", "cave.bt"}});
+  ASSERT_GT(id, 0) << s.output();
+  ASSERT_EQ(s.wait_ended(id), "completed") << s.run(id);
+  const std::string base = "/api/v1/runs/" + std::to_string(id) + "/picture.";
+  const Http png = s.call("GET", base + "png");
+  EXPECT_EQ(png.status, 200);
+  EXPECT_EQ(png.headers.at("content-type"), "image/png");
+  EXPECT_EQ(png.body.substr(1, 3), "PNG");
+  const Http svg = s.call("GET", base + "svg");
+  EXPECT_EQ(svg.status, 200) << svg.body;
+  EXPECT_EQ(svg.headers.at("content-type"), "image/svg+xml");
+  EXPECT_NE(svg.body.find("<svg"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace manobra::service::test
