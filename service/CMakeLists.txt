@@ -15,6 +15,7 @@ add_library(manobra_service
   src/body.cpp
   src/pause.cpp
   src/progress.cpp
+  src/metrics.cpp
 )
 add_library(manobra::service ALIAS manobra_service)
 target_include_directories(manobra_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -244,10 +244,7 @@ Reply metrics(ApiContext& api) {
       "# HELP manobra_http_request_seconds_total Time spent answering them.\n# TYPE "
       "manobra_http_request_seconds_total counter\nmanobra_http_request_seconds_total {:.6f}\n",
       static_cast<double>(api.request_micros.load()) / 1e6);
-  text += fmt::format(
-      "# HELP manobra_sse_events_total Trace events sent to event-stream clients.\n# TYPE "
-      "manobra_sse_events_total counter\nmanobra_sse_events_total {}\n",
-      api.events_sent.load());
+  text += api.metrics.text();
   Reply r;
   r.content_type = "text/plain; version=0.0.4";
   r.body = std::move(text);
@@ -404,6 +401,7 @@ Reply handle(ApiContext& api, const Request& req) {
   const auto from = std::chrono::steady_clock::now();
   Reply reply = checked(api, req);
   const auto spent = std::chrono::steady_clock::now() - from;
+  api.metrics.observe(route_class(req.method, req.path), spent);
   api.request_micros.fetch_add(static_cast<std::uint64_t>(
       std::chrono::duration_cast<std::chrono::microseconds>(spent).count()));
   api.requests.fetch_add(1);

@@ -12,6 +12,7 @@
 
 #include "body.h"
 #include "http.h"
+#include "metrics.h"
 #include "runs.h"
 #include "store.h"
 
@@ -31,7 +32,7 @@ struct ApiContext {
   const std::atomic<bool>* stop = nullptr;
   std::atomic<std::uint64_t> requests{0};
   std::atomic<std::uint64_t> request_micros{0};  ///< spent answering them (streams: to the header)
-  std::atomic<std::uint64_t> events_sent{0};
+  Metrics metrics;                               ///< latency per route class, events streamed
 };
 
 /// Every request: the checks, then its route.

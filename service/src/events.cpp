@@ -80,7 +80,7 @@ Reply events_reply(ApiContext& api, std::int64_t id, std::uint64_t last_id) {
       const std::string event =
           fmt::format("id: {}\nevent: {}\ndata: {}\n\n", seq, event_name(line), line);
       if (!out.write(event)) return false;
-      api.events_sent.fetch_add(1);
+      api.metrics.count_event();
       return true;
     };
     bool ended = false;
@@ -137,7 +137,7 @@ Reply multiplexed_reply(ApiContext& api, std::vector<std::int64_t> ids,
         bool got = false;
         const auto send = [&](std::string_view line) {
           if (++w.seq <= w.from) return true;
-          api.events_sent.fetch_add(1);
+          api.metrics.count_event();
           return out.write(
               fmt::format("id: {}\nevent: {}\ndata: {{\"run\":{},\"seq\":{},\"line\":{}}}\n\n",
                           position(), event_name(line), w.id, w.seq, line));
