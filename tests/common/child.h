@@ -68,6 +68,7 @@ class Child {
   Child& operator=(const Child&) = delete;
 
   bool started() const { return pid_ > 0; }
+  pid_t pid() const { return pid_; }
   /// Sends `sig` (0: none) and waits for the exit, at most `bound` seconds; then SIGKILL.
   ChildExit finish(int sig, double bound) {
     ChildExit e;

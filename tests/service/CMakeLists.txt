@@ -5,6 +5,7 @@ add_executable(manobra_service_tests
   api_test.cpp
   events_test.cpp
   faults_test.cpp
+  load_test.cpp
   metrics_test.cpp
   paths_test.cpp
   pause_test.cpp
