@@ -95,5 +95,20 @@ TEST_F(Pause, SimulatedRunsFixedWingAndUnknownRunsAreRefused) {
   s.wait_ended(plane);
 }
 
+TEST_F(Pause, APausedRunIsInterruptedWhenTheServiceDies) {
+  std::int64_t id = 0;
+  {
+    Served s(dir_.path());
+    id =
+        s.submit({{"mission_text", one_action("wait", " DURATION=\"60\"")}, {"clock", "realtime"}});
+    ASSERT_GT(id, 0);
+    ASSERT_TRUE(wait_until([&] { return s.run(id)["live"]["events"].get<int>() >= 3; }, 30));
+    ASSERT_EQ(s.call("POST", target(id, "pause")).status, 200);
+    s.kill();
+  }
+  Served again(dir_.path());
+  EXPECT_EQ(again.run(id)["state"], "interrupted");
+}
+
 }  // namespace
 }  // namespace manobra::service::test
