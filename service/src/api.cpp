@@ -18,9 +18,9 @@ using nlohmann::json;
 
 namespace {
 
-constexpr std::string_view kStates[] = {"queued",  "running",       "completed",
-                                        "failed",  "aborted",       "timeout",
-                                        "crashed", "out_of_memory", "interrupted"};
+constexpr std::string_view kStates[] = {"queued",        "running",    "paused",  "completed",
+                                        "failed",        "aborted",    "timeout", "crashed",
+                                        "out_of_memory", "interrupted"};
 
 constexpr const char* kNotePage = R"(<!doctype html>
 <html lang="en"><head><meta charset="utf-8"><title>manobra serve</title></head>
@@ -151,6 +151,7 @@ Reply post_run(ApiContext& api, const Request& req) {
   auto& args = resolved->plan.args;
   args.insert(args.end(), {"--seed", std::to_string(seed), "--until", fmt::format("{}", *until)});
   if (*clock == "realtime") args.push_back("--realtime");
+  resolved->plan.no_pause = pause_refusal(*clock, args);
   const auto id = api.runs->submit(support::dump_json(*body, -1), resolved->mission, resolved->map,
                                    std::move(resolved->plan));
   if (!id) return error_reply(id.error());
@@ -243,10 +244,7 @@ Reply metrics(ApiContext& api) {
       "# HELP manobra_http_request_seconds_total Time spent answering them.\n# TYPE "
       "manobra_http_request_seconds_total counter\nmanobra_http_request_seconds_total {:.6f}\n",
       static_cast<double>(api.request_micros.load()) / 1e6);
-  text += fmt::format(
-      "# HELP manobra_sse_events_total Trace events sent to event-stream clients.\n# TYPE "
-      "manobra_sse_events_total counter\nmanobra_sse_events_total {}\n",
-      api.events_sent.load());
+  text += api.metrics.text();
   Reply r;
   r.content_type = "text/plain; version=0.0.4";
   r.body = std::move(text);
@@ -333,7 +331,9 @@ Reply route(ApiContext& api, const Request& req, const std::vector<std::string>&
     if (!get) return method_not_allowed();
     const auto row = api.store->get(*id);
     json j = run_json(*row);
-    j["live"] = live_state(api.runs->trace_path(*id));
+    const bool clock_runs = row->state == "running" && j.contains("request") &&
+                            j["request"].value("clock", "") == "realtime";
+    j["live"] = live_state(api.runs->trace_path(*id), clock_runs);
     return json_reply(200, j);
   }
   if (s.size() != 5) return error_reply(not_found("no route " + req.path));
@@ -350,6 +350,8 @@ Reply route(ApiContext& api, const Request& req, const std::vector<std::string>&
     }
     return error_reply(not_found("no run " + s[3]));
   }
+  if (sub == "pause" || sub == "resume")
+    return post ? pause_reply(api, *id, sub == "pause") : method_not_allowed();
   if (!get) return method_not_allowed();
   if (sub == "events") {
     std::uint64_t last = 0;
@@ -373,6 +375,8 @@ Reply route(ApiContext& api, const Request& req, const std::vector<std::string>&
   }
   if (sub == "picture.png")
     return file_reply(fs::path(trace).replace_extension(".png"), "image/png");
+  if (sub == "picture.svg")
+    return file_reply(fs::path(trace).replace_extension(".svg"), "image/svg+xml");
   return error_reply(not_found("no route " + req.path));
 }
 
@@ -397,6 +401,7 @@ Reply handle(ApiContext& api, const Request& req) {
   const auto from = std::chrono::steady_clock::now();
   Reply reply = checked(api, req);
   const auto spent = std::chrono::steady_clock::now() - from;
+  api.metrics.observe(route_class(req.method, req.path), spent);
   api.request_micros.fetch_add(static_cast<std::uint64_t>(
       std::chrono::duration_cast<std::chrono::microseconds>(spent).count()));
   api.requests.fetch_add(1);

@@ -12,6 +12,7 @@
 
 #include "body.h"
 #include "http.h"
+#include "metrics.h"
 #include "runs.h"
 #include "store.h"
 
@@ -31,7 +32,7 @@ struct ApiContext {
   const std::atomic<bool>* stop = nullptr;
   std::atomic<std::uint64_t> requests{0};
   std::atomic<std::uint64_t> request_micros{0};  ///< spent answering them (streams: to the header)
-  std::atomic<std::uint64_t> events_sent{0};
+  Metrics metrics;                               ///< latency per route class, events streamed
 };
 
 /// Every request: the checks, then its route.
@@ -82,8 +83,17 @@ Reply events_reply(ApiContext& api, std::int64_t id, std::uint64_t last_id);
 Reply multiplexed_reply(ApiContext& api, std::vector<std::int64_t> ids,
                         std::map<std::int64_t, std::uint64_t> last);
 
+/// Why a run of `clock` with the child arguments `args` cannot pause, or empty when it can:
+/// only real-time runs pause, and only with a vehicle that can hold its pose (pause.cpp).
+std::string pause_refusal(const std::string& clock, const std::vector<std::string>& args);
+
+/// POST /api/v1/runs/{id}/pause (`pause`) or /resume.
+Reply pause_reply(ApiContext& api, std::int64_t id, bool pause);
+
 /// What the trace says now: the active maneuvers per sequence, the running actions, the
-/// variables, the last event's time and how many events there are.
-nlohmann::json live_state(const std::filesystem::path& trace);
+/// variables, the last event's time, how many events there are, and the active planning
+/// action's progress; `clock_runs`: a real-time run going on (its mission time passes between
+/// events).
+nlohmann::json live_state(const std::filesystem::path& trace, bool clock_runs);
 
 }  // namespace manobra::service::detail

@@ -5,7 +5,11 @@ add_executable(manobra_service_tests
   api_test.cpp
   events_test.cpp
   faults_test.cpp
+  load_test.cpp
+  metrics_test.cpp
   paths_test.cpp
+  pause_test.cpp
+  progress_test.cpp
 )
 target_include_directories(manobra_service_tests PRIVATE ${PROJECT_SOURCE_DIR}/service/src)
 target_link_libraries(manobra_service_tests PRIVATE manobra_warnings manobra_service manobra_test_common
