@@ -1,5 +1,6 @@
 // Loading the shipped and the shared maps; saving and reading back; queries.
 #include <gtest/gtest.h>
+#include <manobra/world/leaves.h>
 #include <manobra/world/map.h>
 
 #include "temp_dir.h"
@@ -104,6 +105,30 @@ TEST(Map, CastRayStopsAtThePillarAndHonoursUnknown) {
       open.cast_ray(Point(0.5, 0.5, 0.5), Eigen::Vector3d::UnitX(), 5.0, UnknownSpace::Free).hit);
   EXPECT_FALSE(
       open.cast_ray(Point(0.5, 0.5, 0.5), Eigen::Vector3d::Zero(), 5.0, UnknownSpace::Free).hit);
+}
+
+TEST(Map, OccupiedCubesCoverTheOccupiedLeavesAtEveryDepth) {
+  const Map room = test::room_map();
+  const MapStats s = room.stats();
+  const auto full = occupied_cubes(room, s.depth);
+  ASSERT_EQ(full.size(), s.occupied_leaves);
+  double volume = 0;
+  for (const Cube& c : full) {
+    EXPECT_EQ(room.occupancy(c.centre), Occupancy::Occupied);
+    EXPECT_GE(c.size, s.resolution - 1e-9);
+    volume += c.size * c.size * c.size;
+  }
+  // Coarser: fewer, bigger cubes that still cover every occupied voxel.
+  const auto coarse = occupied_cubes(room, s.depth - 3);
+  EXPECT_LT(coarse.size(), full.size());
+  double coarse_volume = 0;
+  for (const Cube& c : coarse) {
+    EXPECT_GE(c.size, 8 * s.resolution - 1e-9);
+    coarse_volume += c.size * c.size * c.size;
+  }
+  EXPECT_GE(coarse_volume, volume);
+  EXPECT_EQ(occupied_cubes(room, 0).size(), occupied_cubes(room, 1).size());  // clamped
+  EXPECT_EQ(occupied_cubes(room, 99).size(), full.size());
 }
 
 }  // namespace

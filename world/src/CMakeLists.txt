@@ -5,6 +5,7 @@ target_sources(manobra_world PRIVATE
   distance.cpp
   field.cpp
   generators.cpp
+  leaves.cpp
   map.cpp
   octree_reader.cpp
   query.cpp
