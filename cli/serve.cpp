@@ -23,6 +23,7 @@ struct ServeArgs {
   std::string maps = "maps";
   std::string store = "manobra-serve.db";
   std::string token_file;
+  std::string web;
   unsigned max_runs = 4;
   double wall_limit = 3600;
   std::uint64_t memory_mib = 4096;
@@ -61,6 +62,8 @@ int serve(const ServeArgs& a) {
   o.memory_mib = a.memory_mib;
   o.heartbeat = a.heartbeat;
   o.executable = own_executable();
+  o.web =
+      a.web.empty() ? service::default_web_directory(o.executable) : std::filesystem::path(a.web);
   for (const auto& p : a.plugins) o.plugins.push_back(std::filesystem::absolute(p).string());
   std::signal(SIGPIPE, SIG_IGN);
   // Taken before any thread starts, so that every thread of the service has them blocked.
@@ -101,6 +104,8 @@ Runner setup_serve(CLI::App& sub) {
   sub.add_option("--store", args->store, "the runs' SQLite database (traces beside it in runs/)")
       ->type_name("FILE")
       ->capture_default_str();
+  sub.add_option("--web", args->web, "the monitor's page (default: installed with manobra)")
+      ->type_name("DIR");
   sub.add_option("--token-file", args->token_file, "write the access token here (mode 0600)")
       ->type_name("FILE");
   sub.add_option("--max-runs", args->max_runs, "runs at once (more are refused with 429)")

@@ -322,6 +322,8 @@ Reply route(ApiContext& api, const Request& req, const std::vector<std::string>&
   if (what == "check" && s.size() == 3) return post ? post_check(api, req) : method_not_allowed();
   if (what == "maps" && s.size() == 3) return get ? maps_list(api) : method_not_allowed();
   if (what == "maps" && s.size() == 4) return get ? map_info(api, s[3]) : method_not_allowed();
+  if (what == "maps" && s.size() == 5 && s[4] == "voxels")
+    return get ? voxels_reply(api, s[3], q) : method_not_allowed();
   if (what != "runs") return error_reply(not_found("no route " + req.path));
   if (s.size() == 3) {
     if (post) return post_run(api, req);
@@ -413,6 +415,7 @@ Reply checked(ApiContext& api, const Request& req) {
   if (!segments || !query)
     return error_reply({400, "malformed target", "a bad percent-escape or a NUL in the URL"});
   const auto& s = *segments;
+  if (auto page = static_reply(api, req, s)) return std::move(*page);
   const bool health = s.size() == 3 && s[0] == "api" && s[1] == "v1" && s[2] == "health";
   if (health) {
     if (req.method != "GET") return error_reply({405, "method not allowed", "GET only"});

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,7 @@ struct ApiContext {
   std::uint16_t port = 0;
   std::string token;
   std::filesystem::path root, maps, store_dir;  ///< canonical
+  std::filesystem::path web;                    ///< canonical; empty: no page
   std::vector<std::string> plugins;
   std::string executable;
   double heartbeat = 15;
@@ -81,6 +83,16 @@ Reply events_reply(ApiContext& api, std::int64_t id, std::uint64_t last_id);
 /// data `{"run":A,"seq":5,"line":TRACE LINE}`; `last` the positions to resume after.
 Reply multiplexed_reply(ApiContext& api, std::vector<std::int64_t> ids,
                         std::map<std::int64_t, std::uint64_t> last);
+
+/// GET / and GET /web/…: the monitor's files under `api.web`, without the token (they hold no
+/// secret); nullopt for every other request, which goes on to the token check.
+std::optional<Reply> static_reply(const ApiContext& api, const Request& req,
+                                  const std::vector<std::string>& segments);
+
+/// GET /api/v1/maps/{name}/voxels[?depth=D][&max=N]: the map's occupied leaves as little-endian
+/// float32 x, y, z, size, at depth D or coarser so that there are at most N of them.
+Reply voxels_reply(const ApiContext& api, const std::string& name,
+                   const std::map<std::string, std::string>& query);
 
 /// What the trace says now: the active maneuvers per sequence, the running actions, the
 /// variables, the last event's time and how many events there are.

@@ -63,6 +63,16 @@ tl::expected<fs::path, std::string> directory(const fs::path& dir, const char* o
 
 }  // namespace
 
+fs::path default_web_directory(const std::string& executable) {
+  std::error_code ec;
+  const fs::path installed =
+      fs::path(executable).parent_path().parent_path() / "share" / "manobra" / "web";
+  if (!executable.empty() && fs::is_regular_file(installed / "index.html", ec)) return installed;
+  const fs::path source = MANOBRA_WEB_SOURCE_DIR;
+  if (fs::is_regular_file(source / "index.html", ec)) return source;
+  return {};
+}
+
 Service::Service(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 
 Service::~Service() {
@@ -75,6 +85,12 @@ tl::expected<std::unique_ptr<Service>, std::string> Service::create(ServiceOptio
   if (!root) return tl::unexpected(root.error());
   const auto maps = directory(o.maps, "--maps");
   if (!maps) return tl::unexpected(maps.error());
+  std::optional<fs::path> web;
+  if (!o.web.empty()) {
+    const auto dir = directory(o.web, "--web");
+    if (!dir) return tl::unexpected(dir.error());
+    web = *dir;
+  }
   if (o.executable.empty()) return tl::unexpected(std::string("no manobra executable to run"));
   if (o.max_runs == 0) return tl::unexpected(std::string("--max-runs must be at least 1"));
   std::error_code ec;
@@ -94,6 +110,7 @@ tl::expected<std::unique_ptr<Service>, std::string> Service::create(ServiceOptio
   api.token = o.token;
   api.root = *root;
   api.maps = *maps;
+  if (web) api.web = *web;
   api.store_dir = *store_dir;
   api.plugins = o.plugins;
   api.executable = o.executable;

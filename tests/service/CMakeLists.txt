@@ -5,10 +5,11 @@ add_executable(manobra_service_tests
   api_test.cpp
   events_test.cpp
   faults_test.cpp
+  page_test.cpp
   paths_test.cpp
 )
 target_include_directories(manobra_service_tests PRIVATE ${PROJECT_SOURCE_DIR}/service/src)
-target_link_libraries(manobra_service_tests PRIVATE manobra_warnings manobra_service manobra_test_common
+target_link_libraries(manobra_service_tests PRIVATE manobra_warnings manobra_service manobra_world manobra_test_common
                                                     GTest::gtest_main nlohmann_json::nlohmann_json)
 add_dependencies(manobra_service_tests manobra manobra_batch_trouble_plugin)
 target_compile_definitions(manobra_service_tests PRIVATE

@@ -20,6 +20,7 @@ struct ServiceOptions {
   std::uint16_t port = 8470;          ///< 0: an ephemeral port (see Service::port)
   std::filesystem::path root;         ///< missions are read only from under here
   std::filesystem::path maps;         ///< maps, vehicles and points files only from under here
+  std::filesystem::path web;          ///< the monitor's page, served at / (empty: none)
   std::filesystem::path store;        ///< the SQLite database; traces in runs/ beside it
   std::string token;                  ///< empty: 32 random bytes from /dev/urandom, as hex
   std::filesystem::path token_file;   ///< the token is written here (mode 0600) when given
@@ -33,6 +34,11 @@ struct ServiceOptions {
   std::size_t body_limit = 1u << 20;  ///< bytes of a request body; 413 beyond
   unsigned max_connections = 64;      ///< connections at once; more are closed at once
 };
+
+/// Where the monitor's page is for the manobra binary at `executable`: installed beside it
+/// (<exe dir>/../share/manobra/web), else the source tree's service/web of a build tree; empty
+/// when neither holds an index.html.
+std::filesystem::path default_web_directory(const std::string& executable);
 
 class Service {
  public:
