@@ -25,6 +25,9 @@ packages=(
   graphviz libcairo2-dev
   # bench: OMPL's ompl_benchmark_statistics, the reference for the Planner Arena database schema
   ompl-demos
+  # service: Boost.Beast (header-only in Boost); the monitor's libraries come from npm; its
+  # browser tests drive Debian's Chromium headless (tests/web)
+  libboost-dev nodejs npm chromium
 )
 
 missing=()
@@ -36,4 +39,11 @@ if ((${#missing[@]})); then
   export DEBIAN_FRONTEND=noninteractive
   apt-get update -qq
   apt-get install -y --no-install-recommends "${missing[@]}"
+fi
+
+# The monitor's JavaScript libraries (three.js, Graphviz in WASM) and, for its tests,
+# playwright-core: the versions pinned in service/web/package-lock.json, served by manobra itself.
+web="$(cd "$(dirname "$0")/.." && pwd)/service/web"
+if [[ ! -d $web/node_modules || $web/package-lock.json -nt $web/node_modules ]]; then
+  (cd "$web" && npm ci --no-audit --no-fund)
 fi

@@ -9,6 +9,7 @@ add_subdirectory(cli)
 add_subdirectory(batch)
 add_subdirectory(benchmark)
 add_subdirectory(service)
+add_subdirectory(web)  # the monitor in headless Chromium
 add_subdirectory(docs)  # the marked examples of README.md and docs/ run as written
 add_subdirectory(fuzz)  # replay of the fuzz corpora and regressions (tests/fuzz)
 
