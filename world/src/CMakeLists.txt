@@ -6,6 +6,7 @@ target_sources(manobra_world PRIVATE
   field.cpp
   generators.cpp
   ground.cpp
+  leaves.cpp
   map.cpp
   octree_reader.cpp
   query.cpp
