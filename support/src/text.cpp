@@ -16,6 +16,48 @@ std::uint64_t fnv1a(std::string_view bytes, std::uint64_t h) {
   return h;
 }
 
+namespace {
+
+constexpr std::uint64_t kPrime1 = 0x9e3779b185ebca87ull;
+constexpr std::uint64_t kPrime2 = 0xc2b2ae3d27d4eb4full;
+constexpr std::uint64_t kPrime3 = 0x165667b19e3779f9ull;
+
+std::uint64_t rotl(std::uint64_t v, int r) {
+  return (v << r) | (v >> (64 - r));
+}
+std::uint64_t word(const char* p) {
+  std::uint64_t v = 0;
+  for (int i = 7; i >= 0; --i) v = (v << 8) | static_cast<unsigned char>(p[i]);
+  return v;  // little-endian whatever the machine's order (the compiler folds it to one load)
+}
+std::uint64_t lane(std::uint64_t acc, std::uint64_t w) {
+  return rotl(acc + w * kPrime2, 31) * kPrime1;
+}
+
+}  // namespace
+
+std::uint64_t hash64(std::string_view bytes) {
+  const char* p = bytes.data();
+  const std::size_t n = bytes.size();
+  std::uint64_t a = kPrime1 + kPrime2, b = kPrime2, c = 0, d = 0 - kPrime1;
+  std::size_t i = 0;
+  for (; i + 32 <= n; i += 32) {
+    a = lane(a, word(p + i));
+    b = lane(b, word(p + i + 8));
+    c = lane(c, word(p + i + 16));
+    d = lane(d, word(p + i + 24));
+  }
+  std::uint64_t h = rotl(a, 1) + rotl(b, 7) + rotl(c, 12) + rotl(d, 18) + n;
+  for (; i + 8 <= n; i += 8) h = rotl(h ^ lane(0, word(p + i)), 27) * kPrime1 + kPrime3;
+  for (; i < n; ++i) h = rotl(h ^ (static_cast<unsigned char>(p[i]) * kPrime3), 11) * kPrime1;
+  h ^= h >> 33;
+  h *= kPrime2;
+  h ^= h >> 29;
+  h *= kPrime3;
+  h ^= h >> 32;
+  return h;
+}
+
 std::string hex64(std::uint64_t v) {
   return fmt::format("{:016x}", v);
 }

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 #include <random>
+#include <set>
 #include <string>
 
 #include "manobra/support/json.h"
@@ -18,6 +19,29 @@ TEST(Text, Fnv1aMatchesTheReferenceVectors) {
   EXPECT_EQ(fnv1a("foobar"), 0x85944171f73967e8ull);
   EXPECT_EQ(hex64(0xaf63dc4c8601ec8cull), "af63dc4c8601ec8c");
   EXPECT_EQ(hex64(1), "0000000000000001");
+}
+
+// hash64 keys prepared maps by content: every byte and the length count, and its values are
+// fixed (a prepared file written on one machine keeps its name on another).
+TEST(Text, Hash64SeesEveryByteAndIsStable) {
+  std::mt19937_64 rng(5);
+  std::string bytes(1000, '\0');
+  for (auto& c : bytes) c = static_cast<char>(rng());
+  std::set<std::uint64_t> seen;
+  for (std::size_t n = 0; n <= 100; ++n) seen.insert(hash64(std::string_view(bytes).substr(0, n)));
+  EXPECT_EQ(seen.size(), 101u);
+  const std::uint64_t whole = hash64(bytes);
+  for (std::size_t i = 0; i < bytes.size(); i += 7) {
+    for (int bit = 0; bit < 8; bit += 3) {
+      std::string flipped = bytes;
+      flipped[i] = static_cast<char>(flipped[i] ^ (1 << bit));
+      ASSERT_NE(hash64(flipped), whole) << i << " " << bit;
+    }
+  }
+  EXPECT_EQ(hash64(std::string(64, '\0')), hash64(std::string(64, '\0')));
+  EXPECT_NE(hash64(std::string(64, '\0')), hash64(std::string(65, '\0')));
+  EXPECT_EQ(hex64(hash64("")), "9090306c6e91ed59");
+  EXPECT_EQ(hex64(hash64("manobra prepared map")), "f5fd134482fb6eb3");
 }
 
 TEST(Text, Joins) {
@@ -38,7 +62,8 @@ TEST(Text, XmlEscapeEscapesMarkupAndDropsForbiddenControls) {
 TEST(Text, NonUtf8BytesAreEscapedOneByOne) {
   EXPECT_EQ(escape_non_utf8("túnel ✓ 𝄞"), "túnel ✓ 𝄞");  // 2-, 3- and 4-byte forms kept
   EXPECT_EQ(escape_non_utf8("a\xff"
-                            "b"), "a\\xFFb");
+                            "b"),
+            "a\\xFFb");
   EXPECT_EQ(escape_non_utf8("t\xc3"), "t\\xC3");                           // cut inside a character
   EXPECT_EQ(escape_non_utf8("\xc0\x80"), "\\xC0\\x80");                    // overlong NUL
   EXPECT_EQ(escape_non_utf8("\xed\xa0\x80"), "\\xED\\xA0\\x80");           // a surrogate

@@ -16,6 +16,10 @@ constexpr std::uint64_t kFnv1aBasis = 0xcbf29ce484222325ull;
 std::uint64_t fnv1a(std::string_view bytes);
 /// The same, going on from the hash `h` of the bytes before them: a file hashed block by block.
 std::uint64_t fnv1a(std::string_view bytes, std::uint64_t h);
+/// A fast 64-bit hash of bulk bytes (a map file, a prepared world's payload): four lanes of
+/// 64-bit multiply-rotate over 32-byte stripes, then a final avalanche. Not cryptographic; the
+/// same bytes give the same value on every platform.
+std::uint64_t hash64(std::string_view bytes);
 /// `v` as 16 lowercase hex digits.
 std::string hex64(std::uint64_t v);
 
