@@ -8,6 +8,7 @@ add_executable(manobra_world_tests
   generator_test.cpp
   map_test.cpp
   obstacle_updates_test.cpp
+  prepared_test.cpp
   query_test.cpp
   connectivity_test.cpp
   test_maps.cpp

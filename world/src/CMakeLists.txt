@@ -7,6 +7,7 @@ target_sources(manobra_world PRIVATE
   generators.cpp
   map.cpp
   octree_reader.cpp
+  prepared.cpp
   query.cpp
   vehicle.cpp
   voxels.cpp

@@ -42,7 +42,7 @@ Band surface_test(const CollisionChecker::Snapshot& s, const Point& p, double ou
   const double outer = outer_cells + kTie, inner = inner_cells - kTie;
   const double reach = outer + extra_cells;
   const double stop = inner > 0.0 ? inner * inner : 0.0;
-  double best = detail::nearest_surface_sq(g, s.base->surface.data(), f, reach, stop);
+  double best = detail::nearest_surface_sq(g, s.base->surface, f, reach, stop);
   if (best < 0.0) return Band::Undecided;
   for (const auto& e : s.obstacles) {
     if (best < stop) break;
@@ -131,7 +131,7 @@ Validity CollisionChecker::exact_at(const Pose& pose) const {
   object.computeAABB();
   fcl::CollisionRequestd request;
   fcl::CollisionResultd result;
-  fcl::collide(&object, base.tree_object.get(), request, result);
+  fcl::collide(&object, base.tree->object(), request, result);
   if (result.isCollision()) return Validity::Collision;
   for (const auto& e : snap_->obstacles) {
     result.clear();

@@ -67,7 +67,7 @@ double CollisionChecker::distance(const Point& p) const {
   }
   // Exact: the nearest surface voxel of the map within the reach, and the obstacles.
   reach = std::min(reach, obstacles);
-  const double sq = detail::nearest_surface_sq(g, base.surface.data(), f, reach + 1e-9, -1.0);
+  const double sq = detail::nearest_surface_sq(g, base.surface, f, reach + 1e-9, -1.0);
   if (sq < 0.0) return std::min(lower, range) * g.res;  // too wide a window: the field's bound
   const double exact = std::min({std::sqrt(sq), reach, obstacles, range});
   return std::max(lower, exact) * g.res;
@@ -100,7 +100,7 @@ double CollisionChecker::exact_clearance(const Pose& pose) const {
     fcl::distance(&object, other, request, result);
     best = std::min(best, result.min_distance);
   };
-  measure(base.tree_object.get());
+  measure(base.tree->object());
   for (const auto& e : snap_->obstacles) measure(e.object.get());
   return best;
 }

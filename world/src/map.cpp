@@ -40,7 +40,7 @@ tl::expected<Map, MapError> Map::load(const std::filesystem::path& file) {
 
 std::string Map::to_bytes(MapFormat format) const {
   // The headers OctoMap writes, written here because its writers print progress to stderr.
-  const auto& t = *impl_->tree;
+  const auto& t = impl_->get();
   std::ostringstream out(std::ios::binary);
   out << (format == MapFormat::Binary ? "# Octomap OcTree binary file\n"
                                       : "# Octomap OcTree file\n")
@@ -63,14 +63,37 @@ tl::expected<void, MapError> Map::save(const std::filesystem::path& file) const 
   return {};
 }
 
+const octomap::OcTree& Map::Impl::get() const {
+  if (deferred) {
+    std::call_once(deferred->once, [this] {
+      auto read = deferred->read();
+      if (read) {
+        tree = std::move(*read);
+      } else {
+        deferred->error = read.error().text();
+        tree = std::make_unique<octomap::OcTree>(deferred->resolution);
+      }
+    });
+  }
+  return *tree;
+}
+
+octomap::OcTree& Map::Impl::get_mut() {
+  get();
+  deferred.reset();
+  return *tree;
+}
+
 double Map::resolution() const {
+  if (impl_->deferred) return impl_->deferred->resolution;
   return impl_->tree->getResolution();
 }
 
 Aabb Map::bounds() const {
+  if (impl_->deferred) return impl_->deferred->bounds;
   octomap::OcTreeKey lo, hi;
-  if (!detail::leaf_key_bounds(*impl_->tree, lo, hi)) return Aabb{};
-  const auto& t = *impl_->tree;
+  const auto& t = impl_->get();
+  if (!detail::leaf_key_bounds(t, lo, hi)) return Aabb{};
   const double r = t.getResolution();
   const Point a(t.keyToCoord(lo[0]), t.keyToCoord(lo[1]), t.keyToCoord(lo[2]));
   const Point b(t.keyToCoord(hi[0]), t.keyToCoord(hi[1]), t.keyToCoord(hi[2]));
@@ -78,7 +101,7 @@ Aabb Map::bounds() const {
 }
 
 MapStats Map::stats() const {
-  const auto& t = *impl_->tree;
+  const auto& t = impl_->get();
   MapStats s;
   s.resolution = t.getResolution();
   s.bounds = bounds();
@@ -101,6 +124,21 @@ MapStats Map::stats() const {
 }
 
 Occupancy Map::occupancy(const Point& p) const {
+  if (const auto* d = impl_->deferred.get()) {
+    // The finest voxel's key as OctoMap computes it: floor(coordinate x (1 / resolution)) + 2^15.
+    const double inv = 1.0 / d->resolution;
+    std::size_t index = 0, stride = 1;
+    for (int a = 0; a < 3; ++a) {
+      const double k = std::floor(inv * p[a]);
+      const auto s = static_cast<std::size_t>(a);
+      if (!(k >= d->key0[s] - 32768.0 && k < d->key0[s] - 32768.0 + d->n[s]))
+        return Occupancy::Unknown;
+      index += stride * static_cast<std::size_t>(static_cast<int>(k) + 32768 - d->key0[s]);
+      stride *= static_cast<std::size_t>(d->n[s]);
+    }
+    const int c = (d->classes[index >> 2] >> ((index & 3) * 2)) & 3;
+    return c == 2 ? Occupancy::Occupied : c == 1 ? Occupancy::Free : Occupancy::Unknown;
+  }
   const auto& t = *impl_->tree;
   octomap::OcTreeKey key;
   if (!t.coordToKeyChecked(p.x(), p.y(), p.z(), key)) return Occupancy::Unknown;
@@ -119,7 +157,7 @@ RayHit Map::cast_ray(const Point& origin, const Eigen::Vector3d& direction, doub
   double range = max_range;
   if (!(range > 0.0))
     range = box.empty() ? 0.0 : box.size().norm() + (box.center() - origin).norm();
-  const auto& t = *impl_->tree;
+  const auto& t = impl_->get();
   octomap::KeyRay ray;
   const Point end = origin + d * range;
   if (!t.computeRayKeys(octomap::point3d(origin.x(), origin.y(), origin.z()),
@@ -147,7 +185,7 @@ RayHit Map::cast_ray(const Point& origin, const Eigen::Vector3d& direction, doub
 }
 
 void Map::set_voxel(const Point& p, Occupancy value) {
-  auto& t = *impl_->tree;
+  auto& t = impl_->get_mut();
   octomap::OcTreeKey key;
   if (!t.coordToKeyChecked(p.x(), p.y(), p.z(), key)) return;
   if (value == Occupancy::Unknown) return;  // voxels start unknown; knowledge is not erased
@@ -168,7 +206,7 @@ void Map::set_box(const Aabb& box, Occupancy value) {
 }
 
 void Map::prune() {
-  impl_->tree->updateInnerOccupancy();
+  impl_->get_mut().updateInnerOccupancy();
   impl_->tree->prune();
 }
 

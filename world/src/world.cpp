@@ -104,14 +104,72 @@ std::uint64_t field_build_bytes(std::uint64_t cells, std::uint64_t blocks) {
   return cells * sizeof(detail::Squared) + blocks * per_block;
 }
 
-tl::expected<World, std::string> World::create(std::shared_ptr<const Map> map,
-                                               const Vehicle& vehicle, WorldOptions options) {
+namespace detail {
+
+void EffectiveTree::set(std::shared_ptr<const octomap::OcTree> tree) const {
+  tree_ = std::move(tree);
+  auto fcl_tree = std::make_shared<fcl::OcTreed>(tree_);
+  object_ = std::make_shared<fcl::CollisionObjectd>(fcl_tree, fcl::Transform3d::Identity());
+  object_->computeAABB();
+}
+
+struct WorldAccess {
+  static World make(std::unique_ptr<World::State> state) { return World(std::move(state)); }
+};
+
+int clamp_units_for(const Vehicle& vehicle, double res, const WorldOptions& options) {
+  const double bounding = vehicle.collision_shape().bounding_radius();
+  double max_distance =
+      options.max_distance > 0.0 ? options.max_distance : std::max(2.0, 3.0 * bounding);
+  max_distance = std::max(max_distance, 2.0 * (bounding + kSqrt3 * res));
+  return static_cast<int>(std::clamp(std::floor(max_distance / res * kUnitsPerCell), 16.0, 255.0));
+}
+
+std::vector<std::shared_ptr<const Block>> uniform_blocks() {
+  std::vector<std::shared_ptr<const Block>> uniform(256);
+  for (int v = 0; v < 256; ++v) {
+    auto b = std::make_shared<Block>();
+    b->fill(static_cast<std::uint8_t>(v));
+    uniform[static_cast<std::size_t>(v)] = std::move(b);
+  }
+  return uniform;
+}
+
+std::shared_ptr<const octomap::OcTree> effective_tree(const Map& map, UnknownSpace policy,
+                                                      const Grid* closed) {
+  const Map::Impl& impl = map_impl(map);
+  const octomap::OcTree& src = impl.get();
+  auto tree = std::make_shared<BuildTree>(src.getResolution());
+  tree->setOccupancyThres(src.getOccupancyThres());
+  OcTreeKey klo, khi;
+  if (impl.deferred && !impl.deferred->error.empty() && closed != nullptr) {
+    // The map could not be read again: the whole grid is taken as occupied, so that nothing
+    // FCL would have to decide is ever called free.
+    KeyBox box;
+    for (std::size_t a = 0; a < 3; ++a) {
+      box.lo[a] = static_cast<unsigned>(closed->key0[a] + 1);
+      box.hi[a] = static_cast<unsigned>(closed->key0[a] + closed->n[static_cast<int>(a)] - 2);
+    }
+    TmpNode top = copy_occupied(src, nullptr, 0, {0, 0, 0}, true, box);
+    if (top.kind != 0) emit_tmp(*tree, tree->make_root(), top);
+  } else if (leaf_key_bounds(src, klo, khi)) {
+    const KeyBox box{{klo[0], klo[1], klo[2]}, {khi[0], khi[1], khi[2]}};
+    TmpNode top =
+        copy_occupied(src, src.getRoot(), 0, {0, 0, 0}, policy == UnknownSpace::Occupied, box);
+    if (top.kind != 0) emit_tmp(*tree, tree->make_root(), top);
+  }
+  tree->finish();
+  return tree;
+}
+
+tl::expected<std::shared_ptr<Base>, std::string> build_base(std::shared_ptr<const Map> map,
+                                                            const Vehicle& vehicle,
+                                                            const WorldOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   if (!map) return tl::unexpected(std::string("no map"));
-  const octomap::OcTree& src = *detail::map_impl(*map).tree;
+  const octomap::OcTree& src = map_impl(*map).get();
   OcTreeKey klo, khi;
-  if (!detail::leaf_key_bounds(src, klo, khi))
-    return tl::unexpected(std::string("the map is empty"));
+  if (!leaf_key_bounds(src, klo, khi)) return tl::unexpected(std::string("the map is empty"));
   auto base = std::make_shared<Base>();
   base->policy = vehicle.unknown;
   Grid& g = base->grid;
@@ -125,7 +183,7 @@ tl::expected<World, std::string> World::create(std::shared_ptr<const Map> map,
   if (cells > (std::int64_t{1} << 32))
     return tl::unexpected(
         fmt::format("the map's grid of {}x{}x{} cells is too large", g.n.x(), g.n.y(), g.n.z()));
-  g.nb = (g.n.array() + detail::kBlockSide - 1) / detail::kBlockSide;
+  g.nb = (g.n.array() + kBlockSide - 1) / kBlockSide;
   const auto blocks = static_cast<std::uint64_t>(g.nb.x()) * static_cast<std::uint64_t>(g.nb.y()) *
                       static_cast<std::uint64_t>(g.nb.z());
   if (const auto need = field_build_bytes(static_cast<std::uint64_t>(cells), blocks);
@@ -144,24 +202,13 @@ tl::expected<World, std::string> World::create(std::shared_ptr<const Map> map,
 
   // Effective tree: occupied leaves, plus unknown space inside the bounds when it counts as
   // occupied.
-  auto tree = std::make_shared<detail::BuildTree>(g.res);
-  tree->setOccupancyThres(src.getOccupancyThres());
-  const KeyBox box{{klo[0], klo[1], klo[2]}, {khi[0], khi[1], khi[2]}};
-  detail::TmpNode top =
-      copy_occupied(src, src.getRoot(), 0, {0, 0, 0}, base->policy == UnknownSpace::Occupied, box);
-  if (top.kind != 0) detail::emit_tmp(*tree, tree->make_root(), top);
-  tree->finish();
+  const auto tree = effective_tree(*map, base->policy, nullptr);
 
   if (options.stop.stop_requested()) return tl::unexpected(std::string(kStopped));
   // Occupancy grid of the field from the same effective tree.
-  const double bounding = vehicle.collision_shape().bounding_radius();
-  double max_distance =
-      options.max_distance > 0.0 ? options.max_distance : std::max(2.0, 3.0 * bounding);
-  max_distance = std::max(max_distance, 2.0 * (bounding + detail::kSqrt3 * g.res));
-  base->clamp_units = static_cast<int>(
-      std::clamp(std::floor(max_distance * g.inv * detail::kUnitsPerCell), 16.0, 255.0));
-  const detail::Squared far = detail::squared_cap(base->clamp_units);
-  std::vector<detail::Squared> occupied(static_cast<std::size_t>(cells), far);
+  base->clamp_units = clamp_units_for(vehicle, g.res, options);
+  const Squared far = squared_cap(base->clamp_units);
+  std::vector<Squared> occupied(static_cast<std::size_t>(cells), far);
   const auto idx = [&](int x, int y, int z) {
     return static_cast<std::size_t>(x) +
            static_cast<std::size_t>(g.n.x()) *
@@ -175,61 +222,52 @@ tl::expected<World, std::string> World::create(std::shared_ptr<const Map> map,
           if (x == 0 || y == 0 || z == 0 || x == g.n.x() - 1 || y == g.n.y() - 1 ||
               z == g.n.z() - 1)
             occupied[idx(x, y, z)] = 0;
-  for (auto it = tree->begin_leafs(), end = tree->end_leafs(); it != end; ++it) {
-    const OcTreeKey k = it.getIndexKey();
-    const int span = 1 << (kDepth - it.getDepth());
-    std::array<int, 3> lo{}, hi{};
-    for (int a = 0; a < 3; ++a) {
-      const auto s = static_cast<std::size_t>(a);
-      lo[s] = std::max(1, int{k[a]} - g.key0[s]);
-      hi[s] = std::min(g.n[a] - 2, int{k[a]} + span - 1 - g.key0[s]);
-    }
-    for (int z = lo[2]; z <= hi[2]; ++z)
-      for (int y = lo[1]; y <= hi[1]; ++y)
-        for (int x = lo[0]; x <= hi[0]; ++x) occupied[idx(x, y, z)] = 0;
-  }
+  for_leaf_cells(*tree, g, 1, [&](int x, int y, int z, bool) { occupied[idx(x, y, z)] = 0; });
 
-  base->uniform.resize(256);
-  for (int v = 0; v < 256; ++v) {
-    auto b = std::make_shared<detail::Block>();
-    b->fill(static_cast<std::uint8_t>(v));
-    base->uniform[static_cast<std::size_t>(v)] = std::move(b);
-  }
-  base->field = detail::build_field(g, occupied, base->clamp_units, base->uniform, options.stop);
+  base->uniform = uniform_blocks();
+  base->field = build_field(g, occupied, base->clamp_units, base->uniform, options.stop);
   occupied = {};
   if (!base->field) return tl::unexpected(std::string(kStopped));
-  base->surface = detail::surface_masks(g, *base->field);
-
-  base->tree = tree;
-  auto fcl_tree = std::make_shared<fcl::OcTreed>(std::shared_ptr<const octomap::OcTree>(tree));
-  base->tree_object =
-      std::make_shared<fcl::CollisionObjectd>(fcl_tree, fcl::Transform3d::Identity());
-  base->tree_object->computeAABB();
+  base->surface_words = surface_masks(g, *base->field);
+  base->surface = base->surface_words.data();
+  base->tree = std::make_shared<const EffectiveTree>(tree);
 
   FieldStats& st = base->stats;
   st.cells = g.n;
   st.blocks = base->field->blocks.size();
-  std::vector<const detail::Block*> seen;
+  std::vector<const Block*> seen;
   for (const auto& b : base->field->blocks) seen.push_back(b.get());
   std::sort(seen.begin(), seen.end());
   st.unique_blocks =
       static_cast<std::uint64_t>(std::unique(seen.begin(), seen.end()) - seen.begin());
-  st.field_bytes = st.unique_blocks * sizeof(detail::Block) + st.blocks * (sizeof(void*) * 3 + 8) +
-                   base->surface.size() * sizeof(std::uint64_t);
+  st.field_bytes = st.unique_blocks * sizeof(Block) + st.blocks * (sizeof(void*) * 3 + 8) +
+                   base->surface_words.size() * sizeof(std::uint64_t);
   st.tree_bytes = tree->memoryUsage();
-  st.max_distance = base->clamp_units * g.res / detail::kUnitsPerCell;
+  st.max_distance = base->clamp_units * g.res / kUnitsPerCell;
   st.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return base;
+}
 
-  auto state = std::make_unique<State>();
+World world_from_base(std::shared_ptr<const Base> base, const Vehicle& vehicle) {
+  auto state = std::make_unique<World::State>();
   state->vehicle = vehicle;
   auto snap = std::make_shared<CollisionChecker::Snapshot>();
-  snap->base = base;
   snap->field = base->field;
-  auto cover = std::make_shared<detail::Cover>();
+  auto cover = std::make_shared<Cover>();
   cover->blocks.resize(base->field->blocks.size());
   snap->cover = std::move(cover);
+  snap->base = std::move(base);
   state->current = std::move(snap);
-  return World(std::move(state));
+  return WorldAccess::make(std::move(state));
+}
+
+}  // namespace detail
+
+tl::expected<World, std::string> World::create(std::shared_ptr<const Map> map,
+                                               const Vehicle& vehicle, WorldOptions options) {
+  auto base = detail::build_base(std::move(map), vehicle, options);
+  if (!base) return tl::unexpected(base.error());
+  return detail::world_from_base(std::move(*base), vehicle);
 }
 
 CollisionChecker World::checker() const {

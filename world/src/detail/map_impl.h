@@ -3,7 +3,10 @@
 
 #include <octomap/OcTree.h>
 
+#include <filesystem>
+#include <functional>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <string_view>
 #include <tl/expected.hpp>
@@ -13,8 +16,33 @@
 
 namespace manobra::world {
 
+/// The tree, or (a map opened from a prepared world) the file it is read from when first needed.
+/// A deferred map answers resolution(), bounds() and occupancy() from what the prepared world
+/// holds; anything else reads the tree, once (thread-safe).
 struct Map::Impl {
-  std::unique_ptr<octomap::OcTree> tree;
+  mutable std::unique_ptr<octomap::OcTree> tree;
+
+  struct Deferred {
+    double resolution = 0.0;
+    Aabb bounds;
+    /// occupancy(p) without the tree: finest voxel classes (0 unknown, 1 free, 2 occupied), two
+    /// bits each (four a byte, the first in the low bits), over keys [key0, key0 + n), x
+    /// fastest, kept alive by `owner`.
+    std::array<int, 3> key0{};
+    std::array<int, 3> n{};
+    const std::uint8_t* classes = nullptr;
+    std::shared_ptr<const void> owner;
+    /// Reads the tree; an error when the file cannot be read or is no longer the same map.
+    std::function<tl::expected<std::unique_ptr<octomap::OcTree>, MapError>()> read;
+    std::once_flag once;
+    std::string error;  ///< why read() failed (the tree is then empty: everything unknown)
+  };
+  std::unique_ptr<Deferred> deferred;
+
+  /// The tree, read first when deferred.
+  const octomap::OcTree& get() const;
+  /// The same for the mutating members: the deferred answers are dropped once read.
+  octomap::OcTree& get_mut();
 };
 
 namespace detail {

@@ -10,7 +10,9 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
+#include <mutex>
 #include <stop_token>
 #include <vector>
 
@@ -73,21 +75,83 @@ struct Field {
   }
 };
 
+/// The effective octree (occupied leaves only, unknown filled per policy) and FCL's object over
+/// it, built when first asked for: a world opened from a prepared file answers most queries from
+/// the field and reads the map's tree only for what FCL must decide. Thread-safe.
+class EffectiveTree {
+ public:
+  using Make = std::function<std::shared_ptr<const octomap::OcTree>()>;
+  explicit EffectiveTree(Make make) : make_(std::move(make)) {}
+  /// Already built.
+  explicit EffectiveTree(std::shared_ptr<const octomap::OcTree> tree) { set(std::move(tree)); }
+  const fcl::CollisionObjectd* object() const {
+    std::call_once(once_, [this] {
+      if (!object_) set(make_());
+    });
+    return object_.get();
+  }
+
+ private:
+  void set(std::shared_ptr<const octomap::OcTree> tree) const;
+  Make make_;
+  mutable std::once_flag once_;
+  mutable std::shared_ptr<const octomap::OcTree> tree_;
+  mutable std::shared_ptr<fcl::CollisionObjectd> object_;
+};
+
 /// Shared by every snapshot of one World.
 struct Base {
   Grid grid;
   UnknownSpace policy = UnknownSpace::Occupied;
-  int clamp_units = 255;                        // field values saturate here
-  std::shared_ptr<const octomap::OcTree> tree;  // occupied leaves only, unknown filled per policy
-  std::shared_ptr<fcl::CollisionObjectd> tree_object;
+  int clamp_units = 255;  // field values saturate here
+  std::shared_ptr<const EffectiveTree> tree;
   std::shared_ptr<const Field> field;  // the map alone
   // Surface voxels of the map alone (occupied cells with a free or outside-the-grid face
   // neighbour): eight words per block, one per z layer, bit x + 8 y. Dynamic obstacles are not
-  // in it: the band test takes them as the boxes and spheres they are.
-  std::vector<std::uint64_t> surface;
+  // in it: the band test takes them as the boxes and spheres they are. Points into
+  // `surface_words`, or into a prepared file's mapping (`mapped` keeps it).
+  const std::uint64_t* surface = nullptr;
+  std::vector<std::uint64_t> surface_words;
+  std::shared_ptr<const void> mapped;
   std::vector<std::shared_ptr<const Block>> uniform;  // one shared block per value
   FieldStats stats;
 };
+
+/// The shared state of a world for `vehicle` over `map` (World::create's work but the snapshot).
+tl::expected<std::shared_ptr<Base>, std::string> build_base(std::shared_ptr<const Map> map,
+                                                            const Vehicle& vehicle,
+                                                            const WorldOptions& options);
+/// The field's range in 1/8 cells for `vehicle` at resolution `res`.
+int clamp_units_for(const Vehicle& vehicle, double res, const WorldOptions& options);
+/// Calls f(x, y, z, occupied) for every cell of `g` that a leaf of `tree` covers, at least
+/// `margin` cells in from the grid's faces.
+template <class F>
+void for_leaf_cells(const octomap::OcTree& tree, const Grid& g, int margin, F&& f) {
+  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
+    const octomap::OcTreeKey k = it.getIndexKey();
+    const int span = 1 << (16 - it.getDepth());
+    const bool occupied = tree.isNodeOccupied(*it);
+    std::array<int, 3> lo{}, hi{};
+    for (int a = 0; a < 3; ++a) {
+      const auto s = static_cast<std::size_t>(a);
+      lo[s] = std::max(margin, int{k[a]} - g.key0[s]);
+      hi[s] = std::min(g.n[a] - 1 - margin, int{k[a]} + span - 1 - g.key0[s]);
+    }
+    for (int z = lo[2]; z <= hi[2]; ++z)
+      for (int y = lo[1]; y <= hi[1]; ++y)
+        for (int x = lo[0]; x <= hi[0]; ++x) f(x, y, z, occupied);
+  }
+}
+
+/// The occupied part of `map` (unknown space inside its bounds filled when `policy` says so).
+/// When `map` is deferred and could not be read again, every cell of `closed` (if given) is
+/// occupied instead.
+std::shared_ptr<const octomap::OcTree> effective_tree(const Map& map, UnknownSpace policy,
+                                                      const Grid* closed);
+/// The 256 uniform blocks (one per value).
+std::vector<std::shared_ptr<const Block>> uniform_blocks();
+/// A World over `base`, with no obstacles.
+World world_from_base(std::shared_ptr<const Base> base, const Vehicle& vehicle);
 
 /// How many dynamic obstacles touch each cell (Grid::cell_in_block order), per block; null for a
 /// block no obstacle touches. Copy-on-write like the field's blocks.

@@ -30,6 +30,10 @@ std::uint64_t field_build_bytes(std::uint64_t cells, std::uint64_t blocks);
 /// create()'s error when WorldOptions::stop was requested.
 constexpr const char* kStopped = "stopped while the map's distance field was being built";
 
+namespace detail {
+struct WorldAccess;  ///< defined in world/src only
+}  // namespace detail
+
 /// The owner of a map's collision state for one vehicle and its dynamic obstacles.
 /// Consistency: each update builds a new immutable snapshot that shares every unchanged part
 /// (copy-on-write 8x8x8 blocks) and publishes it with one pointer swap. checker() returns the
@@ -51,6 +55,7 @@ class World {
   struct State;
 
  private:
+  friend struct detail::WorldAccess;
   explicit World(std::unique_ptr<State> state);
   std::unique_ptr<State> state_;
 };
