@@ -21,6 +21,7 @@
 #include "manobra/support/text.h"
 #include "output.h"
 #include "progress.h"
+#include "world_options.h"
 
 namespace manobra::cli {
 
@@ -43,6 +44,8 @@ struct BatchArgs {
   std::size_t tail = 20;
   std::string runner;
   std::vector<std::string> merge_inputs;
+  std::string cache;  ///< --cache DIR, given to every child with a map
+  bool no_cache = false;
 };
 
 bool write_file(const std::string& path, const std::string& text) {
@@ -125,6 +128,8 @@ int run_batch(const BatchArgs& a) {
   o.grace = a.grace;
   o.keep_all = a.keep;
   o.tail_lines = a.tail;
+  if (a.no_cache) o.map_args = {"--no-cache"};
+  if (!a.cache.empty()) o.map_args = {"--cache", fs::absolute(a.cache).string()};
   std::error_code ec;
   fs::create_directories(o.out_dir, ec);
   if (ec) {
@@ -206,6 +211,7 @@ Runner setup_batch(CLI::App& app) {
   sub->add_flag("--keep-all,--keep-traces", a->keep,
                 "keep the files of passing jobs too (trace, output, flown path, picture)");
   sub->add_flag("--list", a->list, "list this shard's jobs and exit");
+  add_cache_options(*sub, a->cache, a->no_cache);
   sub->add_option("--grace", a->grace, "seconds between SIGTERM and SIGKILL at the wall limit")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);

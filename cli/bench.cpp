@@ -20,6 +20,7 @@
 #include "manobra/support/shard.h"
 #include "output.h"
 #include "progress.h"
+#include "world_options.h"
 
 namespace manobra::cli {
 
@@ -37,6 +38,8 @@ struct BenchArgs {
   std::optional<unsigned> runs;
   std::optional<std::size_t> shard_index, shard_count;
   std::vector<std::string> merge_inputs;  ///< `bench merge`: the shards' OMPL logs
+  std::string cache;                      ///< --cache DIR
+  bool no_cache = false;
 };
 
 /// The log of experiment `i` of `n`: PATH itself for one, PATH's stem + ".PROBLEM" + extension
@@ -188,6 +191,7 @@ int run_bench_command(const BenchArgs& a) {
   o.progress = [&](const RunEvent& e) { view.on(e); };
   o.stop = &stop.flag();
   o.shard = *shard;
+  o.cache = cache_options(a.cache, a.no_cache);
   const auto t0 = std::chrono::steady_clock::now();
   auto r = run_bench(*spec, o);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -196,6 +200,7 @@ int run_bench_command(const BenchArgs& a) {
     return 2;
   }
   for (const auto& s : r->skipped) std::cerr << "skipped " << s << '\n';
+  for (const auto& w : r->warnings) std::cerr << "manobra bench: warning: " << w << '\n';
   std::cout << summary(*r);
   const std::size_t completed = r->runs - r->crashed;
   std::cout << fmt::format(
@@ -265,6 +270,7 @@ Runner setup_bench(CLI::App& sub) {
   sub.add_option("--shard-index", a->shard_index,
                  "run only this shard's runs (default from SLURM_ARRAY_TASK_ID …)");
   sub.add_option("--shard-count", a->shard_count, "number of shards")->check(CLI::PositiveNumber);
+  add_cache_options(sub, a->cache, a->no_cache);
   auto* merge = sub.add_subcommand("merge", "join the OMPL logs of a bench's shards into one");
   merge->add_option("LOG", a->merge_inputs, "the shards' OMPL logs (--log of each shard)")
       ->required()

@@ -96,6 +96,7 @@ std::optional<planning::Feasibility> world_findings(const CheckArgs& a,
       return std::nullopt;
     }
     binding = std::move(*bound);
+    print_cache_warnings(binding->open_report(), std::cerr);
   }
   planning::FeasibilityOptions options;
   options.plan = a.plan;

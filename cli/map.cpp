@@ -22,6 +22,7 @@
 #include "manobra/support/json.h"
 #include "manobra/support/located.h"
 #include "output.h"
+#include "world_options.h"
 
 namespace manobra::cli {
 namespace {
@@ -37,7 +38,9 @@ struct MapOptions {
   std::uint64_t seed = 1;
   double resolution = 0.0;
   std::vector<double> size;
-  std::string point;                   ///< probe: x,y,z[,yaw]
+  std::string point;  ///< probe: x,y,z[,yaw]
+  std::string cache;  ///< --cache DIR
+  bool no_cache = false;
   std::string vehicle = "multirotor";  ///< probe, sample: a kind or a vehicle file
   std::size_t free = 0;                ///< sample: how many places
   double separation = 0.0;             ///< sample: --min-separation
@@ -133,6 +136,7 @@ struct Loaded {
   mw::Vehicle vehicle;
   std::shared_ptr<const mw::Map> map;
   mw::World world;
+  mw::OpenReport report;
 };
 std::optional<Loaded> load_world(const MapOptions& o) {
   const auto vehicle = mw::kind_or_file(o.vehicle);
@@ -140,18 +144,32 @@ std::optional<Loaded> load_world(const MapOptions& o) {
     std::cerr << "error: " << support::format_errors(vehicle.error()) << "\n";
     return std::nullopt;
   }
-  auto map = mw::Map::load(o.file);
-  if (!map) {
-    std::cerr << "error: " << map.error().text() << "\n";
+  auto opened = mw::open_world(o.file, *vehicle, cache_options(o.cache, o.no_cache));
+  if (!opened) {
+    std::cerr << "error: " << opened.error() << "\n";
     return std::nullopt;
   }
-  auto shared = std::make_shared<const mw::Map>(std::move(*map));
-  auto world = mw::World::create(shared, *vehicle);
-  if (!world) {
-    std::cerr << "error: " << o.file << ": " << world.error() << "\n";
-    return std::nullopt;
+  print_cache_warnings(opened->report, std::cerr);
+  return Loaded{*vehicle, opened->map, std::move(opened->world), std::move(opened->report)};
+}
+
+/// `map prepare`: the prepared world in the cache, built unless a valid one is there.
+int prepare(const MapOptions& o) {
+  if (o.no_cache) {
+    std::cerr << "manobra map prepare: --no-cache leaves nothing to prepare\n";
+    return 2;
   }
-  return Loaded{*vehicle, shared, std::move(*world)};
+  const auto loaded = load_world(o);
+  if (!loaded) return 1;
+  const mw::OpenReport& r = loaded->report;
+  if (r.file.empty()) {
+    std::cerr << "manobra map prepare: " << o.file << ": no prepared map written\n";
+    return 1;
+  }
+  const bool built = r.source == mw::OpenReport::Source::Written;
+  fmt::print("{} {} ({:.3f} s){}\n", built ? "prepared" : "up to date", r.file.string(), r.seconds,
+             r.rebuilt_because.empty() ? "" : "; rebuilt: " + r.rebuilt_because);
+  return 0;
 }
 
 /// The connectivity lines of `map info` (and its JSON object).
@@ -352,7 +370,18 @@ Runner setup_map(CLI::App& map) {
       ->check(CLI::Range(0.0, 1e6));
   sample_cmd->add_flag("--json", o->json, "Print the points file's JSON");
   sample_cmd->add_option("--points", o->points, "Write the points file here")->type_name("OUT");
-  return [o, info_cmd, gen, probe_cmd, sample_cmd]() {
+  CLI::App* prepare_cmd = map.add_subcommand(
+      "prepare",
+      "Build a map's prepared world for a vehicle (distance field, surface masks, bounds) into "
+      "the cache, where run, check, batch and bench find it");
+  prepare_cmd->add_option("FILE", o->file, "OctoMap file (.bt or .ot)")->required();
+  prepare_cmd->add_option("--vehicle", o->vehicle, "vehicle kind or vehicle file")
+      ->type_name("KIND|FILE")
+      ->capture_default_str();
+  for (CLI::App* c : {info_cmd, probe_cmd, sample_cmd, prepare_cmd})
+    add_cache_options(*c, o->cache, o->no_cache);
+  return [o, info_cmd, gen, probe_cmd, sample_cmd, prepare_cmd]() {
+    if (prepare_cmd->parsed()) return prepare(*o);
     if (info_cmd->parsed()) return info(*o);
     if (gen->parsed()) return generate(*o);
     if (probe_cmd->parsed()) return probe(*o);

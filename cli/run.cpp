@@ -386,6 +386,7 @@ int run_mission(const RunArgs& a) {
   }
   // Stopped while the world was loading: the run starts and ends at once, as aborted.
   planning::Binding* world = binding ? binding->get() : nullptr;
+  if (world != nullptr) print_cache_warnings(world->open_report(), std::cerr);
   if (!stop.stop_requested() && !feasible(a, loaded, world, log_path)) return 1;
   return fly(a, *loaded.mission, world, *options, load);
 }

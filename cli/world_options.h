@@ -3,6 +3,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <ostream>
 #include <string>
 
 #include "manobra/planning/binding.h"
@@ -15,12 +16,20 @@ struct WorldArgs {
   planning::BindingOptions world;
   std::string start;   ///< --start x,y,z[,yaw]
   std::string points;  ///< --points FILE
+  std::string cache;   ///< --cache DIR
+  bool no_cache = false;
 
   planning::BindingOptions binding() const;
 };
 
-/// Adds --map, --vehicle, --start and --points to `sub`.
+/// Adds --map, --vehicle, --start, --points, --cache and --no-cache to `sub`.
 void add_world_options(CLI::App& sub, WorldArgs& args);
+/// Adds --cache DIR and --no-cache (where prepared worlds are kept) to `sub`.
+void add_cache_options(CLI::App& sub, std::string& cache, bool& no_cache);
+/// The cache's options from --cache and --no-cache.
+world::CacheOptions cache_options(const std::string& cache, bool no_cache);
+/// "manobra: warning: …" lines for what the cache could not do.
+void print_cache_warnings(const world::OpenReport& report, std::ostream& err);
 
 /// One line per finding (`<CODE> file:line:col: …`, then `warning: …`), each ending in '\n'.
 std::string feasibility_lines(const planning::Feasibility& f);

@@ -75,7 +75,8 @@ std::vector<fs::path> files_of(const Paths& p) {
 
 std::vector<std::string> child_arguments(const Case& c, std::uint64_t seed,
                                          const std::string& executable, const fs::path& trace,
-                                         const fs::path& load_log) {
+                                         const fs::path& load_log,
+                                         const std::vector<std::string>& map_args) {
   std::vector<std::string> a{executable,
                              "run",
                              c.mission,
@@ -90,7 +91,10 @@ std::vector<std::string> child_arguments(const Case& c, std::uint64_t seed,
                              "--log",
                              load_log.string(),
                              "-q"};
-  if (!c.map.empty()) a.insert(a.end(), {"--map", c.map});
+  if (!c.map.empty()) {
+    a.insert(a.end(), {"--map", c.map});
+    a.insert(a.end(), map_args.begin(), map_args.end());
+  }
   if (!c.vehicle.empty()) a.insert(a.end(), {"--vehicle", c.vehicle});
   if (!c.start.empty()) a.insert(a.end(), {"--start", c.start});
   for (const auto& e : c.events) a.insert(a.end(), {"--event", e});
@@ -236,7 +240,7 @@ std::vector<JobResult> run_jobs(const Spec& spec, const std::vector<Job>& jobs,
       std::error_code ec;
       fs::create_directories(p.trace.parent_path(), ec);
       for (const auto& f : files_of(p)) fs::remove(f, ec);  // none left from an earlier batch
-      const auto args = child_arguments(c, job.seed, o.executable, p.trace, p.load_log);
+      const auto args = child_arguments(c, job.seed, o.executable, p.trace, p.load_log, o.map_args);
       const pid_t pid = support::spawn({args, p.output, c.memory_limit_mib, {}, false, false});
       if (pid < 0) {
         JobResult r;

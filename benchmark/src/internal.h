@@ -26,9 +26,9 @@ using planning::Checking;
 using planning::Objective;
 using planning::Path;
 using planning::PlanRequest;
-using planning::YawPose;
 using planning::SpaceKind;
 using planning::WorldSpace;
+using planning::YawPose;
 
 }  // namespace manobra::benchmark
 
@@ -62,7 +62,9 @@ struct Prepared {
 };
 
 /// Loads the map and vehicle, resolves the start and the action's goal. Errors are located.
-tl::expected<Prepared, support::LocatedErrors> prepare(const Spec& spec, const Problem& problem);
+tl::expected<Prepared, support::LocatedErrors> prepare(const Spec& spec, const Problem& problem,
+                                                       const world::CacheOptions& cache,
+                                                       std::vector<std::string>& warnings);
 
 /// The planner's settings applied to a fresh instance over the problem's space: the located
 /// errors of unknown planners, unknown parameters and refused values. On success, `common` gets

@@ -113,14 +113,14 @@ ob::PlannerPtr PlannerSource::make(const std::string& name,
   return nullptr;
 }
 
-tl::expected<Prepared, support::LocatedErrors> prepare(const Spec& spec, const Problem& problem) {
+tl::expected<Prepared, support::LocatedErrors> prepare(const Spec& spec, const Problem& problem,
+                                                       const world::CacheOptions& cache,
+                                                       std::vector<std::string>& warnings) {
   support::LocatedErrors errors;
   const auto fail = [&](support::Mark where, std::string message) {
     errors.push_back(at(spec, where, std::move(message)));
     return tl::unexpected(errors);
   };
-  auto map = world::Map::load(problem.map);
-  if (!map) return fail(problem.map_where, map.error().text());
   world::Vehicle vehicle;
   if (auto kind = world::parse_vehicle_kind(problem.vehicle)) {
     vehicle = world::Vehicle::defaults(*kind);
@@ -132,12 +132,13 @@ tl::expected<Prepared, support::LocatedErrors> prepare(const Spec& spec, const P
   }
   auto points = planning::read_points(problem.map);
   if (!points) return fail(problem.map_where, points.error());
-  auto w = world::World::create(std::make_shared<world::Map>(std::move(*map)), vehicle);
-  if (!w) return fail(problem.map_where, problem.map + ": " + w.error());
+  auto w = world::open_world(problem.map, vehicle, cache);
+  if (!w) return fail(problem.map_where, w.error());
+  for (const auto& warning : w->report.warnings) warnings.push_back(problem.map + ": " + warning);
 
   Prepared out;
   out.problem = &problem;
-  out.world = std::make_unique<world::World>(std::move(*w));
+  out.world = std::make_unique<world::World>(std::move(w->world));
   out.space = std::make_unique<WorldSpace>(
       out.world->checker(), 0.0,
       problem.checker == Checker::Field ? Checking::Field : Checking::FclOnly);

@@ -212,7 +212,7 @@ tl::expected<BenchResults, support::LocatedErrors> run_bench(const Spec& spec,
       results.skipped.push_back(problem.name + ": " + problem.map + " is not present");
       continue;
     }
-    auto p = detail::prepare(spec, problem);
+    auto p = detail::prepare(spec, problem, options.cache, results.warnings);
     if (!p) {
       errors.insert(errors.end(), p.error().begin(), p.error().end());
       continue;

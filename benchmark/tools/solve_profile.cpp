@@ -51,7 +51,9 @@ int main(int argc, char** argv) {
               "setup_ms", "solve_ms", "checks", "motions", "iters");
   for (const auto& problem : spec->problems) {
     if (problem.name.find(only_problem) == std::string::npos) continue;
-    auto prepared = bd::prepare(*spec, problem);
+    std::vector<std::string> warnings;
+    auto prepared = bd::prepare(*spec, problem, {}, warnings);
+    for (const auto& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
     if (!prepared) {
       for (const auto& e : prepared.error())
         std::fprintf(stderr, "%s\n", manobra::support::format_error(e).c_str());

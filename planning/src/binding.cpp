@@ -128,9 +128,6 @@ Binding::~Binding() = default;
 
 tl::expected<std::unique_ptr<Binding>, std::string> Binding::create(
     const BindingOptions& options, const mission::MissionModel& mission) {
-  auto map = world::Map::load(options.map);
-  if (!map) return tl::unexpected(map.error().text());
-  if (options.stop.stop_requested()) return tl::unexpected(std::string(world::kStopped));
   auto loaded = world::kind_or_file(options.vehicle);
   if (!loaded) return tl::unexpected(support::format_error(loaded.error().front()));
   const world::Vehicle vehicle = *loaded;
@@ -173,12 +170,13 @@ tl::expected<std::unique_ptr<Binding>, std::string> Binding::create(
   }
   world::WorldOptions world_options;
   world_options.stop = options.stop;
-  auto shared_map = std::make_shared<const world::Map>(std::move(*map));
-  auto w = world::World::create(shared_map, vehicle, world_options);
-  if (!w) return tl::unexpected(options.map.string() + ": " + w.error());
+  auto opened = world::open_world(options.map, vehicle, options.cache, world_options);
+  if (!opened) return tl::unexpected(opened.error());
+  if (options.stop.stop_requested()) return tl::unexpected(std::string(world::kStopped));
   std::unique_ptr<Binding> b(new Binding());
-  b->map_ = std::move(shared_map);
-  b->world_ = std::make_unique<world::World>(std::move(*w));
+  b->map_ = std::move(opened->map);
+  b->world_ = std::make_unique<world::World>(std::move(opened->world));
+  b->open_report_ = std::move(opened->report);
   if (options.check_start) {
     world::ProbeOptions probe_options;
     probe_options.yaw = start.yaw;

@@ -25,13 +25,17 @@ struct RunnerOptions {
   double grace = 2.0;             ///< seconds between SIGTERM and SIGKILL
   bool keep_all = false;          ///< keep the files of passing jobs too
   std::size_t tail_lines = 20;    ///< trace and output lines kept in results
+  /// Given to every child with a map before the case's own arguments (`--cache DIR`,
+  /// `--no-cache`).
+  std::vector<std::string> map_args;
 };
 
 /// The argument vector of the child (argv[0] is `executable`).
 std::vector<std::string> child_arguments(const Case& c, std::uint64_t seed,
                                          const std::string& executable,
                                          const std::filesystem::path& trace,
-                                         const std::filesystem::path& load_log);
+                                         const std::filesystem::path& load_log,
+                                         const std::vector<std::string>& map_args = {});
 
 using Progress = std::function<void(const JobResult& finished, std::size_t done)>;
 

@@ -24,6 +24,7 @@
 
 #include "manobra/benchmark/spec.h"
 #include "manobra/support/shard.h"
+#include "manobra/world/prepared.h"
 
 namespace manobra::benchmark {
 
@@ -74,11 +75,14 @@ struct BenchOptions {
   /// in spec order, then planners, then run indices), so that the union of the shards is the
   /// single run, run for run. Every experiment and planner is listed in every shard.
   support::Shard shard;
+  /// Where each problem's prepared map is read from or written to (world/prepared.h).
+  world::CacheOptions cache = {};
 };
 
 struct BenchResults {
   std::vector<Experiment> experiments;  ///< one per problem run (skipped ones left out)
   std::vector<std::string> skipped;     ///< "problem: why" (an if_present map is missing)
+  std::vector<std::string> warnings;    ///< "map: why" (the cache could not be used)
   std::size_t runs = 0, crashed = 0;
   double overhead_seconds = 0;  ///< wall time of the children outside OMPL's measured time
   bool interrupted = false;

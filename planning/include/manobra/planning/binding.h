@@ -26,6 +26,7 @@
 #include "manobra/planning/flight.h"
 #include "manobra/planning/picture.h"
 #include "manobra/support/located.h"
+#include "manobra/world/prepared.h"
 
 namespace manobra::planning {
 
@@ -44,6 +45,8 @@ struct BindingOptions {
   std::stop_token stop = {};
   /// A real-time run (`--realtime`): TIME_LIMIT bounds each plan's wall time as well as its work.
   bool realtime = false;
+  /// Where the map's prepared world is read from or written to (world/prepared.h).
+  world::CacheOptions cache = {};
 };
 
 /// A scenario file (YAML) lists obstacles appearing, and optionally vanishing, at mission times:
@@ -88,6 +91,8 @@ class Binding {
   const world::World& world() const { return *world_; }
   /// The map as loaded (before any event).
   const world::Map& map() const { return *map_; }
+  /// How the world was opened: from a prepared file, built, written; the cache's warnings.
+  const world::OpenReport& open_report() const { return open_report_; }
 
   /// What the run's picture shows: the map before any event, the planned and flown paths by
   /// maneuver, the events that happened by the last flown sample, the named points.
@@ -101,6 +106,7 @@ class Binding {
   Binding() = default;
   std::shared_ptr<const world::Map> map_;
   std::unique_ptr<world::World> world_;
+  world::OpenReport open_report_;
   std::optional<world::CollisionChecker> initial_;  ///< the world before any event
   std::vector<WorldEvent> events_;
   std::unique_ptr<Flight> flight_;
