@@ -75,11 +75,17 @@ std::uint64_t check_of(const char* data, std::uint64_t size) {
          support::hash64({data + sizeof h, static_cast<std::size_t>(size - sizeof h)});
 }
 
+#ifndef MANOBRA_BUILDER_SOURCES
+#define MANOBRA_BUILDER_SOURCES ""
+#endif
+
 std::uint64_t params_of(const Vehicle& vehicle, const WorldOptions& options) {
-  return support::hash64(fmt::format("builder {} policy {} radius {:a} range {:a}",
-                                     kPreparedBuilderVersion, static_cast<int>(vehicle.unknown),
-                                     vehicle.collision_shape().bounding_radius(),
-                                     options.max_distance));
+  // The builder's sources (world/src/CMakeLists.txt) are part of the key: a build whose builder
+  // differs in any way writes and reads its own files.
+  return support::hash64(
+      fmt::format("builder {} {} policy {} radius {:a} range {:a}", kPreparedBuilderVersion,
+                  MANOBRA_BUILDER_SOURCES, static_cast<int>(vehicle.unknown),
+                  vehicle.collision_shape().bounding_radius(), options.max_distance));
 }
 
 /// A read-only mapping of a whole file.
