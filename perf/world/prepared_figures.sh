@@ -57,9 +57,12 @@ done
 wait
 
 echo "batch of 20, -j 2, warm cache, load $(load):"
-"$bin" batch b20.yaml -j 2 --out out-warm --cache cache 2>&1 | grep "wall time"
+/usr/bin/time -f "  cpu %U+%S s" "$bin" batch b20.yaml -j 2 --out out-warm --cache cache 2>&1 |
+  grep -E "wall time|cpu"
 echo "batch of 20, -j 2, cold cache, load $(load):"
-"$bin" batch b20.yaml -j 2 --out out-cold --cache cache-cold 2>&1 | grep "wall time"
+/usr/bin/time -f "  cpu %U+%S s" "$bin" batch b20.yaml -j 2 --out out-cold --cache cache-cold 2>&1 |
+  grep -E "wall time|cpu"
 echo "batch of 20, -j 2, --no-cache, load $(load):"
-"$bin" batch b20.yaml -j 2 --out out-none --no-cache 2>&1 | grep "wall time"
+/usr/bin/time -f "  cpu %U+%S s" "$bin" batch b20.yaml -j 2 --out out-none --no-cache 2>&1 |
+  grep -E "wall time|cpu"
 echo "load at the end $(load)"
