@@ -25,10 +25,16 @@ packages=(
   graphviz libcairo2-dev
   # bench: OMPL's ompl_benchmark_statistics, the reference for the Planner Arena database schema
   ompl-demos
-  # service: Boost.Beast (header-only in Boost); the monitor's libraries come from npm; its
-  # browser tests drive Debian's Chromium headless (tests/web)
-  libboost-dev nodejs npm chromium
+  # service: Boost.Beast (header-only in Boost); the monitor's browser tests drive Debian's
+  # Chromium headless (tests/web)
+  libboost-dev chromium
 )
+# The monitor's libraries come from npm. A machine that has Node.js with its own npm (such as
+# NodeSource's nodejs, which bundles npm and conflicts with Debian's npm package) keeps it;
+# Debian's nodejs and npm are installed only where there is no npm at all.
+if ! command -v npm >/dev/null 2>&1; then
+  packages+=(nodejs npm)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
