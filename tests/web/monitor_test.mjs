@@ -194,10 +194,12 @@ const cases = {
   // Abort from the page: the run ends aborted, its trace with mission_end.
   async abort(url) {
     const { page, errors } = await open_page(url);
-    const id = await submit_from_page(page, { mission: 'planning/warehouse_patrol.mis',
-      map: 'warehouse.bt', clock: 'realtime', until: 120 });
+    // A map-less mission of 130 s in real time: software WebGL drawing a big map's voxels can
+    // keep a loaded machine's page busy for seconds, which is not what this test is about.
+    const id = await submit_from_page(page, { mission: 'vacuum_robot.mis', clock: 'realtime',
+      until: 200 });
     await page.waitForFunction(() => window.monitor.events.length > 2, null, { timeout: 30_000 });
-    await page.locator('#abort').click({ timeout: 10_000 });
+    await page.locator('#abort').click({ timeout: 30_000 });
     await page.waitForFunction(() => /aborted/.test(document.getElementById('run-state').textContent),
       null, { timeout: 30_000 });
     const run = await api(url, 'GET', `/api/v1/runs/${id}`);

@@ -98,10 +98,10 @@ World& World::operator=(World&&) noexcept = default;
 std::uint64_t field_build_bytes(std::uint64_t cells, std::uint64_t blocks) {
   // The dense squared-distance grid, then per block: its pointers, its low-resolution summary and
   // its surface masks (uniform blocks are shared, so the blocks' own bytes are not counted).
-  constexpr std::uint64_t per_block =
+  constexpr std::uint64_t kPerBlock =
       sizeof(std::shared_ptr<const detail::Block>) + sizeof(const std::uint8_t*) + 8 +
       detail::kBlockSide * sizeof(std::uint64_t) + sizeof(const detail::Block*);
-  return cells * sizeof(detail::Squared) + blocks * per_block;
+  return cells * sizeof(detail::Squared) + blocks * kPerBlock;
 }
 
 namespace detail {
