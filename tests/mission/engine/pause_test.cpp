@@ -113,9 +113,12 @@ TEST(Pause, AStopWhilePausedEndsTheRunAborted) {
   Recorded r(clock);
   auto& [model, rec, run] = r;
   ASSERT_TRUE(clock.pause());  // paused before it starts: it stops at mission time 0
-  std::thread stopper([&] {
+  // A reference, not the structured binding: lambdas may not capture bindings before C++20's
+  // clang 16.
+  auto& running = r.run;
+  std::thread stopper([&running] {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    run.request_stop();
+    running.request_stop();
   });
   const auto result = run.run();
   stopper.join();
