@@ -56,7 +56,7 @@ void expect_same(const OpenedWorld& a, const OpenedWorld& b, std::uint64_t seed,
   ASSERT_EQ(ca.bounds().min, cb.bounds().min);
   ASSERT_EQ(ca.field_stats().max_distance, cb.field_stats().max_distance);
   std::mt19937_64 rng(seed);
-  std::uint64_t exact = 0, collisions = 0;
+  std::uint64_t collisions = 0;
   for (int i = 0; i < points; ++i) {
     const Point p = random_point(rng, ba);
     const Pose pose = Pose::at(p.x(), p.y(), p.z(), uniform(rng, -3.1, 3.1));
@@ -66,11 +66,9 @@ void expect_same(const OpenedWorld& a, const OpenedWorld& b, std::uint64_t seed,
     ASSERT_EQ(ca.occupancy(p), cb.occupancy(p)) << p.transpose();
     ASSERT_EQ(ca.distance(p), cb.distance(p)) << p.transpose();
     ASSERT_EQ(ca.distance_bound(p), cb.distance_bound(p)) << p.transpose();
-    CheckCounters counters;
-    const Validity v = ca.check(pose, &counters);
+    const Validity v = ca.check(pose);
     ASSERT_EQ(v, cb.check(pose)) << p.transpose();
     collisions += v == Validity::Collision;
-    exact += counters.exact;
     ASSERT_EQ(ca.clearance(pose), cb.clearance(pose)) << p.transpose();
     const SegmentResult sa = ca.check_segment(pose, to), sb = cb.check_segment(pose, to);
     ASSERT_EQ(sa.validity, sb.validity) << p.transpose();
