@@ -7,6 +7,8 @@
 // --plan plans every leg of the first path. A clean file gets one line on stdout:
 // `FILE: ok (N maneuvers, M sequences[, K warnings][, L legs planned])` (N counts
 // sub-maneuvers too).
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -24,6 +26,7 @@
 #include "mission_log.h"
 #include "output.h"
 #include "plugins.h"
+#include "progress.h"
 #include "world_options.h"
 
 namespace manobra::cli {
@@ -90,7 +93,10 @@ std::optional<planning::Feasibility> world_findings(const CheckArgs& a,
   if (!a.world.map.empty()) {
     planning::BindingOptions options = a.binding();
     options.check_start = false;  // a finding of the check, with the mission's place
-    auto bound = planning::Binding::create(options, mission);
+    auto bound = [&] {
+      const LoadNotice notice(fmt::format("loading the world of {}", a.world.map.string()));
+      return planning::Binding::create(options, mission);
+    }();
     if (!bound) {
       std::cerr << "manobra: " << bound.error() << '\n';
       return std::nullopt;

@@ -22,6 +22,7 @@
 #include "manobra/support/json.h"
 #include "manobra/support/located.h"
 #include "output.h"
+#include "progress.h"
 #include "world_options.h"
 
 namespace manobra::cli {
@@ -144,7 +145,10 @@ std::optional<Loaded> load_world(const MapOptions& o) {
     std::cerr << "error: " << support::format_errors(vehicle.error()) << "\n";
     return std::nullopt;
   }
-  auto opened = mw::open_world(o.file, *vehicle, cache_options(o.cache, o.no_cache));
+  auto opened = [&] {
+    const LoadNotice notice(fmt::format("loading the world of {}", o.file));
+    return mw::open_world(o.file, *vehicle, cache_options(o.cache, o.no_cache));
+  }();
   if (!opened) {
     std::cerr << "error: " << opened.error() << "\n";
     return std::nullopt;

@@ -4,7 +4,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <iostream>
+#include <string>
 
 namespace manobra::cli {
 
@@ -32,11 +34,39 @@ void ProgressLine::advance(std::size_t done, std::size_t total, std::size_t good
   const double eta = done ? elapsed / static_cast<double>(done) * (total - done) : 0;
   constexpr std::size_t kWidth = 30;
   const std::size_t filled = total ? kWidth * done / total : kWidth;
-  std::cerr << fmt::format("\r\033[K[{}{}] {}/{} {} {} {} {} ETA {}{}{}",
-                           std::string(filled, '#'), std::string(kWidth - filled, '.'), done,
-                           total, good_, good, bad_, bad, clock_text(eta),
-                           label.empty() ? "" : "  ", label);
+  std::cerr << fmt::format("\r\033[K[{}{}] {}/{} {} {} {} {} ETA {}{}{}", std::string(filled, '#'),
+                           std::string(kWidth - filled, '.'), done, total, good_, good, bad_, bad,
+                           clock_text(eta), label.empty() ? "" : "  ", label);
   if (done == total) std::cerr << '\n';
+}
+
+std::chrono::milliseconds LoadNotice::delay() {
+  const char* text = std::getenv("MANOBRA_NOTICE_AFTER");
+  if (text == nullptr || *text == '\0') return std::chrono::seconds(1);
+  char* end = nullptr;
+  const double seconds = std::strtod(text, &end);
+  if (*end != '\0' || !(seconds >= 0 && seconds <= 3600)) return std::chrono::seconds(1);
+  return std::chrono::milliseconds(static_cast<long>(seconds * 1000));
+}
+
+LoadNotice::LoadNotice(std::string what)
+    : what_(std::move(what)), start_(std::chrono::steady_clock::now()) {
+  if (::isatty(2) != 1) return;
+  waiter_ = std::jthread([this, after = delay()](const std::stop_token& stop) {
+    std::unique_lock lock(mutex_);
+    wake_.wait_for(lock, stop, after, [] { return false; });
+    if (stop.stop_requested()) return;
+    std::cerr << "manobra: " << what_ << " ..." << std::flush;
+    shown_ = true;
+  });
+}
+
+LoadNotice::~LoadNotice() {
+  if (!waiter_.joinable()) return;
+  waiter_.request_stop();
+  waiter_.join();
+  const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start_;
+  if (shown_) std::cerr << fmt::format(" {:.1f} s\n", took.count());
 }
 
 }  // namespace manobra::cli

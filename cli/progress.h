@@ -6,9 +6,11 @@
 #pragma once
 
 #include <chrono>
+#include <condition_variable>
 #include <cstddef>
 #include <string>
 #include <string_view>
+#include <thread>
 
 namespace manobra::cli {
 
@@ -29,6 +31,31 @@ class ProgressLine {
   std::string good_, bad_;
   bool tty_;
   std::chrono::steady_clock::time_point start_;
+};
+
+/// On a terminal, a load that takes over a second (MANOBRA_NOTICE_AFTER seconds, 0 to 3600)
+/// says what it is doing, and then how long it took; off a terminal (a log, a batch child) it
+/// says nothing.
+///
+/// Thread-safety: construct and destroy on one thread; it waits on a thread of its own.
+class LoadNotice {
+ public:
+  explicit LoadNotice(std::string what);
+  LoadNotice(const LoadNotice&) = delete;
+  LoadNotice& operator=(const LoadNotice&) = delete;
+  ~LoadNotice();
+
+  /// The delay before the notice shows: MANOBRA_NOTICE_AFTER when it is a number of seconds
+  /// from 0 to 3600, else 1 s.
+  static std::chrono::milliseconds delay();
+
+ private:
+  std::string what_;
+  std::chrono::steady_clock::time_point start_;
+  std::mutex mutex_;
+  std::condition_variable_any wake_;
+  bool shown_ = false;
+  std::jthread waiter_;
 };
 
 }  // namespace manobra::cli

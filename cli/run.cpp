@@ -4,15 +4,12 @@
 
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
-#include <mutex>
 #include <stop_token>
-#include <thread>
 
 #include "commands.h"
 #include "interrupt.h"
@@ -25,6 +22,7 @@
 #include "mission_log.h"
 #include "output.h"
 #include "plugins.h"
+#include "progress.h"
 #include "world_options.h"
 
 namespace manobra::cli {
@@ -179,39 +177,6 @@ struct LoadTimes {
   SteadyTime process_start = std::chrono::steady_clock::now();
   double mission = 0;  ///< reading and building the mission, seconds
   double world = 0;    ///< loading the map and preparing it (0 without --map), seconds
-};
-
-/// On a terminal, a load that takes over a second says what it is doing, and then how long it
-/// took; off a terminal (a log, a batch child) it says nothing.
-class LoadNotice {
- public:
-  explicit LoadNotice(std::string what)
-      : what_(std::move(what)), start_(std::chrono::steady_clock::now()) {
-    if (::isatty(2) != 1) return;
-    waiter_ = std::jthread([this](const std::stop_token& stop) {
-      std::unique_lock lock(mutex_);
-      wake_.wait_for(lock, stop, std::chrono::seconds(1), [] { return false; });
-      if (stop.stop_requested()) return;
-      std::cerr << "manobra: " << what_ << " ..." << std::flush;
-      shown_ = true;
-    });
-  }
-  LoadNotice(const LoadNotice&) = delete;
-  LoadNotice& operator=(const LoadNotice&) = delete;
-  ~LoadNotice() {
-    if (!waiter_.joinable()) return;
-    waiter_.request_stop();
-    waiter_.join();
-    if (shown_) std::cerr << fmt::format(" {:.1f} s\n", seconds_since(start_));
-  }
-
- private:
-  std::string what_;
-  SteadyTime start_;
-  std::mutex mutex_;
-  std::condition_variable_any wake_;
-  bool shown_ = false;
-  std::jthread waiter_;
 };
 
 void print_summary(const RunArgs& a, const RunResult& result, const LoadTimes& load) {
