@@ -6,7 +6,13 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
-bash scripts/build.sh -DMANOBRA_BUILD_TESTS=OFF -DMANOBRA_BUILD_BENCH=OFF
+# A fresh build leaves the tests and benchmarks out; an existing build/ keeps its own options
+# (the tests stay in a tree where scripts/test.sh built them).
+if [[ -f build/CMakeCache.txt ]]; then
+  bash scripts/build.sh
+else
+  bash scripts/build.sh -DMANOBRA_BUILD_TESTS=OFF -DMANOBRA_BUILD_BENCH=OFF
+fi
 bin=build/cli/manobra
 mkdir -p out
 

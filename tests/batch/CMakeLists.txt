@@ -25,7 +25,8 @@ gtest_discover_tests(manobra_batch_tests TEST_PREFIX "batch." DISCOVERY_TIMEOUT 
 add_test(NAME batch.slurm
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh $<TARGET_FILE:manobra>
           ${MANOBRA_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slurm_work)
-set_tests_properties(batch.slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 RUN_SERIAL TRUE)
+set_tests_properties(batch.slurm PROPERTIES ENVIRONMENT "XDG_CACHE_HOME=${MANOBRA_TEST_CACHE}"
+  SKIP_RETURN_CODE 77 TIMEOUT 120 RUN_SERIAL TRUE)
 # Under CI=true a cluster that cannot start is a failure, never a skip: here without Slurm's
 # tools on PATH, the script must exit 1 (and 77 without CI).
 add_test(NAME batch.slurm_missing_is_a_failure_in_ci

@@ -34,4 +34,5 @@ target_link_libraries(manobra_benchmark_tests PRIVATE manobra_test_common)
 add_test(NAME benchmark.slurm
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh $<TARGET_FILE:manobra>
           ${MANOBRA_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slurm_work)
-set_tests_properties(benchmark.slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 RUN_SERIAL TRUE)
+set_tests_properties(benchmark.slurm PROPERTIES ENVIRONMENT "XDG_CACHE_HOME=${MANOBRA_TEST_CACHE}"
+  SKIP_RETURN_CODE 77 TIMEOUT 180 RUN_SERIAL TRUE)

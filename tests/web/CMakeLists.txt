@@ -11,5 +11,5 @@ foreach(case live scene abort replay)
   set_tests_properties(web.Monitor.${case} PROPERTIES
     TIMEOUT 180
     RESOURCE_LOCK chromium
-    ENVIRONMENT "MANOBRA_EXE=$<TARGET_FILE:manobra>;MANOBRA_SOURCE_DIR=${MANOBRA_SOURCE_DIR};OUT_DIR=${PROJECT_SOURCE_DIR}/out/web")
+    ENVIRONMENT "MANOBRA_EXE=$<TARGET_FILE:manobra>;MANOBRA_SOURCE_DIR=${MANOBRA_SOURCE_DIR};OUT_DIR=${PROJECT_SOURCE_DIR}/out/web;XDG_CACHE_HOME=${MANOBRA_TEST_CACHE}")
 endforeach()
