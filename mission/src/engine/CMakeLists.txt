@@ -8,6 +8,7 @@ target_sources(manobra_mission PRIVATE
   outcome.cpp
   plugin.cpp
   run.cpp
+  state.cpp
   trace.cpp
   trace_file.cpp
   workers.cpp
