@@ -63,6 +63,8 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 # cairo draws the pictures a run and a benchmark leave behind (PNG and SVG from one drawing)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+# libpng writes the run picture's PNG at zlib's fastest level (planning/src/picture/png.cpp)
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 
 include(GNUInstallDirs)
 

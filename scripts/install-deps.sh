@@ -21,8 +21,9 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # batch: a local Slurm cluster for the Slurm test (slurmctld, slurmd, munge)
   slurm-wlm munge
-  # pictures: SVG rendering of mission graphs; cairo draws run pictures and bench plots (PNG, SVG)
-  graphviz libcairo2-dev
+  # pictures: SVG rendering of mission graphs; cairo draws run pictures and bench plots (PNG, SVG);
+  # libpng writes the run pictures' PNG
+  graphviz libcairo2-dev libpng-dev
   # bench: OMPL's ompl_benchmark_statistics, the reference for the Planner Arena database schema
   ompl-demos
   # service: Boost.Beast (header-only in Boost); the monitor's browser tests drive Debian's

@@ -12,6 +12,9 @@ if(TARGET manobra_world)
   target_sources(manobra_planning_tests PRIVATE faults_test.cpp bounds_test.cpp feasibility_test.cpp)
   # budget_test.cpp: the actions' budget rules (planning/src/actions/legs.h), beside their runs
   target_sources(manobra_planning_tests PRIVATE budget_test.cpp)
+  # png_test.cpp: the picture's PNG writer (planning/src/picture/png.cpp) against cairo's own
+  target_sources(manobra_planning_tests PRIVATE png_test.cpp)
+  target_link_libraries(manobra_planning_tests PRIVATE PkgConfig::CAIRO)
   target_include_directories(manobra_planning_tests PRIVATE ${MANOBRA_SOURCE_DIR}/planning/src)
 endif()
 target_link_libraries(manobra_planning_tests PRIVATE manobra_planning manobra_warnings GTest::gtest_main

@@ -2,6 +2,7 @@
 add_executable(manobra_world_tests
   bad_file_test.cpp
   collision_test.cpp
+  column_test.cpp
   distance_test.cpp
   dynamic_test.cpp
   exactness_test.cpp

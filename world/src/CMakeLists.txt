@@ -1,6 +1,7 @@
 # world sources
 target_sources(manobra_world PRIVATE
   collision.cpp
+  column.cpp
   connectivity.cpp
   distance.cpp
   field.cpp

@@ -98,13 +98,22 @@ std::size_t CollisionChecker::obstacle_count() const {
   return snap_->obstacles.size();
 }
 
+namespace {
+
+/// `p` in the grid's cells (fractional), false outside the grid.
+bool in_cells(const detail::Grid& g, const Point& p, double& fx, double& fy, double& fz) {
+  fx = (p.x() - g.origin.x()) * g.inv;
+  fy = (p.y() - g.origin.y()) * g.inv;
+  fz = (p.z() - g.origin.z()) * g.inv;
+  return fx >= 0.0 && fy >= 0.0 && fz >= 0.0 && fx < g.n.x() && fy < g.n.y() && fz < g.n.z();
+}
+
+}  // namespace
+
 bool CollisionChecker::fast_lookup(const Point& p, int& value, double& offset) const {
   const detail::Grid& g = snap_->base->grid;
-  const double fx = (p.x() - g.origin.x()) * g.inv;
-  const double fy = (p.y() - g.origin.y()) * g.inv;
-  const double fz = (p.z() - g.origin.z()) * g.inv;
-  if (!(fx >= 0.0 && fy >= 0.0 && fz >= 0.0 && fx < g.n.x() && fy < g.n.y() && fz < g.n.z()))
-    return false;
+  double fx = 0, fy = 0, fz = 0;
+  if (!in_cells(g, p, fx, fy, fz)) return false;
   const int x = static_cast<int>(fx), y = static_cast<int>(fy), z = static_cast<int>(fz);
   value = snap_->field->at(g, x, y, z);
   const double dx = fx - x - 0.5, dy = fy - y - 0.5, dz = fz - z - 0.5;
@@ -113,8 +122,13 @@ bool CollisionChecker::fast_lookup(const Point& p, int& value, double& offset) c
 }
 
 bool CollisionChecker::fast_lookup(const Point& p, int& value) const {
-  double offset = 0.0;
-  return fast_lookup(p, value, offset);
+  // As above, without the offset's square root: occupancy() asks this for every pixel of a
+  // picture's top view.
+  const detail::Grid& g = snap_->base->grid;
+  double fx = 0, fy = 0, fz = 0;
+  if (!in_cells(g, p, fx, fy, fz)) return false;
+  value = snap_->field->at(g, static_cast<int>(fx), static_cast<int>(fy), static_cast<int>(fz));
+  return true;
 }
 
 Validity CollisionChecker::exact_at(const Pose& pose) const {

@@ -9,6 +9,7 @@
 #include "manobra/mission/trace.h"
 #include "manobra/support/files.h"
 #include "picture/canvas.h"
+#include "picture/png.h"
 
 namespace manobra::planning {
 namespace {
@@ -408,12 +409,13 @@ tl::expected<void, std::string> write_picture(const PictureInput& in,
   Drawing(cr, in, spine).draw(l);
   cairo_status_t status = cairo_status(cr);
   cairo_destroy(cr);
-  if (status == CAIRO_STATUS_SUCCESS && ext == ".png") {
-    status = cairo_surface_write_to_png(surface, temp.c_str());
-  }
+  std::string png_error;
+  if (status == CAIRO_STATUS_SUCCESS && ext == ".png")
+    png_error = picture::write_png(surface, temp);
   cairo_surface_finish(surface);
   if (status == CAIRO_STATUS_SUCCESS) status = cairo_surface_status(surface);
   cairo_surface_destroy(surface);
+  if (!png_error.empty()) return tl::unexpected("cannot write " + file.string() + ": " + png_error);
   if (status != CAIRO_STATUS_SUCCESS) {
     return tl::unexpected("cannot write " + file.string() + ": " + cairo_status_to_string(status));
   }

@@ -56,17 +56,15 @@ Projection project_top(const PictureInput& in, int max_cells) {
   for (int j = 0; j < out.height; ++j) {
     for (int i = 0; i < out.width; ++i) {
       const double x = out.x0 + (i + 0.5) * cell, y = out.y0 + (j + 0.5) * cell;
-      for (long k = 0; k < rows; ++k) {
-        const double z = out.cut - (static_cast<double>(k) + 0.5) * res;
-        if (!occupied(c, {x, y, z})) continue;
-        // In the band: shaded by height there; below it (the floor): the lightest shade.
-        out.value[static_cast<std::size_t>(j) * out.width + i] =
-            z >= out.band_low
-                ? static_cast<float>(std::clamp(
-                      kBandFloor + (1.0 - kBandFloor) * (z - out.band_low) / span, kBandFloor, 1.0))
-                : static_cast<float>(kBelowBand);
-        break;
-      }
+      const long k = c.first_occupied_below(x, y, out.cut, rows);
+      if (k < 0) continue;
+      const double z = out.cut - (static_cast<double>(k) + 0.5) * res;
+      // In the band: shaded by height there; below it (the floor): the lightest shade.
+      out.value[static_cast<std::size_t>(j) * out.width + i] =
+          z >= out.band_low
+              ? static_cast<float>(std::clamp(
+                    kBandFloor + (1.0 - kBandFloor) * (z - out.band_low) / span, kBandFloor, 1.0))
+              : static_cast<float>(kBelowBand);
     }
   }
   return out;

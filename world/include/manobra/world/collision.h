@@ -113,6 +113,10 @@ class CollisionChecker {
   RayHit cast_ray(const Point& origin, const Eigen::Vector3d& direction, double max_range) const;
   /// Occupancy with the policy and the dynamic obstacles applied (never `unknown`).
   Occupancy occupancy(const Point& p) const;
+  /// The first of the points (x, y, top - (k + 0.5) resolution), k = 0 … steps - 1, that is
+  /// occupied (as occupancy() answers), or -1: a column walked down voxel by voxel, skipping
+  /// the field's free 4-voxel quarters (a picture's top view asks this for every pixel).
+  long first_occupied_below(double x, double y, double top, long steps) const;
 
   /// A checker for another vehicle over the same snapshot (the snapshot's unknown-space policy
   /// stays; a vehicle much larger than the field's range gets few fast answers).
