@@ -2,16 +2,19 @@
 // poses on every shipped and shared map, for each collision shape, under both unknown policies;
 // short motions from free poses against FCL sampled four times finer than the band step.
 #include <gtest/gtest.h>
+#include <manobra/world/generate.h>
 #include <manobra/world/world.h>
 
 #include <random>
 
+#include "slowdown.h"
 #include "test_maps.h"
 
 namespace manobra::world {
 namespace {
 
-constexpr int kPoses = 100000;  // per map and shape, split over the two unknown-space policies
+// Per map and shape, split over the two unknown-space policies (fewer under a sanitizer).
+constexpr int kPoses = manobra::test::kAddressSanitizer ? 20000 : 100000;
 
 std::vector<Vehicle> vehicles() {
   std::vector<Vehicle> out;
@@ -44,6 +47,7 @@ Eigen::Quaterniond random_orientation(std::mt19937_64& rng, bool full) {
 struct Tally {
   int unsafe = 0, field = 0, voxel = 0, band = 0, agree_collision = 0, safe_disagree = 0;
   int agree_free = 0;
+  int shape = 0, shape_disagree = 0;  // answered by the exact shape test; of those, FCL free
   int segments = 0, segments_free = 0, segment_miss = 0, exact_miss = 0;
 };
 
@@ -96,8 +100,9 @@ void run(const CollisionChecker& c, int poses, std::uint64_t seed, Tally& t) {
       if (fast == Validity::Free) ++t.agree_free;
       continue;  // decided by FCL itself
     }
-    ++(n.voxel > 0 ? t.voxel : t.field);
+    ++(n.shape > 0 ? t.shape : n.voxel > 0 ? t.voxel : t.field);
     const Validity truth = c.check_exact(p);
+    if (n.shape > 0 && fast == Validity::Collision && truth == Validity::Free) ++t.shape_disagree;
     if (fast == Validity::Free && truth == Validity::Collision) {
       ++t.unsafe;
       ADD_FAILURE() << "fast path says free, FCL says collision at " << p.position.transpose();
@@ -121,6 +126,7 @@ std::vector<std::string> map_names() {
   std::vector<std::string> names;
   for (const auto& p : test::shipped_maps()) names.push_back("maps/" + p.filename().string());
   for (const auto& n : test::shared_map_names()) names.push_back("shared/" + n + ".bt");
+  names.push_back("generated/forest");  // not shipped: finer voxels, another seed
   return names;
 }
 
@@ -129,12 +135,24 @@ TEST_P(Exactness, FastPathNeverCallsACollisionFree) {
   const std::filesystem::path path = name.rfind("maps/", 0) == 0
                                          ? test::source_dir() / name
                                          : test::shared_maps_dir() / name.substr(7);
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "map not present: " << path;
+  const bool generated = name.rfind("generated/", 0) == 0;
+  if (!generated && !std::filesystem::exists(path)) GTEST_SKIP() << "map not present: " << path;
   auto& entry = worlds()[name];
   if (!entry.first) {
-    auto map = Map::load(path);
-    ASSERT_TRUE(map) << map.error().text();
-    auto shared = std::make_shared<Map>(std::move(*map));
+    std::shared_ptr<Map> shared;
+    if (generated) {
+      GeneratorOptions g;
+      g.seed = 7;
+      g.resolution = 0.05;
+      g.size = Eigen::Vector3d(12.0, 12.0, 4.0);
+      auto made = generate_map(MapKind::Forest, g);
+      ASSERT_TRUE(made) << made.error();
+      shared = std::make_shared<Map>(std::move(made->map));
+    } else {
+      auto map = Map::load(path);
+      ASSERT_TRUE(map) << map.error().text();
+      shared = std::make_shared<Map>(std::move(*map));
+    }
     Vehicle big = vehicles()[1];
     WorldOptions options;
     options.max_distance = 2.5;
@@ -153,19 +171,28 @@ TEST_P(Exactness, FastPathNeverCallsACollisionFree) {
   run(entry.second->checker().for_vehicle(v), kPoses / 2, 2000 + static_cast<std::uint64_t>(shape),
       t);
   EXPECT_EQ(t.unsafe, 0);
-  EXPECT_EQ(t.field + t.voxel + t.band, kPoses);
+  EXPECT_EQ(t.field + t.voxel + t.shape + t.band, kPoses);
   // The property is only meaningful if every path and both answers occur often.
   EXPECT_GT(t.field, kPoses / 4) << "field answers";
   EXPECT_GT(t.voxel, kPoses / 200) << "surface-voxel answers";
   EXPECT_GT(t.agree_collision, kPoses / 100) << "fast collisions";
-  if (shape != 0) {
-    EXPECT_GT(t.band, kPoses / 200) << "FCL answers";
+  // What the spheres leave open: boxes and capsules are decided by the exact shape test (FCL
+  // only for a shape wider than the walk's cap, none here), cylinders between their bounding
+  // and inscribed boxes, and FCL where those differ. The shape test calls in collision what FCL
+  // calls free only within its tolerance: a few poses in 100 000 at most.
+  if (shape == 1 || shape == 3) {
+    EXPECT_GT(t.shape, kPoses / 200) << "exact shape answers";
+    EXPECT_EQ(t.band, 0) << "FCL answers";
+    EXPECT_LE(t.shape_disagree, 5) << "of " << t.shape << " exact shape answers";
+  } else if (shape == 2) {
+    EXPECT_GT(t.shape, kPoses / 400) << "cylinder bound answers";
+    EXPECT_GT(t.band, kPoses / 1000) << "FCL answers";
   }
   // Segments: both checkers decide the band at discrete poses (at least every band_step()), so
   // a collision shorter than that along the motion can slip between them; the fast one must
   // not miss more of those than the FCL-only one (by more than one motion), and most motions
   // must be free for the comparison to mean something.
-  EXPECT_GT(t.segments, 250);
+  EXPECT_GT(t.segments, kPoses / 400);
   EXPECT_GT(t.segments_free, t.segments / 2);
   EXPECT_LE(t.segment_miss, t.exact_miss + 1) << "of " << t.segments_free << " free motions";
   RecordProperty("segment_misses", t.segment_miss);
@@ -173,6 +200,8 @@ TEST_P(Exactness, FastPathNeverCallsACollisionFree) {
   RecordProperty("field", t.field);
   RecordProperty("voxel", t.voxel);
   RecordProperty("band", t.band);
+  RecordProperty("shape", t.shape);
+  RecordProperty("shape_collision_but_fcl_free", t.shape_disagree);
   RecordProperty("fast_collision_but_fcl_free", t.safe_disagree);
 }
 

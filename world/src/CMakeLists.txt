@@ -11,6 +11,7 @@ target_sources(manobra_world PRIVATE
   octree_reader.cpp
   prepared.cpp
   query.cpp
+  shape_voxels.cpp
   vehicle.cpp
   voxels.cpp
   world.cpp)

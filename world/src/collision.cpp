@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "detail/checker_parts.h"
+#include "detail/shape_voxels.h"
 #include "detail/snapshot.h"
 
 namespace manobra::world {
@@ -141,6 +142,39 @@ Validity CollisionChecker::exact_at(const Pose& pose) const {
   return Validity::Free;
 }
 
+Validity CollisionChecker::shape_at(const Pose& pose, CheckCounters* c) const {
+  const detail::Base& base = *snap_->base;
+  if (shape_.type != ShapeType::Sphere) {
+    const auto& s = *static_cast<const FclShape*>(fcl_shape_.get());
+    const Eigen::Matrix3d rot = (pose.orientation * s.local).normalized().toRotationMatrix();
+    const Point& p = pose.position;
+    using detail::ShapeAnswer;
+    ShapeAnswer a = ShapeAnswer::Undecided;
+    if (base.policy == UnknownSpace::Occupied &&
+        !base.grid.inner.contains(shape_aabb(shape_, rot, p))) {
+      a = ShapeAnswer::Collision;  // unknown space beyond the map's bounds, as exact_at()
+    } else if (shape_.type != ShapeType::Cylinder) {
+      a = detail::shape_voxels(*snap_, shape_, rot, p);
+    } else {
+      // A cylinder lies between its bounding box and the box inscribed in it (square section).
+      const double r = shape_.radius, l = shape_.length;
+      if (detail::shape_voxels(*snap_, Shape::box(Eigen::Vector3d(2 * r, 2 * r, l)), rot, p) ==
+          ShapeAnswer::Free)
+        a = ShapeAnswer::Free;
+      else if (detail::shape_voxels(*snap_,
+                                    Shape::box(Eigen::Vector3d(M_SQRT2 * r, M_SQRT2 * r, l)), rot,
+                                    p) == ShapeAnswer::Collision)
+        a = ShapeAnswer::Collision;
+    }
+    if (a != ShapeAnswer::Undecided) {
+      if (c != nullptr) ++c->shape;
+      return a == ShapeAnswer::Free ? Validity::Free : Validity::Collision;
+    }
+  }
+  if (c != nullptr) ++c->exact;
+  return exact_at(pose);
+}
+
 Validity CollisionChecker::check(const Pose& pose, CheckCounters* c) const {
   if (c != nullptr) ++c->checks;
   const detail::Grid& g = snap_->base->grid;
@@ -154,8 +188,7 @@ Validity CollisionChecker::check(const Pose& pose, CheckCounters* c) const {
       if (c != nullptr) ++c->fast_collision;
       return Validity::Collision;
     }
-    if (c != nullptr) ++c->exact;
-    return exact_at(pose);
+    return shape_at(pose, c);
   }
   const int x = static_cast<int>(fx), y = static_cast<int>(fy), z = static_cast<int>(fz);
   const auto bi = static_cast<std::size_t>(
@@ -194,8 +227,7 @@ Validity CollisionChecker::check(const Pose& pose, CheckCounters* c) const {
     if (c != nullptr) ++c->voxel;
     return band == Band::Free ? Validity::Free : Validity::Collision;
   }
-  if (c != nullptr) ++c->exact;
-  return exact_at(pose);
+  return shape_at(pose, c);
 }
 
 Validity CollisionChecker::check_exact(const Pose& pose, CheckCounters* c) const {
@@ -276,11 +308,8 @@ SegmentResult CollisionChecker::check_segment(const Pose& a, const Pose& b,
         }
       }
     }
-    if (exact) {
-      if (c != nullptr) ++c->exact;
-      if (exact_at(p) == Validity::Collision)
-        return SegmentResult{Validity::Collision, last_free, r.poses};
-    }
+    if (exact && shape_at(p, c) == Validity::Collision)
+      return SegmentResult{Validity::Collision, last_free, r.poses};
     last_free = t;
     if (t >= 1.0 || sweep <= 0.0) break;
     t = std::min(1.0, t + advance / sweep);
