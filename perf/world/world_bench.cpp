@@ -1,6 +1,7 @@
 // Collision checking speed: the distance-field checker against FCL alone on the same poses, on
 // the real maps (../shared/maps when present) and the shipped generated ones; field build time
-// and memory, including an Atlas-size map (200 x 170 x 10 m at 0.2 m).
+// and memory, including an Atlas-size map (200 x 170 x 10 m at 0.2 m); a box and a capsule on
+// the poses the exact shape-vs-voxel test decides.
 #include <benchmark/benchmark.h>
 #include <manobra/world/generate.h>
 #include <manobra/world/world.h>
@@ -75,16 +76,13 @@ Case& prepare(Case& c) {
 
 enum class Subset { Uniform, Field, Voxel };
 
-void checks(benchmark::State& state, Case* c, bool fast, Subset subset) {
-  prepare(*c);
-  const std::vector<mw::Pose>& poses = subset == Subset::Field   ? c->field_poses
-                                       : subset == Subset::Voxel ? c->voxel_poses
-                                                                 : c->poses;
+// check() (fast) or check_exact() over `poses` (a power of 2 of them), round and round.
+void time_checks(benchmark::State& state, const mw::CollisionChecker& checker,
+                 const std::vector<mw::Pose>& poses, bool fast) {
   if (poses.empty()) {
     state.SkipWithError("no such poses");
     return;
   }
-  const mw::CollisionChecker checker = c->world->checker();
   mw::CheckCounters n;
   std::size_t i = 0, free_count = 0;
   for (auto _ : state) {
@@ -93,11 +91,23 @@ void checks(benchmark::State& state, Case* c, bool fast, Subset subset) {
     free_count += v == mw::Validity::Free;
     benchmark::DoNotOptimize(v);
   }
+  const auto share = [&](std::uint64_t k) {
+    return 100.0 * static_cast<double>(k) / static_cast<double>(n.checks);
+  };
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
   state.counters["free%"] =
       100.0 * static_cast<double>(free_count) / static_cast<double>(state.iterations());
-  state.counters["fcl%"] = 100.0 * static_cast<double>(n.exact) / static_cast<double>(n.checks);
-  state.counters["voxel%"] = 100.0 * static_cast<double>(n.voxel) / static_cast<double>(n.checks);
+  state.counters["fcl%"] = share(n.exact);
+  state.counters["voxel%"] = share(n.voxel);
+  state.counters["shape%"] = share(n.shape);
+}
+
+void checks(benchmark::State& state, Case* c, bool fast, Subset subset) {
+  prepare(*c);
+  const std::vector<mw::Pose>& poses = subset == Subset::Field   ? c->field_poses
+                                       : subset == Subset::Voxel ? c->voxel_poses
+                                                                 : c->poses;
+  time_checks(state, c->world->checker(), poses, fast);
 }
 
 void segments(benchmark::State& state, Case* c, bool fast) {
@@ -117,6 +127,37 @@ void segments(benchmark::State& state, Case* c, bool fast) {
       static_cast<double>(poses) / static_cast<double>(state.iterations());
   state.counters["free%"] =
       100.0 * static_cast<double>(free_count) / static_cast<double>(state.iterations());
+}
+
+// A box and a capsule (margin 0.05 m): the poses the spheres leave open, which the exact
+// shape-vs-voxel test decides, checked by check() and by FCL alone (what decided them before).
+mw::Vehicle shaped(mw::ShapeType type) {
+  mw::Vehicle v = sphere_vehicle();
+  v.shape = type == mw::ShapeType::Box ? mw::Shape::box(Eigen::Vector3d(0.7, 0.5, 0.3))
+                                       : mw::Shape::capsule(0.2, 0.5);
+  v.safety_margin = 0.05;
+  return v;
+}
+
+void shape_checks(benchmark::State& state, Case* c, mw::ShapeType type, bool fast) {
+  prepare(*c);
+  static std::map<std::pair<std::string, int>, std::vector<mw::Pose>> cache;
+  const mw::CollisionChecker checker = c->world->checker().for_vehicle(shaped(type));
+  std::vector<mw::Pose>& poses = cache[{c->name, static_cast<int>(type)}];
+  if (poses.empty()) {
+    std::mt19937_64 rng(777);
+    const mw::Aabb b = c->map->bounds();
+    for (int i = 0; i < (1 << 21) && poses.size() < 4096; ++i) {
+      const Eigen::Vector3d u(uniform(rng), uniform(rng), uniform(rng));
+      const mw::Pose p =
+          mw::Pose::from_yaw(b.min + b.size().cwiseProduct(u), uniform(rng) * 2 * M_PI);
+      mw::CheckCounters n;
+      checker.check(p, &n);
+      if (n.shape > 0) poses.push_back(p);
+    }
+    while (poses.size() & (poses.size() - 1)) poses.pop_back();  // a power of 2
+  }
+  time_checks(state, checker, poses, fast);
 }
 
 long peak_rss_kb() {
@@ -228,6 +269,15 @@ int main(int argc, char** argv) {
                                    checks, &c, true, subset);
       benchmark::RegisterBenchmark(("check/" + std::string(label) + "fcl/" + c.name).c_str(),
                                    checks, &c, false, subset);
+    }
+    for (const auto& [type, label] :
+         {std::pair{mw::ShapeType::Box, "box"}, std::pair{mw::ShapeType::Capsule, "capsule"}}) {
+      benchmark::RegisterBenchmark(
+          ("shape_decided/" + std::string(label) + "/fast/" + c.name).c_str(), shape_checks, &c,
+          type, true);
+      benchmark::RegisterBenchmark(
+          ("shape_decided/" + std::string(label) + "/fcl/" + c.name).c_str(), shape_checks, &c,
+          type, false);
     }
     benchmark::RegisterBenchmark(("segment/fast/" + c.name).c_str(), segments, &c, true);
     benchmark::RegisterBenchmark(("segment/fcl/" + c.name).c_str(), segments, &c, false);
