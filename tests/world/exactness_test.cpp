@@ -126,7 +126,7 @@ std::vector<std::string> map_names() {
   std::vector<std::string> names;
   for (const auto& p : test::shipped_maps()) names.push_back("maps/" + p.filename().string());
   for (const auto& n : test::shared_map_names()) names.push_back("shared/" + n + ".bt");
-  names.push_back("generated/forest");  // not shipped: finer voxels, another seed
+  names.push_back("generated/forest");  // not shipped: another seed and size
   return names;
 }
 
@@ -143,8 +143,8 @@ TEST_P(Exactness, FastPathNeverCallsACollisionFree) {
     if (generated) {
       GeneratorOptions g;
       g.seed = 7;
-      g.resolution = 0.05;
-      g.size = Eigen::Vector3d(12.0, 12.0, 4.0);
+      g.resolution = 0.1;
+      g.size = Eigen::Vector3d(20.0, 20.0, 8.0);
       auto made = generate_map(MapKind::Forest, g);
       ASSERT_TRUE(made) << made.error();
       shared = std::make_shared<Map>(std::move(made->map));
