@@ -99,7 +99,6 @@ void time_checks(benchmark::State& state, const mw::CollisionChecker& checker,
       100.0 * static_cast<double>(free_count) / static_cast<double>(state.iterations());
   state.counters["fcl%"] = share(n.exact);
   state.counters["voxel%"] = share(n.voxel);
-  state.counters["shape%"] = share(n.shape);
 }
 
 void checks(benchmark::State& state, Case* c, bool fast, Subset subset) {
@@ -143,6 +142,14 @@ void shape_checks(benchmark::State& state, Case* c, mw::ShapeType type, bool fas
   prepare(*c);
   static std::map<std::pair<std::string, int>, std::vector<mw::Pose>> cache;
   const mw::CollisionChecker checker = c->world->checker().for_vehicle(shaped(type));
+  const auto ball = [&](double r) {
+    mw::Vehicle v = sphere_vehicle();
+    v.shape = mw::Shape::sphere(r);
+    v.safety_margin = 0.0;
+    return c->world->checker().for_vehicle(v);
+  };
+  const mw::CollisionChecker outer = ball(checker.shape().bounding_radius());
+  const mw::CollisionChecker inner = ball(checker.shape().inscribed_radius());
   std::vector<mw::Pose>& poses = cache[{c->name, static_cast<int>(type)}];
   if (poses.empty()) {
     std::mt19937_64 rng(777);
@@ -151,9 +158,13 @@ void shape_checks(benchmark::State& state, Case* c, mw::ShapeType type, bool fas
       const Eigen::Vector3d u(uniform(rng), uniform(rng), uniform(rng));
       const mw::Pose p =
           mw::Pose::from_yaw(b.min + b.size().cwiseProduct(u), uniform(rng) * 2 * M_PI);
+      // Undecided by the spheres (the bounding one meets an obstacle, the inscribed one
+      // does not; both are decided exactly for a sphere), and not sent to FCL.
       mw::CheckCounters n;
       checker.check(p, &n);
-      if (n.shape > 0) poses.push_back(p);
+      if (n.exact == 0 && outer.check(p) == mw::Validity::Collision &&
+          inner.check(p) == mw::Validity::Free)
+        poses.push_back(p);
     }
     while (poses.size() & (poses.size() - 1)) poses.pop_back();  // a power of 2
   }

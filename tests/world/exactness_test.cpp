@@ -47,7 +47,7 @@ Eigen::Quaterniond random_orientation(std::mt19937_64& rng, bool full) {
 struct Tally {
   int unsafe = 0, field = 0, voxel = 0, band = 0, agree_collision = 0, safe_disagree = 0;
   int agree_free = 0;
-  int shape = 0, shape_disagree = 0;  // answered by the exact shape test; of those, FCL free
+  int voxel_disagree = 0;  // own voxel-test collisions (steps 5 and 6) that FCL calls free
   int segments = 0, segments_free = 0, segment_miss = 0, exact_miss = 0;
 };
 
@@ -100,9 +100,9 @@ void run(const CollisionChecker& c, int poses, std::uint64_t seed, Tally& t) {
       if (fast == Validity::Free) ++t.agree_free;
       continue;  // decided by FCL itself
     }
-    ++(n.shape > 0 ? t.shape : n.voxel > 0 ? t.voxel : t.field);
+    ++(n.voxel > 0 ? t.voxel : t.field);
     const Validity truth = c.check_exact(p);
-    if (n.shape > 0 && fast == Validity::Collision && truth == Validity::Free) ++t.shape_disagree;
+    if (n.voxel > 0 && fast == Validity::Collision && truth == Validity::Free) ++t.voxel_disagree;
     if (fast == Validity::Free && truth == Validity::Collision) {
       ++t.unsafe;
       ADD_FAILURE() << "fast path says free, FCL says collision at " << p.position.transpose();
@@ -171,23 +171,21 @@ TEST_P(Exactness, FastPathNeverCallsACollisionFree) {
   run(entry.second->checker().for_vehicle(v), kPoses / 2, 2000 + static_cast<std::uint64_t>(shape),
       t);
   EXPECT_EQ(t.unsafe, 0);
-  EXPECT_EQ(t.field + t.voxel + t.shape + t.band, kPoses);
+  EXPECT_EQ(t.field + t.voxel + t.band, kPoses);
   // The property is only meaningful if every path and both answers occur often.
   EXPECT_GT(t.field, kPoses / 4) << "field answers";
   EXPECT_GT(t.voxel, kPoses / 200) << "surface-voxel answers";
   EXPECT_GT(t.agree_collision, kPoses / 100) << "fast collisions";
   // What the spheres leave open: boxes and capsules are decided by the exact shape test (FCL
   // only for a shape wider than the walk's cap, none here), cylinders between their bounding
-  // and inscribed boxes, and FCL where those differ. The shape test calls in collision what FCL
-  // calls free only within its tolerance: a few poses in 100 000 at most.
+  // and inscribed boxes, and FCL where those differ. The own voxel tests call in collision what
+  // FCL calls free only within their tolerance: a few poses in 100 000 at most.
   if (shape == 1 || shape == 3) {
-    EXPECT_GT(t.shape, kPoses / 200) << "exact shape answers";
     EXPECT_EQ(t.band, 0) << "FCL answers";
-    EXPECT_LE(t.shape_disagree, 5) << "of " << t.shape << " exact shape answers";
   } else if (shape == 2) {
-    EXPECT_GT(t.shape, kPoses / 400) << "cylinder bound answers";
     EXPECT_GT(t.band, kPoses / 1000) << "FCL answers";
   }
+  EXPECT_LE(t.voxel_disagree, 5) << "of " << t.voxel << " voxel-test answers";
   // Segments: both checkers decide the band at discrete poses (at least every band_step()), so
   // a collision shorter than that along the motion can slip between them; the fast one must
   // not miss more of those than the FCL-only one (by more than one motion), and most motions
@@ -200,8 +198,7 @@ TEST_P(Exactness, FastPathNeverCallsACollisionFree) {
   RecordProperty("field", t.field);
   RecordProperty("voxel", t.voxel);
   RecordProperty("band", t.band);
-  RecordProperty("shape", t.shape);
-  RecordProperty("shape_collision_but_fcl_free", t.shape_disagree);
+  RecordProperty("voxel_collision_but_fcl_free", t.voxel_disagree);
   RecordProperty("fast_collision_but_fcl_free", t.safe_disagree);
 }
 

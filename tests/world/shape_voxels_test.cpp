@@ -229,7 +229,7 @@ TEST(ShapeVoxels, CheckerDecidesBoxesAndCapsulesWithoutFcl) {
     const CollisionChecker c = w->checker();
     std::mt19937_64 rng(10 + k);
     CheckCounters n;
-    int disagree = 0, shape_free = 0, shape_hit = 0;
+    int disagree = 0, voxel_free = 0, voxel_hit = 0;
     const std::array<Point, 3> near{Point(3.0, 2.0, 1.5), Point(1.5, 1.0, 1.0),
                                     Point(4.5, 2.5, 1.5)};
     for (int i = 0; i < 6000 / kScale; ++i) {
@@ -240,17 +240,16 @@ TEST(ShapeVoxels, CheckerDecidesBoxesAndCapsulesWithoutFcl) {
       CheckCounters one;
       const Validity fast = c.check(p, &one);
       const Validity truth = c.check_exact(p);
-      if (one.shape > 0) ++(fast == Validity::Free ? shape_free : shape_hit);
+      if (one.voxel > 0) ++(fast == Validity::Free ? voxel_free : voxel_hit);
       EXPECT_FALSE(fast == Validity::Free && truth == Validity::Collision) << at.transpose();
       // (The field holds obstacles as every voxel they touch: only the shape test is exact.)
-      disagree += one.shape > 0 && fast == Validity::Collision && truth == Validity::Free;
-      n.shape += one.shape;
+      disagree += one.voxel > 0 && fast == Validity::Collision && truth == Validity::Free;
       n.exact += one.exact;
     }
     EXPECT_LE(disagree, 2) << "shape " << k;
-    EXPECT_GT(shape_free, 100) << "shape " << k;
+    EXPECT_GT(voxel_free, 100) << "shape " << k;
     if (k < 2) {
-      EXPECT_GT(shape_hit, 100) << "shape " << k;
+      EXPECT_GT(voxel_hit, 100) << "shape " << k;
       EXPECT_EQ(n.exact, 0U) << "shape " << k;
     } else {
       EXPECT_GT(n.exact, 0U) << "the cylinder's undecided poses go to FCL";
@@ -275,7 +274,6 @@ TEST(ShapeVoxels, LargeShapeGoesToFcl) {
     CheckCounters n;
     EXPECT_EQ(c.check(p, &n), c.check_exact(p)) << dx;
     EXPECT_EQ(n.exact, 1U) << dx;
-    EXPECT_EQ(n.shape, 0U) << dx;
   }
 }
 

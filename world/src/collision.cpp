@@ -62,6 +62,44 @@ Pose interpolate(const Pose& a, const Pose& b, double t) {
   return Pose{a.position + (b.position - a.position) * t, a.orientation.slerp(t, b.orientation)};
 }
 
+// What the bounding and inscribed spheres leave open, for a box or a capsule: the exact shape
+// against the surface voxels; for a cylinder, free if its bounding box is free, collision if
+// the box inscribed in it (square section) is in collision. Undecided for a sphere, a shape too
+// large for the walk, or a cylinder between its two boxes.
+detail::ShapeAnswer shape_answer(const CollisionChecker::Snapshot& snap, const Shape& shape,
+                                 const FclShape& fcl, const Pose& pose) {
+  using detail::ShapeAnswer;
+  if (shape.type == ShapeType::Sphere) return ShapeAnswer::Undecided;
+  const detail::Base& base = *snap.base;
+  const Eigen::Matrix3d rot = (pose.orientation * fcl.local).normalized().toRotationMatrix();
+  const Point& p = pose.position;
+  if (base.policy == UnknownSpace::Occupied && !base.grid.inner.contains(shape_aabb(shape, rot, p)))
+    return ShapeAnswer::Collision;  // unknown space beyond the map's bounds, as FCL's check
+  if (shape.type != ShapeType::Cylinder) return detail::shape_voxels(snap, shape, rot, p);
+  const double r = shape.radius, l = shape.length;
+  if (detail::shape_voxels(snap, Shape::box(Eigen::Vector3d(2 * r, 2 * r, l)), rot, p) ==
+      ShapeAnswer::Free)
+    return ShapeAnswer::Free;
+  if (detail::shape_voxels(snap, Shape::box(Eigen::Vector3d(M_SQRT2 * r, M_SQRT2 * r, l)), rot,
+                           p) == ShapeAnswer::Collision)
+    return ShapeAnswer::Collision;
+  return ShapeAnswer::Undecided;
+}
+
+// The last steps of a pose check: the exact shape test (counted as an own voxel answer), else
+// `exact()` (FCL).
+template <class Exact>
+Validity shape_or_exact(const CollisionChecker::Snapshot& snap, const Shape& shape,
+                        const FclShape& fcl, const Pose& pose, CheckCounters* c, Exact&& exact) {
+  const detail::ShapeAnswer a = shape_answer(snap, shape, fcl, pose);
+  if (a != detail::ShapeAnswer::Undecided) {
+    if (c != nullptr) ++c->voxel;
+    return a == detail::ShapeAnswer::Free ? Validity::Free : Validity::Collision;
+  }
+  if (c != nullptr) ++c->exact;
+  return exact();
+}
+
 }  // namespace
 
 CollisionChecker::CollisionChecker(std::shared_ptr<const Snapshot> snapshot, const Vehicle& vehicle)
@@ -142,39 +180,6 @@ Validity CollisionChecker::exact_at(const Pose& pose) const {
   return Validity::Free;
 }
 
-Validity CollisionChecker::shape_at(const Pose& pose, CheckCounters* c) const {
-  const detail::Base& base = *snap_->base;
-  if (shape_.type != ShapeType::Sphere) {
-    const auto& s = *static_cast<const FclShape*>(fcl_shape_.get());
-    const Eigen::Matrix3d rot = (pose.orientation * s.local).normalized().toRotationMatrix();
-    const Point& p = pose.position;
-    using detail::ShapeAnswer;
-    ShapeAnswer a = ShapeAnswer::Undecided;
-    if (base.policy == UnknownSpace::Occupied &&
-        !base.grid.inner.contains(shape_aabb(shape_, rot, p))) {
-      a = ShapeAnswer::Collision;  // unknown space beyond the map's bounds, as exact_at()
-    } else if (shape_.type != ShapeType::Cylinder) {
-      a = detail::shape_voxels(*snap_, shape_, rot, p);
-    } else {
-      // A cylinder lies between its bounding box and the box inscribed in it (square section).
-      const double r = shape_.radius, l = shape_.length;
-      if (detail::shape_voxels(*snap_, Shape::box(Eigen::Vector3d(2 * r, 2 * r, l)), rot, p) ==
-          ShapeAnswer::Free)
-        a = ShapeAnswer::Free;
-      else if (detail::shape_voxels(*snap_,
-                                    Shape::box(Eigen::Vector3d(M_SQRT2 * r, M_SQRT2 * r, l)), rot,
-                                    p) == ShapeAnswer::Collision)
-        a = ShapeAnswer::Collision;
-    }
-    if (a != ShapeAnswer::Undecided) {
-      if (c != nullptr) ++c->shape;
-      return a == ShapeAnswer::Free ? Validity::Free : Validity::Collision;
-    }
-  }
-  if (c != nullptr) ++c->exact;
-  return exact_at(pose);
-}
-
 Validity CollisionChecker::check(const Pose& pose, CheckCounters* c) const {
   if (c != nullptr) ++c->checks;
   const detail::Grid& g = snap_->base->grid;
@@ -188,7 +193,8 @@ Validity CollisionChecker::check(const Pose& pose, CheckCounters* c) const {
       if (c != nullptr) ++c->fast_collision;
       return Validity::Collision;
     }
-    return shape_at(pose, c);
+    return shape_or_exact(*snap_, shape_, *static_cast<const FclShape*>(fcl_shape_.get()), pose, c,
+                          [&] { return exact_at(pose); });
   }
   const int x = static_cast<int>(fx), y = static_cast<int>(fy), z = static_cast<int>(fz);
   const auto bi = static_cast<std::size_t>(
@@ -227,7 +233,8 @@ Validity CollisionChecker::check(const Pose& pose, CheckCounters* c) const {
     if (c != nullptr) ++c->voxel;
     return band == Band::Free ? Validity::Free : Validity::Collision;
   }
-  return shape_at(pose, c);
+  return shape_or_exact(*snap_, shape_, *static_cast<const FclShape*>(fcl_shape_.get()), pose, c,
+                        [&] { return exact_at(pose); });
 }
 
 Validity CollisionChecker::check_exact(const Pose& pose, CheckCounters* c) const {
@@ -308,7 +315,8 @@ SegmentResult CollisionChecker::check_segment(const Pose& a, const Pose& b,
         }
       }
     }
-    if (exact && shape_at(p, c) == Validity::Collision)
+    if (exact && shape_or_exact(*snap_, shape_, *static_cast<const FclShape*>(fcl_shape_.get()), p,
+                                c, [&] { return exact_at(p); }) == Validity::Collision)
       return SegmentResult{Validity::Collision, last_free, r.poses};
     last_free = t;
     if (t >= 1.0 || sweep <= 0.0) break;

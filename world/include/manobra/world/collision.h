@@ -3,8 +3,7 @@
 // Ground truth is FCL's exact shape-vs-octree test. The fast path is a compact, truncated
 // Euclidean distance field over the map's voxels: clearly free and clearly occupied poses are
 // answered from it; in the thin band between, an exact test of the shape's bounding and
-// inscribed spheres against the surface voxels decides, then (boxes, capsules, cylinders) an
-// exact test of the shape itself against those voxels, and only what that leaves open goes to
+// inscribed spheres against the surface voxels decides, and only what that leaves open goes to
 // FCL (docs/world.md lists what decides what). A pose the fast path calls free is never one FCL
 // calls in collision (tests/world/exactness_test.cpp).
 #pragma once
@@ -30,8 +29,6 @@ struct CheckCounters {
   std::uint64_t fast_collision = 0;  ///< answered in collision by the distance field
   std::uint64_t exact = 0;           ///< sent to FCL
   std::uint64_t voxel = 0;           ///< answered by the own shape-vs-surface-voxel test
-  std::uint64_t shape =
-      0;  ///< answered by the exact box-, capsule- or cylinder-bound-vs-voxel test
 };
 
 struct SegmentResult {
@@ -136,9 +133,6 @@ class CollisionChecker {
   bool fast_lookup(const Point& p, int& value) const;
   bool fast_lookup(const Point& p, int& value, double& offset) const;
   Validity exact_at(const Pose& pose) const;
-  /// What the bounding and inscribed spheres leave open: the exact box or capsule test against
-  /// the voxels (a cylinder between its bounding and inscribed boxes), else FCL.
-  Validity shape_at(const Pose& pose, CheckCounters* counters) const;
   double exact_clearance(const Pose& pose) const;
 
   std::shared_ptr<const Snapshot> snap_;
