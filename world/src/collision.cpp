@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "detail/checker_parts.h"
+#include "detail/shape_voxels.h"
 #include "detail/snapshot.h"
 
 namespace manobra::world {
@@ -59,6 +60,44 @@ Band surface_test(const CollisionChecker::Snapshot& s, const Point& p, double ou
 
 Pose interpolate(const Pose& a, const Pose& b, double t) {
   return Pose{a.position + (b.position - a.position) * t, a.orientation.slerp(t, b.orientation)};
+}
+
+// What the bounding and inscribed spheres leave open, for a box or a capsule: the exact shape
+// against the surface voxels; for a cylinder, free if its bounding box is free, collision if
+// the box inscribed in it (square section) is in collision. Undecided for a sphere, a shape too
+// large for the walk, or a cylinder between its two boxes.
+detail::ShapeAnswer shape_answer(const CollisionChecker::Snapshot& snap, const Shape& shape,
+                                 const FclShape& fcl, const Pose& pose) {
+  using detail::ShapeAnswer;
+  if (shape.type == ShapeType::Sphere) return ShapeAnswer::Undecided;
+  const detail::Base& base = *snap.base;
+  const Eigen::Matrix3d rot = (pose.orientation * fcl.local).normalized().toRotationMatrix();
+  const Point& p = pose.position;
+  if (base.policy == UnknownSpace::Occupied && !base.grid.inner.contains(shape_aabb(shape, rot, p)))
+    return ShapeAnswer::Collision;  // unknown space beyond the map's bounds, as FCL's check
+  if (shape.type != ShapeType::Cylinder) return detail::shape_voxels(snap, shape, rot, p);
+  const double r = shape.radius, l = shape.length;
+  if (detail::shape_voxels(snap, Shape::box(Eigen::Vector3d(2 * r, 2 * r, l)), rot, p) ==
+      ShapeAnswer::Free)
+    return ShapeAnswer::Free;
+  if (detail::shape_voxels(snap, Shape::box(Eigen::Vector3d(M_SQRT2 * r, M_SQRT2 * r, l)), rot,
+                           p) == ShapeAnswer::Collision)
+    return ShapeAnswer::Collision;
+  return ShapeAnswer::Undecided;
+}
+
+// The last steps of a pose check: the exact shape test (counted as an own voxel answer), else
+// `exact()` (FCL).
+template <class Exact>
+Validity shape_or_exact(const CollisionChecker::Snapshot& snap, const Shape& shape,
+                        const FclShape& fcl, const Pose& pose, CheckCounters* c, Exact&& exact) {
+  const detail::ShapeAnswer a = shape_answer(snap, shape, fcl, pose);
+  if (a != detail::ShapeAnswer::Undecided) {
+    if (c != nullptr) ++c->voxel;
+    return a == detail::ShapeAnswer::Free ? Validity::Free : Validity::Collision;
+  }
+  if (c != nullptr) ++c->exact;
+  return exact();
 }
 
 }  // namespace
@@ -168,8 +207,8 @@ Validity CollisionChecker::check(const Pose& pose, CheckCounters* c) const {
       if (c != nullptr) ++c->fast_collision;
       return Validity::Collision;
     }
-    if (c != nullptr) ++c->exact;
-    return exact_at(pose);
+    return shape_or_exact(*snap_, shape_, *static_cast<const FclShape*>(fcl_shape_.get()), pose, c,
+                          [&] { return exact_at(pose); });
   }
   const int x = static_cast<int>(fx), y = static_cast<int>(fy), z = static_cast<int>(fz);
   const auto bi = static_cast<std::size_t>(
@@ -208,8 +247,8 @@ Validity CollisionChecker::check(const Pose& pose, CheckCounters* c) const {
     if (c != nullptr) ++c->voxel;
     return band == Band::Free ? Validity::Free : Validity::Collision;
   }
-  if (c != nullptr) ++c->exact;
-  return exact_at(pose);
+  return shape_or_exact(*snap_, shape_, *static_cast<const FclShape*>(fcl_shape_.get()), pose, c,
+                        [&] { return exact_at(pose); });
 }
 
 Validity CollisionChecker::check_exact(const Pose& pose, CheckCounters* c) const {
@@ -290,11 +329,9 @@ SegmentResult CollisionChecker::check_segment(const Pose& a, const Pose& b,
         }
       }
     }
-    if (exact) {
-      if (c != nullptr) ++c->exact;
-      if (exact_at(p) == Validity::Collision)
-        return SegmentResult{Validity::Collision, last_free, r.poses};
-    }
+    if (exact && shape_or_exact(*snap_, shape_, *static_cast<const FclShape*>(fcl_shape_.get()), p,
+                                c, [&] { return exact_at(p); }) == Validity::Collision)
+      return SegmentResult{Validity::Collision, last_free, r.poses};
     last_free = t;
     if (t >= 1.0 || sweep <= 0.0) break;
     t = std::min(1.0, t + advance / sweep);
