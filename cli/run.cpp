@@ -38,6 +38,8 @@ using namespace manobra::mission;
 struct RunArgs : WorldArgs {
   std::string mission;
   bool realtime = false;
+  double speed = 1;                   ///< the real-time factor
+  const CLI::Option* speed_option{};  ///< tells whether --speed was given
   double until = 3600;
   double step = 0.01;
   std::uint64_t seed = 0;
@@ -346,15 +348,31 @@ bool feasible(const RunArgs& a, const LoadResult& loaded, const planning::Bindin
   return false;
 }
 
+/// --speed needs --realtime and a speed the clock takes: 0 when so, else 2 (after a message).
+int check_speed(const RunArgs& a) {
+  if (a.speed_option == nullptr || a.speed_option->count() == 0) return 0;
+  if (!a.realtime) {
+    std::cerr << "manobra: --speed needs --realtime (a simulated run goes as fast as it can)\n";
+    return 2;
+  }
+  if (!RealTimeClock::speed_in_bounds(a.speed)) {
+    std::cerr << fmt::format("manobra: --speed {} is out of bounds: give {} to {}\n", a.speed,
+                             RealTimeClock::kMinSpeed, RealTimeClock::kMaxSpeed);
+    return 2;
+  }
+  return 0;
+}
+
 int run_mission(const RunArgs& a) {
   // From here on a stop request (SIGINT, SIGTERM, SIGHUP) is taken by a watcher thread: one
   // that comes while the mission or its world loads still ends the run with mission_end. A
   // closed standard output is an error on the write, not a signal that kills the run.
   std::signal(SIGPIPE, SIG_IGN);
+  if (const int bad = check_speed(a); bad != 0) return bad;
   LoadTimes load;
   std::stop_source stop;
   // SIGUSR1 pauses a real-time run's clock and SIGUSR2 resumes it; a simulated run ignores both.
-  RealTimeClock realtime;
+  RealTimeClock realtime(a.speed);
   StopOnSignal on_signal([&stop] { stop.request_stop(); },
                          [&](bool pause) {
                            if (!a.realtime) return;
@@ -409,6 +427,11 @@ Runner setup_run(CLI::App& app) {
   auto* sub = &app;
   sub->add_option("MISSION", args->mission, "mission file")->required()->check(CLI::ExistingFile);
   sub->add_flag("--realtime", args->realtime, "run in wall time instead of simulated time");
+  // Checked in check_speed, for a message that says what to give.
+  args->speed_option =
+      sub->add_option("--speed", args->speed,
+                      "with --realtime: mission seconds per wall second, 0.01 to 1000 (default 1)")
+          ->type_name("FACTOR");
   // Bounded as the mission's own times are: beyond 1e9 s the microseconds would overflow.
   sub->add_option("--until", args->until, "time limit in seconds of mission time (0: none)")
       ->capture_default_str()

@@ -24,7 +24,7 @@ target_include_directories(manobra_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/in
 target_include_directories(manobra_service PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(manobra_service
   PUBLIC manobra_support tl::expected
-  PRIVATE manobra_world
+  PRIVATE manobra_world manobra_mission
   PRIVATE manobra_warnings Boost::headers Threads::Threads fmt::fmt nlohmann_json::nlohmann_json
           manobra_support_json SQLite::SQLite3)
 # A build tree serves the page from the sources; an installed binary from share/manobra/web.

@@ -7,6 +7,7 @@
 #include <charconv>
 #include <chrono>
 
+#include "manobra/mission/clock.h"
 #include "manobra/support/files.h"
 #include "manobra/support/json.h"
 #include "paths.h"
@@ -94,6 +95,7 @@ json run_json(const RunRow& r) {
             {"started", r.started},
             {"finished", r.finished},
             {"exit_code", r.exit_code}};
+  if (r.speed) j["speed"] = *r.speed;
   const auto request = json::parse(r.request, nullptr, false);
   if (!request.is_discarded()) j["request"] = request;
   return j;
@@ -120,9 +122,26 @@ Reply post_check(ApiContext& api, const Request& req) {
   return json_reply(200, *report);
 }
 
+/// The request's "speed" (a real-time run's, 1 unless given; none for a simulated run): 400 when
+/// given with another clock or out of the clock's bounds.
+tl::expected<std::optional<double>, ApiError> speed_of(const json& body, const std::string& clock) {
+  const bool given = body.contains("speed") && !body["speed"].is_null();
+  if (given && clock != "realtime")
+    return tl::unexpected(ApiError{400, "bad field", "\"speed\" needs \"clock\": \"realtime\""});
+  if (clock != "realtime") return std::nullopt;
+  const auto speed = number_field(body, "speed", 1.0);
+  if (!speed) return tl::unexpected(speed.error());
+  if (!mission::RealTimeClock::speed_in_bounds(*speed))
+    return tl::unexpected(ApiError{
+        400, "bad field",
+        fmt::format("\"speed\" must be {} to {} (mission seconds per wall second)",
+                    mission::RealTimeClock::kMinSpeed, mission::RealTimeClock::kMaxSpeed)});
+  return *speed;
+}
+
 Reply post_run(ApiContext& api, const Request& req) {
   const auto body = parse_object(req.body, {"mission", "mission_text", "map", "vehicle", "points",
-                                            "start", "seed", "clock", "until"});
+                                            "start", "seed", "clock", "until", "speed"});
   if (!body) return error_reply(body.error());
   auto resolved = resolve(api, *body);
   if (!resolved) return error_reply(resolved.error());
@@ -134,6 +153,8 @@ Reply post_run(ApiContext& api, const Request& req) {
     return error_reply({400, "bad field", "\"clock\" must be \"simulated\" or \"realtime\""});
   if (!(*until >= 0 && *until <= 1e9))
     return error_reply({400, "bad field", "\"until\" must be 0 to 1e9 seconds"});
+  const auto speed = speed_of(*body, *clock);
+  if (!speed) return error_reply(speed.error());
   std::uint64_t seed = 0;
   if (const auto it = body->find("seed"); it != body->end() && !it->is_null()) {
     if (!it->is_number_unsigned())
@@ -151,6 +172,8 @@ Reply post_run(ApiContext& api, const Request& req) {
   auto& args = resolved->plan.args;
   args.insert(args.end(), {"--seed", std::to_string(seed), "--until", fmt::format("{}", *until)});
   if (*clock == "realtime") args.push_back("--realtime");
+  if (*speed) args.insert(args.end(), {"--speed", fmt::format("{}", **speed)});
+  resolved->plan.speed = *speed;
   resolved->plan.no_pause = pause_refusal(*clock, args);
   const auto id = api.runs->submit(support::dump_json(*body, -1), resolved->mission, resolved->map,
                                    std::move(resolved->plan));
@@ -335,7 +358,7 @@ Reply route(ApiContext& api, const Request& req, const std::vector<std::string>&
     json j = run_json(*row);
     const bool clock_runs = row->state == "running" && j.contains("request") &&
                             j["request"].value("clock", "") == "realtime";
-    j["live"] = live_state(api.runs->trace_path(*id), clock_runs);
+    j["live"] = live_state(api.runs->trace_path(*id), clock_runs ? row->speed.value_or(1) : 0);
     return json_reply(200, j);
   }
   if (s.size() != 5) return error_reply(not_found("no route " + req.path));

@@ -104,8 +104,8 @@ Reply voxels_reply(const ApiContext& api, const std::string& name,
 
 /// What the trace says now: the active maneuvers per sequence, the running actions, the
 /// variables, the last event's time, how many events there are, and the active planning
-/// action's progress; `clock_runs`: a real-time run going on (its mission time passes between
-/// events).
-nlohmann::json live_state(const std::filesystem::path& trace, bool clock_runs);
+/// action's progress; `clock_rate`: for a real-time run going on, its speed (its mission time
+/// passes between events, `clock_rate` seconds per wall second), else 0.
+nlohmann::json live_state(const std::filesystem::path& trace, double clock_rate);
 
 }  // namespace manobra::service::detail

@@ -163,7 +163,7 @@ Reply multiplexed_reply(ApiContext& api, std::vector<std::int64_t> ids,
   return r;
 }
 
-nlohmann::json live_state(const fs::path& trace, bool clock_runs) {
+nlohmann::json live_state(const fs::path& trace, double clock_rate) {
   std::ifstream in(trace, std::ios::binary);
   Progress progress;
   std::map<std::string, std::set<std::string>> maneuvers;
@@ -193,12 +193,14 @@ nlohmann::json live_state(const fs::path& trace, bool clock_runs) {
   }
   double now = last_t.is_number() ? last_t.get<double>() : 0.0;
   // A real-time run's clock goes on between events: the wall time since the trace was last
-  // written is mission time too.
+  // written, times the run's speed, is mission time too.
   std::error_code ec;
   const auto written = fs::last_write_time(trace, ec);
-  if (clock_runs && !ec)
-    now += std::max(
-        0.0, std::chrono::duration<double>(fs::file_time_type::clock::now() - written).count());
+  if (clock_rate > 0 && !ec)
+    now +=
+        clock_rate *
+        std::max(0.0,
+                 std::chrono::duration<double>(fs::file_time_type::clock::now() - written).count());
   nlohmann::json active = nlohmann::json::object();
   for (const auto& [seq, names] : maneuvers)
     if (!names.empty()) active[seq] = names;

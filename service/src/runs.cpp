@@ -108,7 +108,7 @@ tl::expected<std::int64_t, ApiError> Runs::submit(const std::string& request,
   if (active_.size() >= limits_.max_runs)
     return tl::unexpected(ApiError{429, "too many runs",
                                    fmt::format("{} runs are active (--max-runs)", active_.size())});
-  const auto id = store_.insert(request, mission, map);
+  const auto id = store_.insert(request, mission, map, plan.speed);
   if (!id) return tl::unexpected(ApiError{500, "store", id.error()});
   std::error_code ec;
   fs::create_directories(run_dir(*id), ec);

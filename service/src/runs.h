@@ -41,6 +41,8 @@ struct ChildPlan {
   std::optional<std::string> mission_text;
   /// Why the run cannot pause (a simulated clock, a vehicle that cannot hover); empty: it can.
   std::string no_pause;
+  /// A real-time run's speed (stored with the run; its --speed is in args); none: simulated.
+  std::optional<double> speed;
 };
 
 enum class AbortOutcome { Requested, NotFound, Ended };

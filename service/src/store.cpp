@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
+#include <utility>
 
 namespace manobra::service::detail {
 
@@ -23,14 +25,19 @@ CREATE TABLE IF NOT EXISTS runs (
   started TEXT NOT NULL DEFAULT '',
   finished TEXT NOT NULL DEFAULT '',
   exit_code INTEGER NOT NULL DEFAULT -1,
-  trace TEXT NOT NULL DEFAULT ''
+  trace TEXT NOT NULL DEFAULT '',
+  speed REAL
 );
 CREATE INDEX IF NOT EXISTS runs_by_state ON runs(state);
 )";
 
 constexpr const char* kColumns =
     "id, request, mission, map, state, result, detail, created, started, finished, exit_code, "
-    "trace";
+    "trace, speed";
+
+/// The columns added since the first schema, each with its type: a store made before one was
+/// added gets it at open.
+constexpr std::pair<const char*, const char*> kAddedColumns[] = {{"speed", "REAL"}};
 
 /// A prepared statement, finalized when it goes.
 class Statement {
@@ -55,6 +62,17 @@ class Statement {
     return t ? std::string(t, static_cast<std::size_t>(sqlite3_column_bytes(s_, i))) : "";
   }
   std::int64_t integer(int i) const { return sqlite3_column_int64(s_, i); }
+  std::optional<double> real(int i) const {
+    if (sqlite3_column_type(s_, i) == SQLITE_NULL) return std::nullopt;
+    return sqlite3_column_double(s_, i);
+  }
+  Statement& bind(int i, std::optional<double> x) {
+    if (x)
+      sqlite3_bind_double(s_, i, *x);
+    else
+      sqlite3_bind_null(s_, i);
+    return *this;
+  }
 
  private:
   sqlite3_stmt* s_ = nullptr;
@@ -74,7 +92,24 @@ RunRow row_of(const Statement& s) {
   r.finished = s.text(9);
   r.exit_code = static_cast<int>(s.integer(10));
   r.trace = s.text(11);
+  r.speed = s.real(12);
   return r;
+}
+
+/// Adds the columns a store made by an older schema lacks; the error when one cannot be added.
+std::optional<std::string> migrate(sqlite3* db) {
+  std::vector<std::string> have;
+  {
+    Statement s(db, "PRAGMA table_info(runs)");
+    while (s.row()) have.push_back(s.text(1));
+  }
+  for (const auto& [name, type] : kAddedColumns) {
+    if (std::find(have.begin(), have.end(), name) != have.end()) continue;
+    const std::string sql = fmt::format("ALTER TABLE runs ADD COLUMN {} {}", name, type);
+    if (sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr) != SQLITE_OK)
+      return std::string(sqlite3_errmsg(db));
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -108,6 +143,8 @@ tl::expected<std::unique_ptr<Store>, std::string> Store::open(const std::filesys
     sqlite3_free(err);
     return tl::unexpected(fmt::format("cannot use the store {}: {}", file.string(), why));
   }
+  if (const auto why = migrate(s->db_))
+    return tl::unexpected(fmt::format("cannot update the store {}: {}", file.string(), *why));
   Statement mark(s->db_,
                  "UPDATE runs SET state='interrupted', detail='the service stopped while it ran', "
                  "finished=?1 WHERE state IN ('queued','running','paused')");
@@ -124,12 +161,14 @@ Store::~Store() {
 
 tl::expected<std::int64_t, std::string> Store::insert(const std::string& request,
                                                       const std::string& mission,
-                                                      const std::string& map) {
+                                                      const std::string& map,
+                                                      std::optional<double> speed) {
   std::lock_guard lock(mutex_);
   Statement s(db_,
-              "INSERT INTO runs (request, mission, map, state, created) VALUES (?1, ?2, ?3, "
-              "'queued', ?4)");
-  if (!s.ok() || !s.bind(1, request).bind(2, mission).bind(3, map).bind(4, utc_now()).done())
+              "INSERT INTO runs (request, mission, map, state, created, speed) VALUES (?1, ?2, "
+              "?3, 'queued', ?4, ?5)");
+  if (!s.ok() ||
+      !s.bind(1, request).bind(2, mission).bind(3, map).bind(4, utc_now()).bind(5, speed).done())
     return tl::unexpected(std::string("cannot store the run: ") + sqlite3_errmsg(db_));
   return sqlite3_last_insert_rowid(db_);
 }

@@ -26,12 +26,14 @@ struct RunRow {
   std::string detail;   ///< why it ended so (a signal, a limit, the child's last lines)
   std::string created, started, finished;  ///< UTC, ISO 8601; empty until then
   int exit_code = -1;
-  std::string trace;  ///< the trace's path relative to the store's directory
+  std::string trace;            ///< the trace's path relative to the store's directory
+  std::optional<double> speed;  ///< a real-time run's speed (1 unless asked); none: simulated
 };
 
 class Store {
  public:
-  /// Opens (creating) the database; rows left queued or running become `interrupted`.
+  /// Opens (creating) the database; rows left queued or running become `interrupted`. A store
+  /// made before a column was added gets it (the rows it has keep their values; theirs is null).
   static tl::expected<std::unique_ptr<Store>, std::string> open(const std::filesystem::path& file);
   ~Store();
   Store(const Store&) = delete;
@@ -39,8 +41,8 @@ class Store {
 
   /// A new queued row; its id.
   tl::expected<std::int64_t, std::string> insert(const std::string& request,
-                                                 const std::string& mission,
-                                                 const std::string& map);
+                                                 const std::string& mission, const std::string& map,
+                                                 std::optional<double> speed = std::nullopt);
   void set_trace(std::int64_t id, const std::string& trace);
   void set_running(std::int64_t id);
   /// A started run's state while it goes on: running or paused.

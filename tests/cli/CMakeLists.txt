@@ -1,7 +1,7 @@
 # tests for cli
 # check, graph, list-actions, list-transitions: run the built manobra binary.
 add_executable(manobra_cli_tests check_test.cpp feasibility_cli_test.cpp graph_test.cpp list_test.cpp
-  prepare_test.cpp shipped_missions_test.cpp)
+  prepare_test.cpp run_speed_test.cpp shipped_missions_test.cpp)
 target_link_libraries(manobra_cli_tests PRIVATE manobra_warnings GTest::gtest_main
                                              nlohmann_json::nlohmann_json)
 target_compile_definitions(manobra_cli_tests PRIVATE

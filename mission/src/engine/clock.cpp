@@ -1,12 +1,27 @@
 // Clocks.
 #include "manobra/mission/clock.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace manobra::mission {
 
 Micros Clock::elapsed_wall() const {
   return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() -
                                                                wall_start_)
       .count();
+}
+
+RealTimeClock::RealTimeClock(double speed)
+    : speed_(std::isnan(speed) ? 1.0 : std::clamp(speed, kMinSpeed, kMaxSpeed)) {}
+
+std::chrono::steady_clock::duration RealTimeClock::wall_of(Micros t) const {
+  // In nanoseconds (exact at speed 1), saturated a century ahead: a far deadline at a low speed
+  // must not overflow the clock's ticks.
+  constexpr double kFar = 100.0 * 365 * 24 * 3600 * 1e9;
+  const double ns = std::min(static_cast<double>(t) * 1e3 / speed_, kFar);
+  return std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::nanoseconds(std::llround(ns)));
 }
 
 void RealTimeClock::start() {
@@ -21,7 +36,7 @@ bool RealTimeClock::wait_until(Micros t) {
   // The deadline moves with each pause: waited for again after every wake.
   for (;;) {
     if (interrupted_ || paused_) return false;
-    const auto deadline = origin_ + std::chrono::microseconds(t);
+    const auto deadline = origin_ + wall_of(t);
     if (std::chrono::steady_clock::now() >= deadline) return true;
     cv_.wait_until(lock, deadline);
   }

@@ -56,8 +56,22 @@ class SimulatedClock final : public Clock {
 /// missed instants back to back (none is skipped), so the trace is the same as in simulated time
 /// for missions whose actions do not depend on wall time. A pause stops mission time: the wall
 /// time it lasts is added to every later deadline, so mission time resumes where it stopped.
+///
+/// At a speed (the real-time factor) mission time passes `speed` seconds per wall second: mission
+/// time t comes at the wall time t / speed after start, plus the pauses. The speed is fixed for
+/// the run; pauses and resumes keep it.
 class RealTimeClock final : public Clock {
  public:
+  /// The speeds a clock takes: from a hundredth of real time (a step of 10 ms lasts a second)
+  /// to a thousand times (a mission hour in 3.6 s of wall time, about what a step still keeps).
+  static constexpr double kMinSpeed = 0.01;
+  static constexpr double kMaxSpeed = 1000.0;
+  /// True when `speed` is within [kMinSpeed, kMaxSpeed] (false for NaN).
+  static bool speed_in_bounds(double speed) { return speed >= kMinSpeed && speed <= kMaxSpeed; }
+
+  /// `speed` out of bounds is brought to the nearest bound (NaN: 1); check it where it is read.
+  explicit RealTimeClock(double speed = 1.0);
+  double speed() const { return speed_; }
   bool simulated() const override { return false; }
   void start() override;
   bool wait_until(Micros t) override;
@@ -68,6 +82,10 @@ class RealTimeClock final : public Clock {
   bool wait_while_paused() override;
 
  private:
+  /// The wall time after origin_ at which mission time `t` comes.
+  std::chrono::steady_clock::duration wall_of(Micros t) const;
+
+  double speed_ = 1.0;
   mutable std::mutex mutex_;
   std::condition_variable cv_;
   bool interrupted_ = false;
