@@ -6,6 +6,7 @@ find_package(SQLite3 REQUIRED)
 add_library(manobra_service
   src/service.cpp
   src/http.cpp
+  src/live.cpp
   src/api.cpp
   src/requests.cpp
   src/events.cpp

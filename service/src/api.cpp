@@ -355,10 +355,13 @@ Reply route(ApiContext& api, const Request& req, const std::vector<std::string>&
   if (s.size() == 4) {
     if (!get) return method_not_allowed();
     const auto row = api.store->get(*id);
+    // Read before the trace: a run stored as ended has exited, its trace whole.
+    const bool active = row->state == "queued" || row->state == "running" || row->state == "paused";
     json j = run_json(*row);
     const bool clock_runs = row->state == "running" && j.contains("request") &&
                             j["request"].value("clock", "") == "realtime";
-    j["live"] = live_state(api.runs->trace_path(*id), clock_runs ? row->speed.value_or(1) : 0);
+    j["live"] = api.live->state(*id, api.runs->trace_path(*id), active,
+                                clock_runs ? row->speed.value_or(1) : 0);
     return json_reply(200, j);
   }
   if (s.size() != 5) return error_reply(not_found("no route " + req.path));

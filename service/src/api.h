@@ -13,6 +13,7 @@
 
 #include "body.h"
 #include "http.h"
+#include "live.h"
 #include "metrics.h"
 #include "runs.h"
 #include "store.h"
@@ -31,6 +32,7 @@ struct ApiContext {
   std::uint64_t memory_mib = 0;
   Store* store = nullptr;
   Runs* runs = nullptr;
+  LiveRuns* live = nullptr;
   const std::atomic<bool>* stop = nullptr;
   std::atomic<std::uint64_t> requests{0};
   std::atomic<std::uint64_t> request_micros{0};  ///< spent answering them (streams: to the header)
@@ -101,11 +103,5 @@ std::optional<Reply> static_reply(const ApiContext& api, const Request& req,
 /// float32 x, y, z, size, at depth D or coarser so that there are at most N of them.
 Reply voxels_reply(const ApiContext& api, const std::string& name,
                    const std::map<std::string, std::string>& query);
-
-/// What the trace says now: the active maneuvers per sequence, the running actions, the
-/// variables, the last event's time, how many events there are, and the active planning
-/// action's progress; `clock_rate`: for a real-time run going on, its speed (its mission time
-/// passes between events, `clock_rate` seconds per wall second), else 0.
-nlohmann::json live_state(const std::filesystem::path& trace, double clock_rate);
 
 }  // namespace manobra::service::detail

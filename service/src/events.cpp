@@ -1,22 +1,16 @@
-// The trace as it grows: Server-Sent Events, and the run's live state.
-#include <fcntl.h>
+// The trace as it grows: Server-Sent Events.
 #include <fmt/format.h>
-#include <unistd.h>
 
-#include <algorithm>
 #include <chrono>
-#include <fstream>
 #include <map>
 #include <memory>
-#include <set>
 #include <thread>
 
 #include "api.h"
-#include "progress.h"
+#include "line_tail.h"
 
 namespace manobra::service::detail {
 
-namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 namespace {
@@ -30,41 +24,6 @@ std::string_view event_name(std::string_view line) {
   const auto to = line.find('"', from);
   return to == std::string_view::npos ? "message" : line.substr(from, to - from);
 }
-
-/// Reads a growing file's whole lines as they come.
-class LineTail {
- public:
-  explicit LineTail(fs::path path) : path_(std::move(path)) {}
-  ~LineTail() {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  LineTail(const LineTail&) = delete;
-  LineTail& operator=(const LineTail&) = delete;
-
-  /// Calls `line` for each whole line appended since the last call; false when `line` did.
-  template <class F>
-  bool poll(F&& line, bool& got) {
-    got = false;
-    if (fd_ < 0) fd_ = ::open(path_.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW);
-    if (fd_ < 0) return true;
-    char chunk[65536];
-    for (;;) {
-      const ssize_t n = ::read(fd_, chunk, sizeof chunk);
-      if (n <= 0) return true;
-      got = true;
-      pending_.append(chunk, static_cast<std::size_t>(n));
-      std::size_t from = 0;
-      for (std::size_t nl; (nl = pending_.find('\n', from)) != std::string::npos; from = nl + 1)
-        if (!line(std::string_view(pending_).substr(from, nl - from))) return false;
-      pending_.erase(0, from);
-    }
-  }
-
- private:
-  fs::path path_;
-  int fd_ = -1;
-  std::string pending_;
-};
 
 }  // namespace
 
@@ -161,52 +120,6 @@ Reply multiplexed_reply(ApiContext& api, std::vector<std::int64_t> ids,
     }
   };
   return r;
-}
-
-nlohmann::json live_state(const fs::path& trace, double clock_rate) {
-  std::ifstream in(trace, std::ios::binary);
-  Progress progress;
-  std::map<std::string, std::set<std::string>> maneuvers;
-  std::set<std::string> actions;
-  nlohmann::json variables = nlohmann::json::object();
-  std::uint64_t events = 0;
-  nlohmann::json last_t = nullptr;
-  std::string line;
-  std::size_t bytes = 0;
-  constexpr std::size_t kMaxBytes = 64u << 20;  // beyond: the live state of the first 64 MiB
-  while (bytes < kMaxBytes && std::getline(in, line)) {
-    bytes += line.size() + 1;
-    ++events;
-    const auto e = nlohmann::json::parse(line, nullptr, false);
-    if (!e.is_object()) continue;
-    const std::string name = e.value("event", "");
-    const std::string seq = e.value("sequence", "");
-    const std::string man = e.value("maneuver", "");
-    last_t = e.value("t", nlohmann::json(nullptr));
-    if (name == "maneuver_enter") maneuvers[seq].insert(man);
-    if (name == "maneuver_exit") maneuvers[seq].erase(man);
-    const std::string act = man + ":" + e.value("action", "");
-    if (name == "action_start") actions.insert(act);
-    if (name == "action_end" || name == "action_halt") actions.erase(act);
-    if (name == "var_set" && e.contains("var")) variables[e.value("var", "")] = e["value"];
-    progress.on_event(e);
-  }
-  double now = last_t.is_number() ? last_t.get<double>() : 0.0;
-  // A real-time run's clock goes on between events: the wall time since the trace was last
-  // written, times the run's speed, is mission time too.
-  std::error_code ec;
-  const auto written = fs::last_write_time(trace, ec);
-  if (clock_rate > 0 && !ec)
-    now +=
-        clock_rate *
-        std::max(0.0,
-                 std::chrono::duration<double>(fs::file_time_type::clock::now() - written).count());
-  nlohmann::json active = nlohmann::json::object();
-  for (const auto& [seq, names] : maneuvers)
-    if (!names.empty()) active[seq] = names;
-  return {{"active_maneuvers", active}, {"running_actions", actions},
-          {"variables", variables},     {"t", last_t},
-          {"events", events},           {"progress", progress.report(now)}};
 }
 
 }  // namespace manobra::service::detail

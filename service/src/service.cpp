@@ -23,6 +23,7 @@ struct Service::Impl {
   std::atomic<bool> stop{false};
   std::unique_ptr<Store> store;
   std::unique_ptr<Runs> runs;
+  std::unique_ptr<LiveRuns> live;
   std::unique_ptr<HttpServer> server;
   ApiContext api;
 };
@@ -132,6 +133,9 @@ tl::expected<std::unique_ptr<Service>, std::string> Service::create(ServiceOptio
   impl->runs = std::make_unique<Runs>(*impl->store, *store_dir, o.executable,
                                       RunLimits{o.max_runs, o.wall_limit, o.memory_mib, o.grace});
   api.runs = impl->runs.get();
+  // Every active run's state, and the last reports of as many ended runs as a page lists.
+  impl->live = std::make_unique<LiveRuns>(std::size_t{o.max_runs} + 64);
+  api.live = impl->live.get();
   impl->options = std::move(o);
   return std::unique_ptr<Service>(new Service(std::move(impl)));
 }

@@ -6,6 +6,7 @@ add_executable(manobra_service_tests
   api_test.cpp
   events_test.cpp
   faults_test.cpp
+  live_test.cpp
   load_test.cpp
   metrics_test.cpp
   page_test.cpp
