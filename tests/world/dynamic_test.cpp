@@ -24,6 +24,32 @@ World make_world() {
   return std::move(*w);
 }
 
+TEST(Dynamic, PosesBesideABoxAreDecidedByTheBoxNotItsVoxels) {
+  // A box with its faces on voxel faces: the field holds every voxel it touches, a voxel beyond
+  // each face. A sphere's pose clear of the box by FCL is free by the fast checks too, and a
+  // segment through such poses with it.
+  World world = make_world();
+  const Point centre(1.5, 1.0, 1.0);
+  const Eigen::Vector3d half(0.2, 0.2, 0.2);
+  ASSERT_TRUE(world.add_obstacle(Obstacle::box(centre, 2.0 * half)));
+  const CollisionChecker c = world.checker();
+  const double r = c.shape().bounding_radius();
+  int free = 0;
+  for (double dx = -0.6; dx <= 0.6; dx += 0.013) {
+    for (double dy = -0.6; dy <= 0.6; dy += 0.017) {
+      const Point p = centre + Eigen::Vector3d(dx, dy, 0.07);
+      const double gap = (Eigen::Vector3d(dx, dy, 0.07).cwiseAbs() - half).cwiseMax(0.0).norm();
+      if (gap < r + 1e-3 || gap > r + 0.15) continue;
+      const Pose q = Pose::at(p.x(), p.y(), p.z());
+      if (c.check_exact(q) != Validity::Free) continue;  // the room's wall
+      EXPECT_EQ(c.check(q), Validity::Free) << p.transpose();
+      EXPECT_EQ(c.check_segment(q, q).validity, Validity::Free) << p.transpose();
+      ++free;
+    }
+  }
+  EXPECT_GT(free, 100);
+}
+
 TEST(Dynamic, BoxBlocksThenFreesAPose) {
   World world = make_world();
   const Pose p = Pose::at(1.5, 1.0, 1.0);

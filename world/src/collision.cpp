@@ -57,6 +57,22 @@ Band surface_test(const CollisionChecker::Snapshot& s, const Point& p, double ou
   return Band::Undecided;
 }
 
+// The field that may claim a collision at `p`: the map's alone near a dynamic obstacle (within
+// `reach`, m). The field holds every voxel an obstacle touches, up to a voxel's diagonal beyond
+// it, so near one a collision is left to the band test, which takes the obstacles as they are.
+const detail::Field& hit_field(const CollisionChecker::Snapshot& s, const Point& p, double reach) {
+  for (const auto& e : s.obstacles)
+    if (obstacle_distance(e.obstacle, p) < reach) return *s.base->field;
+  return *s.field;
+}
+
+// The value of `f` at the cell holding `p` (inside the grid).
+int cell_value(const CollisionChecker::Snapshot& s, const detail::Field& f, const Point& p) {
+  const detail::Grid& g = s.base->grid;
+  const Eigen::Vector3d c = (p - g.origin) * g.inv;
+  return f.at(g, static_cast<int>(c.x()), static_cast<int>(c.y()), static_cast<int>(c.z()));
+}
+
 Pose interpolate(const Pose& a, const Pose& b, double t) {
   return Pose{a.position + (b.position - a.position) * t, a.orientation.slerp(t, b.orientation)};
 }
@@ -173,8 +189,10 @@ Validity CollisionChecker::check(const Pose& pose, CheckCounters* c) const {
     if (c != nullptr) ++c->fast_free;
     return Validity::Free;
   }
+  const detail::Field& hits = hit_field(*snap_, p, shape_.inscribed_radius() + 2.0 * g.res);
+  const int vh = &hits == &field ? v : hits.at(g, x, y, z);
   // A saturated value is "at least this far", never a distance: it proves no collision.
-  if (v == 0 || (v < snap_->base->clamp_units && v <= hit_at_ - e * kUnitsPerCell)) {
+  if (vh == 0 || (vh < snap_->base->clamp_units && vh <= hit_at_ - e * kUnitsPerCell)) {
     if (c != nullptr) ++c->fast_collision;
     return Validity::Collision;
   }
@@ -184,7 +202,10 @@ Validity CollisionChecker::check(const Pose& pose, CheckCounters* c) const {
     if (c != nullptr) ++c->fast_free;
     return Validity::Free;
   }
-  if (near.upper < inner - kTie) {
+  const double upper = &hits == &field
+                           ? near.upper
+                           : stencil_bounds(g, hits, snap_->base->clamp_units, fx, fy, fz).upper;
+  if (upper < inner - kTie) {
     if (c != nullptr) ++c->fast_collision;
     return Validity::Collision;
   }
@@ -221,6 +242,12 @@ SegmentResult CollisionChecker::check_segment(const Pose& a, const Pose& b,
       !b.position.allFinite())
     return SegmentResult{Validity::Collision, 0.0, 0};
   const double max_poses = 2.0 * steps + 2.0;
+  const double obstacle_reach = shape_.inscribed_radius() + 2.0 * resolution();
+  // A saturated value is "at least this far", never a distance: it proves no collision.
+  const auto claims_hit = [this](int value, double offset) {
+    return value == 0 ||
+           (value < snap_->base->clamp_units && value <= hit_at_ - offset * kUnitsPerCell);
+  };
   double t = 0.0;
   double last_free = 0.0;
   while (true) {
@@ -239,7 +266,9 @@ SegmentResult CollisionChecker::check_segment(const Pose& a, const Pose& b,
         return SegmentResult{Validity::Collision, last_free, r.poses};
       }
       exact = true;
-    } else if (v == 0 || (v < snap_->base->clamp_units && v <= hit_at_ - e * kUnitsPerCell)) {
+    } else if (const detail::Field& hits = hit_field(*snap_, p.position, obstacle_reach);
+               claims_hit(&hits == snap_->field.get() ? v : cell_value(*snap_, hits, p.position),
+                          e)) {
       if (c != nullptr) ++c->fast_collision;
       return SegmentResult{Validity::Collision, last_free, r.poses};
     } else {
@@ -258,7 +287,10 @@ SegmentResult CollisionChecker::check_segment(const Pose& a, const Pose& b,
       } else if (near_slack >= band_step_) {
         advance = near_slack;
         if (c != nullptr) ++c->fast_free;
-      } else if (near.upper < inner - kTie) {
+      } else if ((&hits == snap_->field.get()
+                      ? near.upper
+                      : stencil_bounds(g, hits, snap_->base->clamp_units, f.x(), f.y(), f.z())
+                            .upper) < inner - kTie) {
         if (c != nullptr) ++c->fast_collision;
         return SegmentResult{Validity::Collision, last_free, r.poses};
       } else {
