@@ -7,9 +7,9 @@
 # path_blocked transition takes the detour. The sphere is a fallen crown by the western edge
 # that is cleared away again; it never meets the route.
 obstacles:
-  - box: [17, 10.3, 16, 2, 2, 2]      # centre x, y, z and size x, y, z
+  - box: [19.5, 19.5, 3.4, 2, 2, 2]      # centre x, y, z and size x, y, z
     appear: 8
-  - box: [38.6, 44.7, 4.7, 2, 2, 2]
+  - box: [25.1, 45.7, 15.6, 2, 2, 2]
     appear: 31
   - sphere: [10, 40, 5, 1.5]          # centre x, y, z and radius
     appear: 2

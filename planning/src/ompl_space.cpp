@@ -232,14 +232,15 @@ bool QueryMotionValidator::straight_cover(const ob::State* s1, const ob::State* 
   const auto pose_at = [&](double t) { return YawPose{a.position + t * d, a.yaw}; };
   const auto at = [&](double t) { return clearance_at(pose_at(t)); };
   // A piece the balls cannot cover: the shape itself at its end (its start is the end of the
-  // piece before it, or s1).
+  // piece before it, or s1). Spheres too: the field's one-look-up bound is up to a voxel short
+  // of the distance, and would close passages less than about two voxels wider than the vehicle.
   std::uint64_t pieces = 0;
   const auto piece_free = [&](double, double tb) {
     ++pieces;
     return checker_.valid_pose(pose_at(tb));
   };
-  const detail::CoverResult r = detail::cover(at, d.norm(), clearance_at(a), query_.resolution(),
-                                              !query_.shape_is_bounding_sphere(), piece_free);
+  const detail::CoverResult r =
+      detail::cover(at, d.norm(), clearance_at(a), query_.resolution(), true, piece_free);
   counters_.checks.fetch_add(r.evaluations + pieces + 1, std::memory_order_relaxed);
   double last_free = r.last_free_t;
   bool free = r.free;
@@ -338,8 +339,7 @@ bool QueryMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
     return si_->satisfiesBounds(probe) && checker_.valid_pose(from_state(kind_, probe));
   };
   const detail::CoverResult r =
-      detail::cover(at, motion.length(), clearance_of(s1), query_.resolution(),
-                    !query_.shape_is_bounding_sphere(), piece_free);
+      detail::cover(at, motion.length(), clearance_of(s1), query_.resolution(), true, piece_free);
   counters_.checks.fetch_add(r.evaluations + pieces + 1, std::memory_order_relaxed);
   double last_free = r.last_free_t;
   bool free = r.free;

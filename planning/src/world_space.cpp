@@ -26,10 +26,6 @@ bool WorldSpace::pose_free(const YawPose& pose) const {
   return v == world::Validity::Free && supported(pose);
 }
 
-bool WorldSpace::shape_is_bounding_sphere() const {
-  return checker_.shape().type == world::ShapeType::Sphere;
-}
-
 bool WorldSpace::supported(const YawPose& pose) const {
   return !on_ground_ || world::ground_contact(checker_, to_world(pose)).supported;
 }

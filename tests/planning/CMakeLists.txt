@@ -11,7 +11,7 @@ if(TARGET manobra_world)
     maps_actions_test.cpp realtime_test.cpp tunnel_clearance_test.cpp)
   target_sources(manobra_planning_tests PRIVATE faults_test.cpp bounds_test.cpp feasibility_test.cpp)
   # budget_test.cpp: the actions' budget rules (planning/src/actions/legs.h), beside their runs
-  target_sources(manobra_planning_tests PRIVATE budget_test.cpp)
+  target_sources(manobra_planning_tests PRIVATE budget_test.cpp corridor_test.cpp)
   target_include_directories(manobra_planning_tests PRIVATE ${MANOBRA_SOURCE_DIR}/planning/src)
 endif()
 target_link_libraries(manobra_planning_tests PRIVATE manobra_planning manobra_warnings GTest::gtest_main

@@ -28,10 +28,10 @@ const fs::path kSource = MANOBRA_SOURCE_DIR;
 
 /// The trace identities of the shipped missions (see trace_id).
 const std::map<std::string, std::string> kPinned = {
-    {"warehouse", "a6d29f7b87e1a6f8"},       {"forest_events", "e6df15fb4e01831d"},
-    {"forest_scenario", "e6df15fb4e01831d"}, {"forest", "965d2563a63fc1f4"},
-    {"urban", "6af77c69a4dfd510"},           {"geb079", "5a6d1cd77e1af260"},
-    {"tunnel", "f13e229c8821a3d6"},
+    {"warehouse", "884919aecc5370e8"},       {"forest_events", "5a684753791924b1"},
+    {"forest_scenario", "5a684753791924b1"}, {"forest", "5e24a17d3433f134"},
+    {"urban", "351f80d57f133d08"},           {"geb079", "7b788731c8892c50"},
+    {"tunnel", "fcc7f46a3daa655c"},
 };
 
 struct ShippedRun {
@@ -171,8 +171,8 @@ TEST(ShippedMissions, WarehousePatrolSweepsTwoAislesWithSuctionAndComesHome) {
 }
 
 TEST(ShippedMissions, ForestTransitReplansAndDetoursAroundObstacles) {
-  const std::vector<std::string> events = {"t=8 box=17,10.3,16,2,2,2",
-                                           "t=31 box=38.6,44.7,4.7,2,2,2"};
+  const std::vector<std::string> events = {"t=8 box=19.5,19.5,3.4,2,2,2",
+                                           "t=31 box=25.1,45.7,15.6,2,2,2"};
   const ShippedRun r = run_shipped("forest_transit.mis", "forest.bt", events);
   EXPECT_EQ(trace_id(r), kPinned.at("forest_events"));
   EXPECT_EQ(r.result.outcome, mission::RunOutcome::Completed) << r.result.message;

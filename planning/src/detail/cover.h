@@ -2,9 +2,9 @@
 // clearances ca and cb with ca + cb ≥ ℓ, the balls around them cover the curve between them, so
 // the bounding sphere stays clear all along. Otherwise the interval is bisected, down to a
 // minimum length below which the motion is refused (never called free when it might not be).
-// With `pieces` (a vehicle whose shape is not its bounding sphere), a piece shorter than the
-// minimum that the balls cannot cover is decided by `piece_free(ta, tb)`, the shape's own
-// check, instead: a bounding sphere that touches the floor does not close the way.
+// With `pieces`, a piece shorter than the minimum that the balls cannot cover is decided by
+// `piece_free(ta, tb)`, the shape's own exact check, instead: a bounding sphere that touches the
+// floor, or a clearance bound a voxel short of the distance, does not close the way.
 #pragma once
 
 #include <array>
@@ -37,9 +37,12 @@ CoverResult cover(const ClearanceAt& clearance_at, double length, double c0, dou
   CoverResult r;
   const auto refused = [pieces](double c) { return pieces ? c == kBlocked : c <= 0.0; };
   if (refused(c0)) return r;
+  // With `pieces`, a point the balls cannot clear is checked at once: a pose in collision
+  // refuses the motion without bisecting down to it.
+  const auto hit = [&](double t, double c) { return pieces && c <= 0.0 && !piece_free(t, t); };
   const double c1 = clearance_at(1.0);
   r.evaluations = 1;
-  if (refused(c1)) return r;
+  if (refused(c1) || hit(1.0, c1)) return r;
   struct Interval {
     double ta, ca, tb, cb;
   };
@@ -63,7 +66,7 @@ CoverResult cover(const ClearanceAt& clearance_at, double length, double c0, dou
     const double tm = 0.5 * (in.ta + in.tb);
     const double cm = clearance_at(tm);
     ++r.evaluations;
-    if (refused(cm)) return r;
+    if (refused(cm) || hit(tm, cm)) return r;
     stack[size++] = {tm, cm, in.tb, in.cb};
     stack[size++] = {in.ta, in.ca, tm, cm};
   }

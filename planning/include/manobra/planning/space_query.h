@@ -51,11 +51,6 @@ class SpaceQuery {
   /// answer faster but never less safely.
   virtual bool segment_free(const YawPose& a, const YawPose& b) const;
 
-  /// Whether clearance() bounds the vehicle's own shape (a sphere). When not, a motion piece the
-  /// bounding sphere's clearance balls cannot certify is decided by pose_free() along it instead
-  /// of refused: a box, cylinder or capsule is checked by its shape, not its bounding sphere.
-  virtual bool shape_is_bounding_sphere() const { return true; }
-
   /// A ground vehicle: it plans at its start's height (x, y and yaw; see plan()) and every pose
   /// it takes must stand on the floor (supported(), part of pose_free() and of every motion).
   virtual bool on_ground() const { return false; }

@@ -38,7 +38,6 @@ class WorldSpace final : public SpaceQuery {
     return checking_ == Checking::FclOnly ? MotionChecking::Sampled : MotionChecking::Clearance;
   }
   Checking checking() const { return checking_; }
-  bool shape_is_bounding_sphere() const override;
   /// The vehicle's kind is ground (world::VehicleKind::Ground).
   bool on_ground() const override { return on_ground_; }
   /// world::ground_contact: floor under every footprint point (ground vehicles only).
