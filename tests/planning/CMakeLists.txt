@@ -11,7 +11,8 @@ if(TARGET manobra_world)
     maps_actions_test.cpp realtime_test.cpp tunnel_clearance_test.cpp)
   target_sources(manobra_planning_tests PRIVATE faults_test.cpp bounds_test.cpp feasibility_test.cpp)
   # budget_test.cpp: the actions' budget rules (planning/src/actions/legs.h), beside their runs
-  target_sources(manobra_planning_tests PRIVATE budget_test.cpp)
+  # corridor_test.cpp: tubes barely wider than the vehicle, open to both checkers
+  target_sources(manobra_planning_tests PRIVATE budget_test.cpp corridor_test.cpp)
   # png_test.cpp: the picture's PNG writer (planning/src/picture/png.cpp) against cairo's own
   target_sources(manobra_planning_tests PRIVATE png_test.cpp)
   target_link_libraries(manobra_planning_tests PRIVATE PkgConfig::CAIRO)
