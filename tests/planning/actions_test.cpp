@@ -96,6 +96,46 @@ TEST(Actions, StraightAndCurve) {
       << o.flown.back().position.transpose();
 }
 
+const mission::EventPoints* plan_path(const mission::Event& e) {
+  for (const auto& f : e.fields)
+    if (f.key == "path") return std::get_if<mission::EventPoints>(&f.value);
+  return nullptr;
+}
+
+TEST(Actions, PlanCarriesThePathFlownToTheMillimetre) {
+  const Outcome o = fly(R"(<MMAN="go">
+  <MAC="goto" X="8" Y="2" Z="1.5" SPEED="2"></MAC>
+  <TTRANS="done" JPM="END">
+</MMAN>)",
+                        {}, {{2.0004, 2, 1.5}, 0});
+  ASSERT_NE(first(o, "plan"), nullptr);
+  const mission::EventPoints* path = plan_path(*first(o, "plan"));
+  ASSERT_NE(path, nullptr) << o.jsonl;
+  ASSERT_GE(path->size(), 3U) << o.jsonl;  // round the wall, through the door
+  EXPECT_EQ(path->front(), (std::array<double, 3>{2, 2, 1.5}));
+  EXPECT_EQ(path->back(), (std::array<double, 3>{8, 2, 1.5}));
+  for (const auto& p : *path)
+    for (const double v : p) EXPECT_EQ(v, std::round(v * 1000) / 1000) << v;
+  EXPECT_NE(o.jsonl.find(R"("path":[[2,2,1.5],)"), std::string::npos) << o.jsonl;
+}
+
+TEST(Actions, ALongArcsPlanPathIsDecimatedToItsCap) {
+  // Five turns of radius 1: 314 points at one every 0.1 m, decimated to 256 with both ends.
+  const Outcome o = fly(R"(<MMAN="turn">
+  <MAC="curve" ANGLE="1800" RADIUS="1" SPEED="3"></MAC>
+  <TTRANS="done" JPM="END">
+</MMAN>)");
+  EXPECT_EQ(o.result.outcome, mission::RunOutcome::Completed) << o.result.message;
+  ASSERT_NE(first(o, "plan"), nullptr);
+  const mission::EventPoints* path = plan_path(*first(o, "plan"));
+  ASSERT_NE(path, nullptr);
+  EXPECT_EQ(path->size(), 256U);
+  EXPECT_EQ(path->front(), (std::array<double, 3>{2, 2, 1.5}));
+  EXPECT_EQ(path->back(), (std::array<double, 3>{2, 2, 1.5}));
+  for (const auto& p : *path)  // every point on the circle round (2, 3)
+    EXPECT_NEAR(std::hypot(p[0] - 2, p[1] - 3), 1.0, 1e-3);
+}
+
 TEST(Actions, ObstacleAheadFiresWhenABoxAppears) {
   WorldEvent box{3'000'000, world::Obstacle::box(Point(7, 2, 1.5), {1.0, 1.0, 1.0}), false};
   const Outcome o = fly(R"(<MMAN="go">

@@ -28,10 +28,10 @@ const fs::path kSource = MANOBRA_SOURCE_DIR;
 
 /// The trace identities of the shipped missions (see trace_id).
 const std::map<std::string, std::string> kPinned = {
-    {"warehouse", "a6d29f7b87e1a6f8"},       {"forest_events", "e6df15fb4e01831d"},
-    {"forest_scenario", "e6df15fb4e01831d"}, {"forest", "965d2563a63fc1f4"},
-    {"urban", "6af77c69a4dfd510"},           {"geb079", "5a6d1cd77e1af260"},
-    {"tunnel", "f13e229c8821a3d6"},
+    {"warehouse", "55a474264e5fc821"},       {"forest_events", "8496bdd0aab161d9"},
+    {"forest_scenario", "8496bdd0aab161d9"}, {"forest", "50773034c9eab5b6"},
+    {"urban", "302af6dd41b8a1c3"},           {"geb079", "457208da173342f1"},
+    {"tunnel", "5e6215cd8ca1c3cb"},
 };
 
 struct ShippedRun {

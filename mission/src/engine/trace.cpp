@@ -57,6 +57,23 @@ void append_field(std::string& out, std::string_view key, const std::string& val
   append_json_string(out, value);
 }
 
+void append_number(std::string& out, double v) {
+  out += std::isfinite(v) ? fmt::format("{}", v) : "null";
+}
+
+void append_points(std::string& out, const EventPoints& points) {
+  out.push_back('[');
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    out += i == 0 ? "[" : ",[";
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (k > 0) out.push_back(',');
+      append_number(out, points[i][k]);
+    }
+    out.push_back(']');
+  }
+  out.push_back(']');
+}
+
 }  // namespace
 
 std::string format_seconds(Micros t) {
@@ -97,7 +114,9 @@ std::string to_json_line(const Event& e) {
           } else if constexpr (std::is_same_v<T, bool>) {
             out += v ? "true" : "false";
           } else if constexpr (std::is_same_v<T, double>) {
-            out += std::isfinite(v) ? fmt::format("{}", v) : "null";
+            append_number(out, v);
+          } else if constexpr (std::is_same_v<T, EventPoints>) {
+            append_points(out, v);
           } else {
             out += fmt::format("{}", v);
           }

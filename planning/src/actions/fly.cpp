@@ -22,11 +22,37 @@ struct FlyAction::Job {
 
 namespace {
 
-/// The `plan` event's timing of a path about to be flown: the speed it is flown at and the
-/// mission seconds it takes (what a monitor needs for distance flown and ETA).
-void add_timing(std::vector<EventField>& fields, const PathFollower& f) {
+/// The most points a `plan` event's path carries: a planner's simplified path has a few tens;
+/// a curve's arc (a point every 0.1 m) has more, and is then decimated to this many.
+constexpr std::size_t kMaxPlanPoints = 256;
+
+/// A coordinate to the millimetre: the path as a monitor draws it, in a short line.
+double to_millimetre(double v) {
+  return std::round(v * 1000.0) / 1000.0;
+}
+
+/// The path as the `plan` event carries it: at most kMaxPlanPoints, evenly spaced by index,
+/// the first and the last always among them.
+mission::EventPoints plan_points(const Path& path) {
+  const std::size_t n = path.size();
+  const std::size_t m = std::min(n, kMaxPlanPoints);
+  mission::EventPoints out;
+  out.reserve(m);
+  for (std::size_t i = 0; i < m; ++i) {
+    const std::size_t k = m < 2 ? 0 : i * (n - 1) / (m - 1);
+    const Eigen::Vector3d& p = path[k].position;
+    out.push_back({to_millimetre(p.x()), to_millimetre(p.y()), to_millimetre(p.z())});
+  }
+  return out;
+}
+
+/// The `plan` event's fields of a path about to be flown: the speed it is flown at, the mission
+/// seconds it takes and the path itself (what a monitor needs for distance flown, ETA and the
+/// vehicle's place along it).
+void add_flight(std::vector<EventField>& fields, const PathFollower& f) {
   fields.push_back({"speed", f.speed()});
   fields.push_back({"duration", f.duration()});
+  fields.push_back({"path", plan_points(f.path())});
 }
 
 }  // namespace
@@ -74,7 +100,7 @@ void FlyAction::start(Context& ctx) {
                                    {"raw_length", path_length(*leg_.direct)},
                                    {"length", path_length(*leg_.direct)},
                                    {"min_clearance", min_clearance(flight->space(), *leg_.direct)}};
-    if (f) add_timing(fields, *f);
+    if (f) add_flight(fields, *f);
     ctx.emit("plan", "direct path is free", std::move(fields));
     if (!f) {
       fail(ctx, flight, f.error(), &leg_.request.goal);
@@ -150,7 +176,7 @@ ActionStatus FlyAction::finish_plan(Context& ctx, Flight& flight) {
   tl::expected<PathFollower, std::string> f = tl::unexpected(std::string());
   if (r.status == PlanStatus::Solved) {
     f = PathFollower::make(r.path, speed_, flight.limits());
-    if (f) add_timing(fields, *f);
+    if (f) add_flight(fields, *f);
   }
   ctx.emit("plan", r.status == PlanStatus::Solved ? "solved" : message, std::move(fields));
   if (retry) {

@@ -1,6 +1,7 @@
 // The terminal timeline: what a person watching a run reads.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <sstream>
 
 #include "manobra/mission/trace.h"
@@ -82,6 +83,17 @@ TEST(Trace, BytesThatAreNotUtf8AreEscapedInTheTraceAndTheTimeline) {
   EXPECT_EQ(out.str(), "         0  error in t\\xC3: in t\\xC3\n");
   const std::string line = to_json_line(e);
   EXPECT_NE(line.find(R"("maneuver":"t\\xC3")"), std::string::npos) << line;
+}
+
+TEST(Trace, PointsAreWrittenAsArraysOfXyz) {
+  Event e;
+  e.t = 1'500'000;
+  e.event = "plan";
+  e.fields.push_back({"length", 2.5});
+  e.fields.push_back({"path", EventPoints{{0, 0.5, 1.25}, {2, -1, std::nan("")}}});
+  e.fields.push_back({"none", EventPoints{}});
+  EXPECT_EQ(to_json_line(e),
+            R"({"t":1.5,"event":"plan","length":2.5,"path":[[0,0.5,1.25],[2,-1,null]],"none":[]})");
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 // and must touch nothing but what it captured; its result is read back on the engine thread.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -32,10 +33,14 @@ enum class ActionStatus { Running, Succeeded, Failed };
 /// Outcome of a variable write.
 enum class SetStatus { Ok, UnknownVariable, OutOfRange };
 
-/// An extra key of a trace event (e.g. a planner's path length). Written as a JSON scalar.
+/// Points of a polyline (x, y, z), e.g. a planned path: written as a JSON array of [x, y, z].
+using EventPoints = std::vector<std::array<double, 3>>;
+
+/// An extra key of a trace event (e.g. a planner's path length). Written as a JSON scalar, or
+/// points as an array of [x, y, z].
 struct EventField {
   std::string key;
-  std::variant<std::int64_t, double, bool, std::string> value;
+  std::variant<std::int64_t, double, bool, std::string, EventPoints> value;
 };
 
 enum class JobState { Pending, Done, Failed };

@@ -24,7 +24,7 @@
 namespace manobra::mission {
 
 /// Bumped whenever Registry, the entries or the behaviour interfaces change incompatibly.
-constexpr int kPluginAbiVersion = 3;
+constexpr int kPluginAbiVersion = 4;
 
 #define MANOBRA_PLUGIN_EXPORT extern "C" __attribute__((visibility("default")))
 
