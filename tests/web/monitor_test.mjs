@@ -1,6 +1,6 @@
 // Browser tests of the monitor: a real `manobra serve` on an ephemeral port with the shipped
 // missions and maps, the page in headless Chromium driven by playwright-core.
-//   node monitor_test.mjs CASE   (CASE: live, scene, abort, replay)
+//   node monitor_test.mjs CASE   (CASE: live, scene, path, abort, replay)
 // Environment: MANOBRA_EXE (the binary), MANOBRA_SOURCE_DIR, OUT_DIR (screenshots).
 // Every wait is bounded; the service and the browser are ended whatever happens.
 import { spawn } from 'node:child_process';
@@ -188,6 +188,77 @@ const cases = {
     });
     await page.waitForTimeout(500);
     await shot(page, 'monitor');
+    // A line per flown leg, those planned up to the scrubbed event only.
+    const legs = await page.evaluate(() => {
+      const m = window.monitor;
+      const upto = Number(document.getElementById('scrubber').value);
+      const planned = m.events.slice(0, upto).filter((e) => e.event === 'plan' && e.path).length;
+      return { drawn: m.scene.legs.length, planned };
+    });
+    if (legs.planned < 2 || legs.drawn !== legs.planned)
+      fail(`${legs.drawn} legs drawn after ${legs.planned} planned paths`);
+    if (errors.length) fail(`errors in the page: ${errors.join('; ')}`);
+  },
+
+  // The planned path per leg and the vehicle along it, live: in a real-time run each `plan`
+  // draws its path (the canvas differs from the same scene without the legs), and the marker
+  // moves along the current leg between the run's events; "follow" keeps it in view.
+  async path(url) {
+    const { page, errors } = await open_page(url);
+    const id = await submit_from_page(page, { mission: 'planning/warehouse_patrol.mis',
+      map: 'warehouse.bt', clock: 'realtime', until: 120 });
+    await page.waitForFunction(() => /voxels/.test(document.getElementById('scene-info').textContent),
+      null, { timeout: 60_000 });
+    // The voxels hidden: software WebGL on a loaded machine takes seconds for a frame of the
+    // warehouse's boxes, and the marker is drawn at most once a frame.
+    await page.evaluate(() => { window.monitor.scene.voxels.visible = false; window.monitor.scene.draw(); });
+    await wait_for('a leg being flown', () => page.evaluate(() => window.monitor.scene.current !== null), 60);
+    // Between two looks in the page with no event in between, the marker moved, and lies on
+    // the leg (the looks run in the page: a loaded machine's page answers a round trip slowly).
+    const moved = await (await page.waitForFunction(() => {
+      const m = window.monitor, s = m.scene;
+      if (!s.current) return false;
+      const p = s.vehicle.position.clone();
+      const now = { events: m.events.length, leg: s.current, p };
+      const prev = window.last_look;
+      window.last_look = now;
+      if (!prev || prev.events !== now.events || prev.leg !== now.leg) return false;
+      const d = prev.p.distanceTo(p);
+      if (d < 0.05) return false;
+      let off = Infinity;  // distance from the leg's polyline
+      for (let i = 1; i < s.current.points.length; ++i) {
+        const a = s.current.points[i - 1], b = s.current.points[i];
+        const ab = b.clone().sub(a), l2 = ab.lengthSq();
+        const k = l2 > 0 ? Math.min(1, Math.max(0, p.clone().sub(a).dot(ab) / l2)) : 0;
+        off = Math.min(off, a.clone().addScaledVector(ab, k).distanceTo(p));
+      }
+      return { d, off };
+    }, null, { timeout: 60_000, polling: 100 })).jsonValue();
+    if (!(moved.off < 0.05)) fail(`the vehicle is ${moved.off} m off its leg`);
+    const state = (await api(url, 'GET', `/api/v1/runs/${id}`)).state;
+    if (state !== 'running') fail(`the run was ${state} when the vehicle moved: not live`);
+    await page.locator('#follow').check();
+    await wait_for('the view to follow the vehicle', () => page.evaluate(() => {
+      const s = window.monitor.scene;
+      return s.current !== null && s.controls.target.distanceTo(s.vehicle.position) < 1e-6;
+    }), 30);
+    await page.locator('#follow').uncheck();
+    // The same view with and without the legs, drawn and read in one task (the marker moves on
+    // its own clock): the planned paths are drawn.
+    const frames = await page.evaluate(() => {
+      const s = window.monitor.scene;
+      const frame = (legs) => {
+        s.planned.visible = legs;
+        s.renderer.render(s.scene, s.camera);
+        return s.renderer.domElement.toDataURL('image/png');
+      };
+      const out = { without: frame(false), with_legs: frame(true) };
+      s.draw();
+      return out;
+    });
+    if (frames.without === frames.with_legs) fail('the planned path is not drawn');
+    await shot(page, 'monitor-path');
+    await api(url, 'POST', `/api/v1/runs/${id}/abort`);
     if (errors.length) fail(`errors in the page: ${errors.join('; ')}`);
   },
 

@@ -43,15 +43,16 @@ function reset_views() {
   monitor.timeline.reset();
 }
 
-/// The vehicle at mission time t from the flown path (replay).
+/// The vehicle at mission time t from the flown path (replay), or along the current leg's
+/// planned path where the run left no flown path.
 function vehicle_at(t, seeking) {
   if (seeking) monitor.timeline.render();
-  if (!monitor.scene || monitor.flown.length === 0) return;
+  if (!monitor.scene) return;
   const s = monitor.scene;
+  if (monitor.flown.length === 0) { s.at_time(t); return; }
   const until = monitor.flown.filter((p) => p.t <= t);
-  if (seeking || until.length < s.path_points.length) s.reset_run();
-  for (let i = s.path_points.length; i < until.length; ++i)
-    s.move(until[i].x, until[i].y, until[i].z, until[i].yaw);
+  if (seeking || until.length < s.path_points.length) s.clear_flown();
+  s.move_along(until.slice(s.path_points.length));
 }
 
 const replay = new Replay($('replay'), $('scrubber'), $('replay-time'), {
@@ -100,16 +101,45 @@ async function show_run_state(id) {
   $('abort').disabled = !active;
   $('pause').hidden = !(active && realtime);
   $('resume').hidden = !(active && realtime);
+  note_live_clock(r);
   const p = r.live && r.live.progress;
   $('progress').textContent = p ? Object.entries(p).map(([k, v]) =>
     `${k.replace(/_/g, ' ')} ${typeof v === 'number' ? v.toFixed(1) : v}`).join(' · ') : '';
   return r;
 }
 
+/// A live run's mission time between its events: the service's estimate (the clock of
+/// `live.progress` while a leg is flown, else the last event's time), then the wall clock at the
+/// run's real-time factor for a real-time run. The vehicle moves along its leg by it.
+const live_clock = { t: null, wall: 0, rate: 0 };
+monitor.live_clock = live_clock;
+
+function note_live_clock(r) {
+  const live = r.live, s = monitor.scene;
+  live_clock.t = null;
+  if (!is_active(r.state) || !live || !s) return;
+  const p = live.progress;
+  const flying = p && p.phase === 'flying' && s.current && typeof p.eta === 'number' &&
+    s.current.key === `${p.sequence || ''}|${p.maneuver || ''}|${p.action || ''}`;
+  const t = flying ? s.current.t + s.current.duration - p.eta : live.t;
+  if (typeof t !== 'number') return;
+  const realtime = r.request && r.request.clock === 'realtime';
+  Object.assign(live_clock, { t, wall: performance.now(),
+    rate: realtime && r.state === 'running' ? Number(r.request.speed) || 1 : 0 });
+  if (!replay.playing()) s.at_time(t);
+}
+
+// Every half second (drawn less often where a frame takes long: SceneView.draw_soon).
+setInterval(() => {
+  if (live_clock.t === null || live_clock.rate === 0 || replay.playing() || !monitor.scene) return;
+  monitor.scene.at_time(live_clock.t + (live_clock.rate * (performance.now() - live_clock.wall)) / 1000);
+}, 500);
+
 async function select(id) {
   if (monitor.watcher) monitor.watcher.close();
   replay.load([]);
   Object.assign(monitor, { events: [], seen: new Set(), flown: [], applied: 0 });
+  live_clock.t = null;
   monitor.graph.clear();
   if (monitor.scene) { monitor.scene.reset_run(); monitor.scene.clear_map(); }
   monitor.timeline.reset();

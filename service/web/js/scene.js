@@ -1,6 +1,8 @@
-// The 3-D view: the map's occupied voxels (one InstancedMesh, coloured by height), the flown
-// path growing, the points the vehicle reached, the vehicle's pose; orbit controls; follows the
-// vehicle on request. Drawn on demand, not every frame (software WebGL is slow).
+// The 3-D view: the map's occupied voxels (one InstancedMesh, coloured by height), the planned
+// path of every leg (the current one lit), the flown path growing, the points the vehicle
+// reached, the vehicle's pose (along the current leg by mission time while it flies); orbit
+// controls; follows the vehicle on request. Drawn on demand, not every frame (software WebGL is
+// slow).
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 
@@ -31,6 +33,10 @@ export class SceneView {
     this.scene.add(this.path);
     this.marks = new THREE.Group();
     this.scene.add(this.marks);
+    this.planned = new THREE.Group();  // a line per leg, in the order they were planned
+    this.scene.add(this.planned);
+    this.legs = [];
+    this.current = null;  // the leg being flown
     this.vehicle = new THREE.Mesh(new THREE.ConeGeometry(0.5, 1.4, 12),
       new THREE.MeshStandardMaterial({ color: 0xff7043 }));
     this.vehicle.geometry.rotateZ(-Math.PI / 2);  // the cone's tip along +x: the heading
@@ -54,11 +60,24 @@ export class SceneView {
   draw() {
     if (this.pending) return;
     this.pending = true;
+    const asked = performance.now();
     requestAnimationFrame(() => {
       this.pending = false;
       this.renderer.render(this.scene, this.camera);
+      // From the ask to the frame: how long the page waits for one (seconds where software
+      // WebGL draws a big map on a loaded machine).
+      this.frame_ms = performance.now() - asked;
       this.drawn = (this.drawn || 0) + 1;
     });
+  }
+
+  /// A draw for what changes continually (the vehicle along its leg): at most one every few
+  /// frame times, so that a slow frame does not keep the page busy.
+  draw_soon() {
+    if (this.pending || this.soon) return;
+    const wait = Math.min(2000, 4 * (this.frame_ms || 0));
+    if (wait < 50) { this.draw(); return; }
+    this.soon = setTimeout(() => { this.soon = null; this.draw(); }, wait);
   }
 
   clear_map() {
@@ -115,23 +134,53 @@ export class SceneView {
     this.draw();
   }
 
-  reset_run() {
+  /// The flown path only (the planned legs stay).
+  clear_flown() {
     this.path_points = [];
     this.path.geometry.setFromPoints([]);
+    this.draw();
+  }
+
+  reset_run() {
+    this.clear_flown();
     this.marks.clear();
+    for (const leg of this.legs) { leg.line.geometry.dispose(); leg.line.material.dispose(); }
+    this.planned.clear();
+    this.legs = [];
+    this.current = null;
     this.vehicle.visible = false;
     this.draw();
   }
 
   /// The vehicle at (x, y, z, yaw); the flown path grows by that point.
   move(x, y, z, yaw) {
-    const p = new THREE.Vector3(x, y, z);
-    const last = this.path_points[this.path_points.length - 1];
-    if (!last || last.distanceToSquared(p) > 1e-6) {
-      this.path_points.push(p);
+    this.move_along([{ x, y, z, yaw }]);
+  }
+
+  /// The vehicle through the samples ({x, y, z, yaw}) in turn: the flown path grows by them,
+  /// its line made once.
+  move_along(samples) {
+    if (samples.length === 0) return;
+    let grown = false;
+    for (const s of samples) {
+      const p = new THREE.Vector3(s.x, s.y, s.z);
+      const last = this.path_points[this.path_points.length - 1];
+      if (!last || last.distanceToSquared(p) > 1e-6) {
+        this.path_points.push(p);
+        grown = true;
+      }
+    }
+    if (grown) {
       this.path.geometry.dispose();
       this.path.geometry = new THREE.BufferGeometry().setFromPoints(this.path_points);
     }
+    const s = samples[samples.length - 1];
+    this.place(new THREE.Vector3(s.x, s.y, s.z), s.yaw);
+  }
+
+  /// The vehicle's marker at p (heading yaw, if given), the view after it when following;
+  /// drawn now, or soon where `soon`.
+  place(p, yaw, soon = false) {
     this.vehicle.position.copy(p);
     if (yaw !== undefined) this.vehicle.rotation.set(0, 0, yaw);
     this.vehicle.visible = true;
@@ -141,7 +190,7 @@ export class SceneView {
       this.camera.position.add(d);
       this.controls.update();
     }
-    this.draw();
+    if (soon) this.draw_soon(); else this.draw();
   }
 
   /// A point the run reports (a goal reached, a collision), as a small sphere.
@@ -153,20 +202,78 @@ export class SceneView {
     this.draw();
   }
 
-  /// A trace event, in order: arrivals and collisions carry the vehicle's position.
+  /// A `plan` event's path (a path about to be flown): a new leg, lit as the current one.
+  plan(e) {
+    if (!Array.isArray(e.path) || e.path.length === 0) return;
+    this.end_leg();
+    const points = e.path.map(([x, y, z]) => new THREE.Vector3(x, y, z));
+    const along = [0];
+    for (let i = 1; i < points.length; ++i) along.push(along[i - 1] + points[i].distanceTo(points[i - 1]));
+    const line = new THREE.Line(new THREE.BufferGeometry().setFromPoints(points),
+      new THREE.LineBasicMaterial({ color: LEG_CURRENT }));
+    const leg = { key: leg_key(e), t: e.t, duration: Number(e.duration) || 0, points, along, line };
+    this.planned.add(line);
+    this.legs.push(leg);
+    this.current = leg;
+    this.draw();
+  }
+
+  /// The current leg is flown (arrived, halted, replanned): drawn as a past one.
+  end_leg() {
+    if (!this.current) return;
+    this.current.line.material.color.setHex(LEG_PAST);
+    this.current = null;
+    this.draw();
+  }
+
+  /// The vehicle at mission time t along the current leg: at the fraction of the plan's
+  /// duration gone by since the plan, that fraction of its length along (the service's
+  /// estimate of `live.progress`). Nothing without a current leg.
+  at_time(t) {
+    const leg = this.current;
+    if (!leg || !Number.isFinite(t)) return;
+    const fraction = leg.duration > 0 ? Math.min(1, Math.max(0, (t - leg.t) / leg.duration)) : 1;
+    const { points, along } = leg;
+    const d = fraction * along[along.length - 1];
+    let i = 1;
+    while (i < points.length - 1 && along[i] < d) ++i;
+    if (points.length === 1) { this.place(points[0], undefined, true); return; }
+    const a = points[i - 1], b = points[i];
+    const span = along[i] - along[i - 1];
+    const p = span > 0 ? a.clone().lerp(b, Math.min(1, (d - along[i - 1]) / span)) : b.clone();
+    this.place(p, Math.hypot(b.x - a.x, b.y - a.y) > 1e-9 ? Math.atan2(b.y - a.y, b.x - a.x) : undefined,
+      true);
+  }
+
+  /// A trace event, in order: a plan starts a leg, arrivals and collisions carry the vehicle's
+  /// position and end it; every event's time moves the vehicle along the current leg.
   apply(e) {
+    if (e.event === 'plan') this.plan(e);
+    const ends = e.event === 'arrived' || e.event === 'collision' || e.event === 'replan' ||
+      ((e.event === 'action_end' || e.event === 'action_halt') && this.current &&
+        this.current.key === leg_key(e));
+    if (ends) this.end_leg();
     if ((e.event === 'arrived' || e.event === 'collision') && e.x !== undefined) {
       this.move(e.x, e.y, e.z);
       this.mark(e.x, e.y, e.z, e.event === 'arrived' ? 0x66bb6a : 0xef5350);
+    } else {
+      this.at_time(e.t);
     }
   }
 
-  /// The whole flown path at once (a finished run's flown.csv).
+  /// The whole flown path at once (a finished run's flown.csv); no leg is current any more.
   show_flown(samples) {
-    this.reset_run();
-    for (const s of samples) this.move(s.x, s.y, s.z, s.yaw);
+    this.clear_flown();
+    this.end_leg();
+    this.move_along(samples);
   }
 }
+
+const LEG_CURRENT = 0xffd54f;  // the leg being flown
+const LEG_PAST = 0x8d7a4a;     // legs planned before it
+
+/// Which action a leg belongs to (its plan and its end name the same).
+const leg_key = (e) => `${e.sequence || ''}|${e.maneuver || ''}|${e.action || ''}`;
 
 /// flown.csv (t,x,y,z,yaw,maneuver) as samples.
 export function parse_flown(text) {

@@ -2,10 +2,17 @@
 // diagnostics (errors and failed actions from the trace, load errors from a refused submission).
 const SHOWN = 2000;  // the newest events listed at once
 
+/// A value as the list shows it: a list of points (a plan's path) by its count only.
+function shown(v) {
+  if (typeof v === 'string') return v;
+  if (Array.isArray(v) && v.length > 0 && Array.isArray(v[0])) return `(${v.length} points)`;
+  return JSON.stringify(v);
+}
+
 function text_of(e) {
   const skip = new Set(['t', 'event', 'sequence', 'seq']);
   return Object.entries(e).filter(([k]) => !skip.has(k))
-    .map(([k, v]) => `${k}=${typeof v === 'string' ? v : JSON.stringify(v)}`).join(' ');
+    .map(([k, v]) => `${k}=${shown(v)}`).join(' ');
 }
 
 export class Timeline {
