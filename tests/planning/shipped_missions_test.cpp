@@ -28,10 +28,10 @@ const fs::path kSource = MANOBRA_SOURCE_DIR;
 
 /// The trace identities of the shipped missions (see trace_id).
 const std::map<std::string, std::string> kPinned = {
-    {"warehouse", "884919aecc5370e8"},       {"forest_events", "5a684753791924b1"},
-    {"forest_scenario", "5a684753791924b1"}, {"forest", "5e24a17d3433f134"},
-    {"urban", "351f80d57f133d08"},           {"geb079", "7b788731c8892c50"},
-    {"tunnel", "fcc7f46a3daa655c"},
+    {"warehouse", "58cce881e4b43c2b"},       {"forest_events", "6182467fbf11e44e"},
+    {"forest_scenario", "6182467fbf11e44e"}, {"forest", "540ed6fd1194f0ef"},
+    {"urban", "cbcc0b0947453523"},           {"geb079", "d8af515349e82f17"},
+    {"tunnel", "d131fd51df48740b"},
 };
 
 struct ShippedRun {
