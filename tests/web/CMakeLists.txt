@@ -9,7 +9,7 @@ foreach(case live scene path abort replay)
   add_test(NAME web.Monitor.${case}
            COMMAND ${MANOBRA_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/monitor_test.mjs ${case})
   set_tests_properties(web.Monitor.${case} PROPERTIES
-    TIMEOUT 180
+    TIMEOUT 300
     RESOURCE_LOCK chromium
     ENVIRONMENT "MANOBRA_EXE=$<TARGET_FILE:manobra>;MANOBRA_SOURCE_DIR=${MANOBRA_SOURCE_DIR};OUT_DIR=${PROJECT_SOURCE_DIR}/out/web;XDG_CACHE_HOME=${MANOBRA_TEST_CACHE}")
 endforeach()

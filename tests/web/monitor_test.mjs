@@ -167,10 +167,12 @@ const cases = {
       null, { timeout: 60_000 });
     await wait_for('the run to end', async () =>
       (await api(url, 'GET', `/api/v1/runs/${id}`)).state !== 'running', 120);
+    // Software WebGL drawing the warehouse's voxels on a loaded machine takes seconds a frame:
+    // the waits for a frame are generous.
     await page.waitForFunction(() => window.monitor.scene.path_points.length > 2, null,
-      { timeout: 30_000 });
+      { timeout: 90_000 });
     await page.waitForTimeout(500);
-    const drawn = await page.locator('#scene-canvas').screenshot();
+    const drawn = await page.locator('#scene-canvas').screenshot({ timeout: 90_000 });
     // Under the warehouse's roof: the voxels up to 40 % of its height, the path in view.
     await page.locator('#ceiling').evaluate((r) => { r.value = '40'; r.dispatchEvent(new Event('input')); });
     await page.waitForTimeout(500);
