@@ -23,6 +23,24 @@ Flight::Flight(world::World& world, YawPose start, std::map<std::string, Eigen::
 
 void Flight::sync(mission::Context& ctx) {
   for (const auto& refused : sync(ctx.now())) ctx.note("error", refused);
+  for (const ObstacleChange& c : changes_) {
+    const world::Obstacle& o = c.obstacle;
+    const bool box = o.kind == world::Obstacle::Kind::Box;
+    std::vector<mission::EventField> fields{{"shape", std::string(box ? "box" : "sphere")},
+                                            {"x", o.center.x()},
+                                            {"y", o.center.y()},
+                                            {"z", o.center.z()}};
+    if (box) {
+      fields.push_back({"size_x", o.size.x()});
+      fields.push_back({"size_y", o.size.y()});
+      fields.push_back({"size_z", o.size.z()});
+    } else {
+      fields.push_back({"radius", o.radius});
+    }
+    fields.push_back({"due", static_cast<double>(c.due) / 1e6});
+    ctx.emit("obstacle", c.added ? "added" : "removed", std::move(fields));
+  }
+  changes_.clear();
 }
 
 std::vector<std::string> Flight::sync(mission::Micros now) {
@@ -36,6 +54,7 @@ std::vector<std::string> Flight::sync(mission::Micros now) {
       if (id) {
         added_[next_event_] = *id;
         event_log_.push_back("t=" + when + " obstacle added");
+        changes_.push_back({e.t, true, e.obstacle});
       } else {
         event_log_.push_back("t=" + when + " obstacle refused: " + id.error());
         refused.push_back("the scenario's obstacle due at " + when +
@@ -52,6 +71,7 @@ std::vector<std::string> Flight::sync(mission::Micros now) {
           (void)world_.remove_obstacle(it->second);
           added_.erase(it);
           found = true;
+          changes_.push_back({e.t, false, o});
         }
       }
       event_log_.push_back("t=" + when + (found ? " obstacle removed" : " nothing to remove"));

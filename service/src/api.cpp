@@ -140,8 +140,9 @@ tl::expected<std::optional<double>, ApiError> speed_of(const json& body, const s
 }
 
 Reply post_run(ApiContext& api, const Request& req) {
-  const auto body = parse_object(req.body, {"mission", "mission_text", "map", "vehicle", "points",
-                                            "start", "seed", "clock", "until", "speed"});
+  const auto body =
+      parse_object(req.body, {"mission", "mission_text", "map", "vehicle", "points", "start",
+                              "seed", "clock", "until", "speed", "scenario"});
   if (!body) return error_reply(body.error());
   auto resolved = resolve(api, *body);
   if (!resolved) return error_reply(resolved.error());

@@ -106,6 +106,19 @@ tl::expected<Resolved, ApiError> resolve(const ApiContext& api, const nlohmann::
     if (!file) return tl::unexpected(file.error());
     r.plan.args.push_back("--points=" + file->string());
   }
+  // A run's scenario (obstacles appearing and vanishing) is a file under the root, as its
+  // mission is; `check` takes none, so it stays out of the check's arguments.
+  if (body.contains("scenario")) {
+    const auto scenario = text_field(body, "scenario");
+    if (!scenario) return tl::unexpected(scenario.error());
+    if (!scenario->empty()) {
+      if (map->empty())
+        return tl::unexpected(ApiError{400, "bad request", "\"scenario\" needs a \"map\""});
+      const auto file = file_under(api.root, *scenario, "the scenario");
+      if (!file) return tl::unexpected(file.error());
+      r.plan.args.push_back("--scenario=" + file->string());
+    }
+  }
   if (!start->empty()) {
     if (!is_start_text(*start))
       return tl::unexpected(ApiError{400, "bad field", "\"start\" must be \"x,y,z[,yaw]\""});
@@ -159,6 +172,7 @@ tl::expected<nlohmann::json, ApiError> run_check(const ApiContext& api, const Re
                                 "--json",       "--log", (scratch / "check.log").string()};
   for (std::size_t i = 0; i < plan.args.size(); ++i) {
     const std::string& a = plan.args[i];
+    if (a.rfind("--scenario=", 0) == 0) continue;  // a run's, not the check's
     const bool world = a == "--map" || a.rfind("--vehicle=", 0) == 0 ||
                        a.rfind("--points=", 0) == 0 || a.rfind("--start=", 0) == 0;
     if (world && !with_world) {

@@ -28,8 +28,8 @@ const fs::path kSource = MANOBRA_SOURCE_DIR;
 
 /// The trace identities of the shipped missions (see trace_id).
 const std::map<std::string, std::string> kPinned = {
-    {"warehouse", "58cce881e4b43c2b"},       {"forest_events", "6182467fbf11e44e"},
-    {"forest_scenario", "6182467fbf11e44e"}, {"forest", "540ed6fd1194f0ef"},
+    {"warehouse", "58cce881e4b43c2b"},       {"forest_events", "5ec66931ed8832a7"},
+    {"forest_scenario", "fe1d862b7472eddd"}, {"forest", "540ed6fd1194f0ef"},
     {"urban", "cbcc0b0947453523"},           {"geb079", "d8af515349e82f17"},
     {"tunnel", "d131fd51df48740b"},
 };
@@ -191,6 +191,7 @@ TEST(ShippedMissions, ForestTransitScenarioFileReplansAndDetours) {
                                    kSource / "missions/planning/forest_transit.scenario.yaml");
   EXPECT_EQ(trace_id(r), kPinned.at("forest_scenario"));
   EXPECT_EQ(r.result.outcome, mission::RunOutcome::Completed) << r.result.message;
+  EXPECT_EQ(count(r, "obstacle"), 4);  // the sphere added and removed, both boxes added
   EXPECT_EQ(count(r, "replan", "to_clearing"), 1);
   EXPECT_TRUE(visited(r, "detour"));
   EXPECT_EQ(count(r, "arrived", "detour"), 1);

@@ -13,6 +13,7 @@ add_executable(manobra_service_tests
   paths_test.cpp
   pause_test.cpp
   progress_test.cpp
+  scenario_test.cpp
   speed_test.cpp
   store_test.cpp
 )

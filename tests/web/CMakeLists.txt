@@ -5,7 +5,7 @@ find_program(MANOBRA_NODE node)
 if(NOT MANOBRA_NODE)
   set(MANOBRA_NODE node)  # the tests then fail, saying so
 endif()
-foreach(case live scene path abort replay)
+foreach(case live scene path obstacles abort replay)
   add_test(NAME web.Monitor.${case}
            COMMAND ${MANOBRA_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/monitor_test.mjs ${case})
   set_tests_properties(web.Monitor.${case} PROPERTIES

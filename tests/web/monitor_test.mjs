@@ -1,6 +1,6 @@
 // Browser tests of the monitor: a real `manobra serve` on an ephemeral port with the shipped
 // missions and maps, the page in headless Chromium driven by playwright-core.
-//   node monitor_test.mjs CASE   (CASE: live, scene, path, abort, replay)
+//   node monitor_test.mjs CASE   (CASE: live, scene, path, obstacles, abort, replay)
 // Environment: MANOBRA_EXE (the binary), MANOBRA_SOURCE_DIR, OUT_DIR (screenshots).
 // Every wait is bounded; the service and the browser are ended whatever happens.
 import { spawn } from 'node:child_process';
@@ -261,6 +261,45 @@ const cases = {
     if (frames.without === frames.with_legs) fail('the planned path is not drawn');
     await shot(page, 'monitor-path');
     await api(url, 'POST', `/api/v1/runs/${id}/abort`);
+    if (errors.length) fail(`errors in the page: ${errors.join('; ')}`);
+  },
+
+  // Dropped obstacles: the forest transit submitted from the page with its scenario; the boxes
+  // the run added are drawn (the canvas differs without them), the sphere it took away again is
+  // gone, and scrubbing back to before it vanished shows it.
+  async obstacles(url) {
+    const { page, errors } = await open_page(url);
+    await page.locator('#submit [name=scenario]').fill('planning/forest_transit.scenario.yaml');
+    const id = await submit_from_page(page, { mission: 'planning/forest_transit.mis',
+      map: 'forest.bt', clock: 'simulated', until: 0 });
+    await wait_for('the run to end', async () =>
+      (await api(url, 'GET', `/api/v1/runs/${id}`)).state !== 'running', 120);
+    const shapes = () => page.evaluate(() =>
+      window.monitor.scene.obstacles.children.map((o) => o.geometry.type).sort().join(','));
+    await wait_for('the two boxes', async () => (await shapes()) === 'BoxGeometry,BoxGeometry', 90);
+    const frames = await page.evaluate(() => {
+      const s = window.monitor.scene;
+      s.voxels.visible = false;  // software WebGL: the map's boxes are not what this is about
+      const frame = (shown) => {
+        s.obstacles.visible = shown;
+        s.renderer.render(s.scene, s.camera);
+        return s.renderer.domElement.toDataURL('image/png');
+      };
+      const out = { without: frame(false), with_obstacles: frame(true) };
+      s.voxels.visible = true;
+      s.draw();
+      return out;
+    });
+    if (frames.without === frames.with_obstacles) fail('the obstacles are not drawn');
+    await page.waitForSelector('#replay:not([hidden])', { timeout: 30_000 });
+    await page.locator('#scrubber').evaluate((r) => {
+      const at = window.monitor.events.findIndex((e) => e.event === 'obstacle' &&
+        e.shape === 'sphere' && e.message === 'removed');
+      r.value = String(at);  // the events before the sphere's removal
+      r.dispatchEvent(new Event('input'));
+    });
+    await wait_for('the sphere again', async () => (await shapes()).includes('SphereGeometry'), 60);
+    await shot(page, 'monitor-obstacles');
     if (errors.length) fail(`errors in the page: ${errors.join('; ')}`);
   },
 

@@ -42,10 +42,11 @@ export function submission(form) {
   const body = {};
   const text = (f.get('mission_text') || '').trim();
   if (text) body.mission_text = text; else if (f.get('mission')) body.mission = f.get('mission');
-  for (const k of ['map', 'vehicle']) if (f.get(k)) body[k] = f.get(k);
+  for (const k of ['map', 'vehicle', 'scenario']) if (f.get(k)) body[k] = f.get(k);
   if (f.get('seed') !== '' && f.get('seed') !== null) body.seed = Number(f.get('seed'));
   if (f.get('until')) body.until = Number(f.get('until'));
   body.clock = f.get('clock') || 'simulated';
+  if (f.get('speed') && body.clock === 'realtime') body.speed = Number(f.get('speed'));
   return body;
 }
 

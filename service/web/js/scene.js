@@ -33,6 +33,8 @@ export class SceneView {
     this.scene.add(this.path);
     this.marks = new THREE.Group();
     this.scene.add(this.marks);
+    this.obstacles = new THREE.Group();  // the run's dropped obstacles present now
+    this.scene.add(this.obstacles);
     this.planned = new THREE.Group();  // a line per leg, in the order they were planned
     this.scene.add(this.planned);
     this.legs = [];
@@ -145,6 +147,8 @@ export class SceneView {
     this.clear_flown();
     this.marks.clear();
     for (const leg of this.legs) { leg.line.geometry.dispose(); leg.line.material.dispose(); }
+    for (const o of this.obstacles.children) { o.geometry.dispose(); o.material.dispose(); }
+    this.obstacles.clear();
     this.planned.clear();
     this.legs = [];
     this.current = null;
@@ -218,6 +222,25 @@ export class SceneView {
     this.draw();
   }
 
+  /// An `obstacle` event: a box or sphere the run's scenario added (drawn, translucent red) or
+  /// removed (taken away again).
+  obstacle(e) {
+    const key = obstacle_key(e);
+    if (e.message === 'removed') {
+      const o = this.obstacles.children.find((c) => c.userData.key === key);
+      if (o) { this.obstacles.remove(o); o.geometry.dispose(); o.material.dispose(); }
+    } else if (e.message === 'added') {
+      const geometry = e.shape === 'sphere' ? new THREE.SphereGeometry(Number(e.radius), 20, 14)
+        : new THREE.BoxGeometry(Number(e.size_x), Number(e.size_y), Number(e.size_z));
+      const o = new THREE.Mesh(geometry, new THREE.MeshStandardMaterial(
+        { color: 0xe53935, transparent: true, opacity: 0.6 }));
+      o.position.set(Number(e.x), Number(e.y), Number(e.z));
+      o.userData.key = key;
+      this.obstacles.add(o);
+    }
+    this.draw();
+  }
+
   /// The current leg is flown (arrived, halted, replanned): drawn as a past one.
   end_leg() {
     if (!this.current) return;
@@ -249,6 +272,7 @@ export class SceneView {
   /// position and end it; every event's time moves the vehicle along the current leg.
   apply(e) {
     if (e.event === 'plan') this.plan(e);
+    if (e.event === 'obstacle') this.obstacle(e);
     const ends = e.event === 'arrived' || e.event === 'collision' || e.event === 'replan' ||
       ((e.event === 'action_end' || e.event === 'action_halt') && this.current &&
         this.current.key === leg_key(e));
@@ -271,6 +295,10 @@ export class SceneView {
 
 const LEG_CURRENT = 0xffd54f;  // the leg being flown
 const LEG_PAST = 0x8d7a4a;     // legs planned before it
+
+/// One obstacle's identity: its shape, place and size (a removal names the one it removes).
+const obstacle_key = (e) =>
+  [e.shape, e.x, e.y, e.z, e.size_x, e.size_y, e.size_z, e.radius].join('|');
 
 /// Which action a leg belongs to (its plan and its end name the same).
 const leg_key = (e) => `${e.sequence || ''}|${e.maneuver || ''}|${e.action || ''}`;

@@ -58,7 +58,8 @@ class Flight {
   /// message per event, for the caller to report.
   [[nodiscard]] std::vector<std::string> sync(mission::Micros now);
   /// sync(ctx.now()), each refusal an `error` event of the run (in the trace and on the
-  /// terminal). Called by every planning action and transition before it looks at the world.
+  /// terminal), each obstacle added or removed an `obstacle` event with its shape and place.
+  /// Called by every planning action and transition before it looks at the world.
   void sync(mission::Context& ctx);
   /// A stop request (a signal) that ends sync() between two events.
   void set_stop(std::stop_token stop) { stop_ = std::move(stop); }
@@ -139,6 +140,14 @@ class Flight {
   std::stop_token stop_;
   std::map<std::size_t, world::ObstacleId> added_;  ///< event index → obstacle
   std::vector<std::string> event_log_;
+  /// Obstacles added or removed by sync(now) and not yet in the trace: sync(ctx) writes each
+  /// as an `obstacle` event.
+  struct ObstacleChange {
+    mission::Micros due = 0;
+    bool added = true;
+    world::Obstacle obstacle;
+  };
+  std::vector<ObstacleChange> changes_;
   EnergyModel energy_;
   double battery_ = 100.0;
   mission::Micros last_move_ = 0;
